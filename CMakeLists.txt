@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.22)
+project(spanbench VERSION 0.1.0 LANGUAGES C CXX)
+
+# A default build type only when the user gave none.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SPANBENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SPANBENCH_BUILD_BENCHMARKS "Build the Google Benchmark targets (spanbench bench)" ON)
+
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(SpanbenchTarget)
+
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(TBB REQUIRED)
+
+add_subdirectory(localizer)
+add_subdirectory(worlds)
+add_subdirectory(tools)
+
+if(SPANBENCH_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,9 @@
+# Header-only helpers every room uses (validated YAML reading, keyed random numbers). They live
+# with the localizer because it is the library users embed and must stand alone.
+add_library(spanbench_common INTERFACE)
+add_library(spanbench::common ALIAS spanbench_common)
+target_include_directories(spanbench_common INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(spanbench_common INTERFACE yaml-cpp Eigen3::Eigen)
+target_compile_features(spanbench_common INTERFACE cxx_std_17)

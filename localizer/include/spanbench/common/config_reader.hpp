@@ -1,0 +1,152 @@
+// Validated YAML reading shared by every room's config loader.
+//
+// A Reader wraps one YAML mapping, remembers which keys were read and reports anything wrong as
+// a ConfigError naming file, line and key. YAML is read only at the edges; core code takes the
+// plain config structs these loaders fill.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace spanbench::config {
+
+/// Bad input: the one-line message is "file:line: key: what is wrong".
+class ConfigError : public std::runtime_error {
+public:
+    ConfigError(const std::string& file, int line, const std::string& key, const std::string& what)
+        : std::runtime_error(file + ":" + std::to_string(line) + ": " +
+                             (key.empty() ? "" : key + ": ") + what),
+          file_(file),
+          line_(line),
+          key_(key) {}
+    const std::string& file() const { return file_; }
+    int line() const { return line_; }  ///< 1-based; 0 when unknown
+    const std::string& key() const { return key_; }
+
+private:
+    std::string file_;
+    int line_;
+    std::string key_;
+};
+
+class Reader {
+public:
+    /// `path` is the dotted key prefix used in messages ("flight.hover").
+    Reader(YAML::Node node, std::string file, std::string path = "")
+        : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {
+        if (node_.IsNull()) node_ = YAML::Node(YAML::NodeType::Map);
+        if (!node_.IsMap()) Fail("", "expected a mapping");
+    }
+
+    static Reader FromFile(const std::string& file) {
+        try {
+            return Reader(YAML::LoadFile(file), file);
+        } catch (const YAML::BadFile&) {
+            throw ConfigError(file, 0, "", "cannot open file");
+        } catch (const YAML::ParserException& e) {
+            throw ConfigError(file, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
+        }
+    }
+    static Reader FromString(const std::string& text, const std::string& name = "<string>") {
+        try {
+            return Reader(YAML::Load(text), name);
+        } catch (const YAML::ParserException& e) {
+            throw ConfigError(name, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
+        }
+    }
+
+    bool Has(const std::string& key) const { return static_cast<bool>(Get(key)); }
+
+    /// Reads `key` into `*value` when present; leaves the default otherwise.
+    template <class T>
+    bool Optional(const std::string& key, T* value) {
+        used_.insert(key);
+        const YAML::Node v = Get(key);
+        if (!v) return false;
+        try {
+            *value = v.as<T>();
+        } catch (const YAML::Exception&) {
+            Fail(key, std::string("wrong type, expected ") + TypeName<T>());
+        }
+        return true;
+    }
+
+    template <class T>
+    void Required(const std::string& key, T* value) {
+        if (!Optional(key, value)) Fail(key, "missing required value");
+    }
+
+    /// Fails with "must be ..." unless `ok`; call after reading `key`.
+    void Check(bool ok, const std::string& key, const std::string& requirement) const {
+        if (!ok) Fail(key, "out of range: must be " + requirement);
+    }
+
+    /// A nested mapping; absent keys give an empty mapping (all defaults).
+    Reader Child(const std::string& key) {
+        used_.insert(key);
+        const YAML::Node v = Get(key);
+        if (v && !v.IsMap()) Fail(key, "wrong type, expected a mapping");
+        return Reader(v ? v : YAML::Node(YAML::NodeType::Map), file_, Qualify(key));
+    }
+
+    /// A sequence of mappings.
+    std::vector<Reader> ChildList(const std::string& key) {
+        used_.insert(key);
+        std::vector<Reader> out;
+        const YAML::Node v = Get(key);
+        if (!v) return out;
+        if (!v.IsSequence()) Fail(key, "wrong type, expected a list");
+        for (std::size_t i = 0; i < v.size(); ++i) {
+            out.emplace_back(v[i], file_, Qualify(key) + "[" + std::to_string(i) + "]");
+        }
+        return out;
+    }
+
+    /// Every key present must have been read: catches typos such as `speed_kmph`.
+    void Finish() const {
+        for (const auto& kv : node_) {
+            const std::string key = kv.first.as<std::string>();
+            if (!used_.count(key)) {
+                throw ConfigError(file_, kv.first.Mark().line + 1, Qualify(key), "unknown key");
+            }
+        }
+    }
+
+    [[noreturn]] void Fail(const std::string& key, const std::string& what) const {
+        int line = node_.Mark().line + 1;
+        if (!key.empty() && node_.IsMap() && Get(key)) line = Get(key).Mark().line + 1;
+        throw ConfigError(file_, line, key.empty() ? path_ : Qualify(key), what);
+    }
+
+    const std::string& file() const { return file_; }
+    const YAML::Node& node() const { return node_; }
+
+private:
+    // Const look-up: a non-const operator[] on a yaml-cpp map may insert the key.
+    YAML::Node Get(const std::string& key) const {
+        const YAML::Node& n = node_;
+        return n[key];
+    }
+    std::string Qualify(const std::string& key) const {
+        return path_.empty() ? key : path_ + "." + key;
+    }
+    template <class T>
+    static const char* TypeName() {
+        if constexpr (std::is_same_v<T, bool>) return "true/false";
+        if constexpr (std::is_integral_v<T>) return "an integer";
+        if constexpr (std::is_floating_point_v<T>) return "a number";
+        if constexpr (std::is_same_v<T, std::string>) return "a string";
+        return "a list";
+    }
+
+    YAML::Node node_;
+    std::string file_;
+    std::string path_;
+    std::set<std::string> used_;
+};
+
+}  // namespace spanbench::config

@@ -1,0 +1,12 @@
+# The spanbench CLI: thin subcommands over the room libraries.
+add_subdirectory(render)
+add_subdirectory(plot)
+add_executable(spanbench
+  cli/main.cpp
+  cli/args.cpp
+  cli/world_cmd.cpp
+  cli/demo_cmd.cpp
+)
+target_include_directories(spanbench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(spanbench PRIVATE spanbench_worlds)
+spanbench_configure_target(spanbench)

@@ -1,0 +1,39 @@
+// Minimal command-line parsing for the spanbench subcommands: "--key value" options, "--flag"
+// switches, repeatable options. Bad usage throws UsageError (exit code 2).
+#pragma once
+
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace spanbench::cli {
+
+class UsageError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+class Args {
+public:
+    /// `options` take a value, `flags` do not; anything else is a usage error.
+    Args(int argc, char** argv, const std::vector<std::string>& options,
+         const std::vector<std::string>& flags);
+
+    bool Has(const std::string& name) const { return values_.count(name) > 0; }
+    std::string Get(const std::string& name, const std::string& fallback) const;
+    std::string Require(const std::string& name) const;
+    int GetInt(const std::string& name, int fallback) const;
+    double GetDouble(const std::string& name, double fallback) const;
+    /// All values of a repeatable option, in order.
+    std::vector<std::string> GetAll(const std::string& name) const;
+    const std::vector<std::string>& positional() const { return positional_; }
+    bool help() const { return help_; }
+
+private:
+    std::multimap<std::string, std::string> values_;
+    std::vector<std::string> positional_;
+    bool help_ = false;
+};
+
+}  // namespace spanbench::cli

@@ -1,0 +1,10 @@
+// The spanbench subcommands. Each takes the arguments after its name and returns the exit code;
+// bad input throws config::ConfigError or cli::UsageError (exit 2), anything else is exit 1.
+#pragma once
+
+namespace spanbench::cli {
+
+int RunWorld(int argc, char** argv);
+int RunDemo(int argc, char** argv);
+
+}  // namespace spanbench::cli

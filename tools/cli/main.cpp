@@ -1,0 +1,58 @@
+// spanbench: one executable, one subcommand per verb of DESIGN.md's command line.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "spanbench/common/config_reader.hpp"
+#include "spanbench/worlds/generator.hpp"
+
+namespace {
+
+struct Command {
+    const char* name;
+    int (*run)(int, char**);
+    const char* help;
+};
+
+const Command kCommands[] = {
+    {"world", spanbench::cli::RunWorld, "generate a procedural world (towers, spans, terrain)"},
+    {"demo", spanbench::cli::RunDemo, "run the default experiment"},
+};
+
+void PrintUsage() {
+    std::fprintf(stderr, "usage: spanbench <command> [options]   (spanbench <command> --help)\n\n");
+    for (const Command& c : kCommands) std::fprintf(stderr, "  %-10s %s\n", c.name, c.help);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+        PrintUsage();
+        return argc < 2 ? 2 : 0;
+    }
+    for (const Command& c : kCommands) {
+        if (std::string(argv[1]) != c.name) continue;
+        try {
+            return c.run(argc - 2, argv + 2);
+        } catch (const spanbench::config::ConfigError& e) {
+            std::fprintf(stderr, "spanbench %s: error: %s\n", c.name, e.what());
+            return 2;
+        } catch (const spanbench::cli::UsageError& e) {
+            std::fprintf(stderr, "spanbench %s: usage error: %s\n", c.name, e.what());
+            return 2;
+        } catch (const spanbench::worlds::GenerationError& e) {
+            std::fprintf(stderr, "spanbench %s: error: %s\n", c.name, e.what());
+            return 2;
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "spanbench %s: internal error: %s\n", c.name, e.what());
+            return 1;
+        }
+    }
+    std::fprintf(stderr, "spanbench: unknown command '%s'\n\n", argv[1]);
+    PrintUsage();
+    return 2;
+}

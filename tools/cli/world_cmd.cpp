@@ -1,0 +1,29 @@
+// spanbench world --config RECIPE --out DIR
+#include <cstdio>
+#include <iostream>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "spanbench/worlds/generator.hpp"
+
+namespace spanbench::cli {
+
+int RunWorld(int argc, char** argv) {
+    const Args args(argc, argv, {"config", "out", "seed"}, {});
+    if (args.help()) {
+        std::cout << "usage: spanbench world --config RECIPE.yaml --out DIR [--seed N]\n"
+                     "Generates towers, catenary spans, terrain and trees; writes DIR/world.yaml\n"
+                     "(resolved recipe + exact catenary of every conductor) and DIR/world.ply.\n";
+        return 0;
+    }
+    worlds::WorldRecipe recipe = worlds::LoadWorldRecipeFile(args.Require("config"));
+    const std::string out = args.Require("out");
+    if (args.Has("seed")) recipe.seed = static_cast<std::uint64_t>(args.GetInt("seed", 1));
+    const worlds::World world = worlds::GenerateWorld(recipe);
+    worlds::SaveWorld(world, out);
+    std::cout << worlds::Summary(world) << "wrote " << out << "/world.yaml, " << out
+              << "/world.ply\n";
+    return 0;
+}
+
+}  // namespace spanbench::cli
