@@ -1,8 +1,8 @@
+#include "spanbench/worlds/catenary.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "spanbench/worlds/catenary.hpp"
 
 namespace spanbench::worlds {
 namespace {

@@ -1,3 +1,5 @@
+#include "spanbench/worlds/generator.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -5,7 +7,6 @@
 #include <sstream>
 
 #include "spanbench/common/config_reader.hpp"
-#include "spanbench/worlds/generator.hpp"
 
 namespace spanbench::worlds {
 namespace {

@@ -1,4 +1,6 @@
 // Bad recipes: each class of error names file, line and key; the CLI exits 2 and writes nothing.
+#include "spanbench/worlds/recipe.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -6,7 +8,6 @@
 #include <fstream>
 
 #include "spanbench/common/config_reader.hpp"
-#include "spanbench/worlds/recipe.hpp"
 
 namespace spanbench::worlds {
 namespace {
@@ -54,7 +55,9 @@ TEST_P(BadRecipe, NamesFileLineAndKey) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Classes, BadRecipe, ::testing::ValuesIn(kBad),
-                         [](const ::testing::TestParamInfo<BadCase>& p) { return std::string(p.param.name); });
+                         [](const ::testing::TestParamInfo<BadCase>& p) {
+                             return std::string(p.param.name);
+                         });
 
 TEST(BadRecipeCli, ExitsTwoWithLineAndWritesNothing) {
     const auto tmp = std::filesystem::temp_directory_path() / "spanbench_bad_recipe";
@@ -78,9 +81,8 @@ TEST(BadRecipeCli, ExitsTwoWithLineAndWritesNothing) {
 TEST(RecipeCli, PresetWritesAWorld) {
     const auto out = std::filesystem::temp_directory_path() / "spanbench_cli_world";
     std::filesystem::remove_all(out);
-    const std::string cmd = std::string(SPANBENCH_CLI) + " world --config " +
-                            SPANBENCH_SOURCE_DIR + "/worlds/presets/default.yaml --out " +
-                            out.string() + " > /dev/null";
+    const std::string cmd = std::string(SPANBENCH_CLI) + " world --config " + SPANBENCH_SOURCE_DIR +
+                            "/worlds/presets/default.yaml --out " + out.string() + " > /dev/null";
     ASSERT_EQ(std::system(cmd.c_str()), 0);
     EXPECT_TRUE(std::filesystem::exists(out / "world.yaml"));
     EXPECT_GT(std::filesystem::file_size(out / "world.ply"), 100000u);

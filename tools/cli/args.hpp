@@ -10,12 +10,12 @@
 namespace spanbench::cli {
 
 class UsageError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
 class Args {
-public:
+  public:
     /// `options` take a value, `flags` do not; anything else is a usage error.
     Args(int argc, char** argv, const std::vector<std::string>& options,
          const std::vector<std::string>& flags);
@@ -30,7 +30,7 @@ public:
     const std::vector<std::string>& positional() const { return positional_; }
     bool help() const { return help_; }
 
-private:
+  private:
     std::multimap<std::string, std::string> values_;
     std::vector<std::string> positional_;
     bool help_ = false;

@@ -95,10 +95,10 @@ void BuildTowers(World& w, const std::vector<Eigen::Vector2d>& xy,
     for (int i = 0; i < n; ++i) {
         Tower& t = w.towers[i];
         t.id = i;
-        const Eigen::Vector2d back = i > 0 ? Eigen::Vector2d((xy[i - 1] - xy[i]).normalized())
-                                           : Eigen::Vector2d::Zero();
-        const Eigen::Vector2d fwd = i + 1 < n ? Eigen::Vector2d((xy[i + 1] - xy[i]).normalized())
-                                              : Eigen::Vector2d::Zero();
+        const Eigen::Vector2d back =
+            i > 0 ? Eigen::Vector2d((xy[i - 1] - xy[i]).normalized()) : Eigen::Vector2d::Zero();
+        const Eigen::Vector2d fwd =
+            i + 1 < n ? Eigen::Vector2d((xy[i + 1] - xy[i]).normalized()) : Eigen::Vector2d::Zero();
         bool turn = false;
         for (const Turn& tr : r.turns) turn = turn || tr.tower == i;
         t.tension = turn || i == 0 || i == n - 1;

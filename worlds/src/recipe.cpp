@@ -149,8 +149,7 @@ WorldRecipe LoadWorldRecipe(config::Reader& r) {
     r.Check(w.clearance_policy == "raise" || w.clearance_policy == "refuse", "clearance_policy",
             "raise or refuse");
     r.Optional("max_extension_m", &w.max_extension_m);
-    r.Check(w.max_extension_m >= 0.0 && w.max_extension_m <= 60.0, "max_extension_m",
-            "in [0, 60]");
+    r.Check(w.max_extension_m >= 0.0 && w.max_extension_m <= 60.0, "max_extension_m", "in [0, 60]");
     r.Optional("tower_zone_radius_m", &w.tower_zone_radius_m);
     r.Check(w.tower_zone_radius_m > 0.0, "tower_zone_radius_m", "> 0");
     LoadTerrain(r.Child("terrain"), w.terrain);

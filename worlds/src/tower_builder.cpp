@@ -69,8 +69,8 @@ void BuildArm(const WorldRecipe& r, const Frame& f, double z, double tip, double
         Beam(m, f, top_root, tip_pt, kArmRadius, id);
         for (int i = 1; i <= 2; ++i) {  // diagonals from the bottom chord to the top chord
             const double t = i / 3.0;
-            Beam(m, f, root + t * (tip_pt - root), top_root + t * (tip_pt - top_root),
-                 kBraceRadius, id);
+            Beam(m, f, root + t * (tip_pt - root), top_root + t * (tip_pt - top_root), kBraceRadius,
+                 id);
         }
     }
     Beam(m, f, {-depth, sign * w, z}, {depth, sign * w, z}, kBraceRadius, id);
@@ -89,15 +89,17 @@ void BuildString(const Eigen::Vector3d& top, const Eigen::Vector3d& bottom, int 
 }
 
 // Jumper of a tension tower: a short sagging loop joining the two string ends below the arm.
-void BuildJumper(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius, int id,
-                 Mesh& m) {
+void BuildJumper(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius, Mesh& m) {
     constexpr int kSegments = 8;
     const double dip = 1.0 + 0.3 * (b - a).norm();
     auto at = [&](int i) {
         const double t = static_cast<double>(i) / kSegments;
-        return Eigen::Vector3d(a + t * (b - a) - Eigen::Vector3d::UnitZ() * 4.0 * dip * t * (1 - t));
+        return Eigen::Vector3d(a + t * (b - a) -
+                               Eigen::Vector3d::UnitZ() * 4.0 * dip * t * (1 - t));
     };
-    for (int i = 0; i < kSegments; ++i) AddPrism(m, at(i), at(i + 1), radius, 6, Label::kConductor, id);
+    for (int i = 0; i < kSegments; ++i) {  // instance -1: a jumper belongs to no span wire
+        AddPrism(m, at(i), at(i + 1), radius, 6, Label::kConductor, -1);
+    }
 }
 
 }  // namespace
@@ -105,13 +107,13 @@ void BuildJumper(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radi
 std::vector<PhaseSlot> PhaseSlots(const WorldRecipe& r, double h) {
     const double ps = r.phase_spacing_m;
     const double z1 = h - 0.9 * ps;  // highest arm
-    if (r.layout == "donau") {  // two phases up, four down
-        return {{1.2 * ps, z1},        {-1.2 * ps, z1},        {0.7 * ps, z1 - ps},
-                {-0.7 * ps, z1 - ps},  {1.7 * ps, z1 - ps},    {-1.7 * ps, z1 - ps}};
+    if (r.layout == "donau") {       // two phases up, four down
+        return {{1.2 * ps, z1},       {-1.2 * ps, z1},     {0.7 * ps, z1 - ps},
+                {-0.7 * ps, z1 - ps}, {1.7 * ps, z1 - ps}, {-1.7 * ps, z1 - ps}};
     }
     if (r.layout == "barrel") {  // three levels, one phase a side each
-        return {{0.9 * ps, z1},           {-0.9 * ps, z1},          {1.3 * ps, z1 - ps},
-                {-1.3 * ps, z1 - ps},     {1.0 * ps, z1 - 2 * ps},  {-1.0 * ps, z1 - 2 * ps}};
+        return {{0.9 * ps, z1},       {-0.9 * ps, z1},         {1.3 * ps, z1 - ps},
+                {-1.3 * ps, z1 - ps}, {1.0 * ps, z1 - 2 * ps}, {-1.0 * ps, z1 - 2 * ps}};
     }
     // delta, single circuit: two phases on the lower arm, one above.
     return {{1.0 * ps, z1 - ps}, {-1.0 * ps, z1 - ps}, {0.9 * ps, z1}};
@@ -126,11 +128,15 @@ std::vector<Eigen::Vector3d> PeakTips(const WorldRecipe& r, double h) {
 
 std::vector<Eigen::Vector2d> BundleOffsets(int bundle, double s) {
     switch (bundle) {
-        case 1: return {{0.0, 0.0}};
-        case 2: return {{0.5 * s, 0.0}, {-0.5 * s, 0.0}};
-        case 3: return {{0.5 * s, 0.0}, {-0.5 * s, 0.0}, {0.0, -0.866 * s}};
-        default: return {{0.5 * s, 0.5 * s}, {-0.5 * s, 0.5 * s}, {-0.5 * s, -0.5 * s},
-                         {0.5 * s, -0.5 * s}};
+        case 1:
+            return {{0.0, 0.0}};
+        case 2:
+            return {{0.5 * s, 0.0}, {-0.5 * s, 0.0}};
+        case 3:
+            return {{0.5 * s, 0.0}, {-0.5 * s, 0.0}, {0.0, -0.866 * s}};
+        default:
+            return {
+                {0.5 * s, 0.5 * s}, {-0.5 * s, 0.5 * s}, {-0.5 * s, -0.5 * s}, {0.5 * s, -0.5 * s}};
     }
 }
 
@@ -169,7 +175,8 @@ void BuildTower(const WorldRecipe& r, const Eigen::Vector2d& dir_back,
     for (std::size_t i = 0; i < tips.size(); ++i) {
         for (double sx : {-1.0, 1.0}) {
             for (double sy : {-1.0, 1.0}) {
-                Beam(m, f, Eigen::Vector3d(sx * bw, sy * bw, z_high), tips[i], kArmRadius, tower.id);
+                Beam(m, f, Eigen::Vector3d(sx * bw, sy * bw, z_high), tips[i], kArmRadius,
+                     tower.id);
             }
         }
         for (int side = 0; side < 2; ++side) {
@@ -207,8 +214,7 @@ void BuildTower(const WorldRecipe& r, const Eigen::Vector2d& dir_back,
             ends[side] = end;
         }
         if (tower.tension && dir_back.squaredNorm() > 0.0 && dir_fwd.squaredNorm() > 0.0) {
-            BuildJumper(ends[0], ends[1], 0.5 * LookUpConductor(r.conductor).diameter_m, tower.id,
-                        m);
+            BuildJumper(ends[0], ends[1], 0.5 * LookUpConductor(r.conductor).diameter_m, m);
         }
     }
 }

@@ -19,14 +19,22 @@ double SegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const
 
 const char* LabelName(Label label) {
     switch (label) {
-        case Label::kNone: return "none";
-        case Label::kTerrain: return "terrain";
-        case Label::kTower: return "tower";
-        case Label::kInsulator: return "insulator";
-        case Label::kConductor: return "conductor";
-        case Label::kShieldWire: return "shield_wire";
-        case Label::kVegetation: return "vegetation";
-        case Label::kOutlier: return "outlier";
+        case Label::kNone:
+            return "none";
+        case Label::kTerrain:
+            return "terrain";
+        case Label::kTower:
+            return "tower";
+        case Label::kInsulator:
+            return "insulator";
+        case Label::kConductor:
+            return "conductor";
+        case Label::kShieldWire:
+            return "shield_wire";
+        case Label::kVegetation:
+            return "vegetation";
+        case Label::kOutlier:
+            return "outlier";
     }
     return "unknown";
 }

@@ -168,14 +168,15 @@ void WritePly(std::ostream& out, const World& w) {
     out << "ply\nformat binary_little_endian 1.0\n"
         << "comment spanbench world '" << w.recipe.name << "' seed " << w.recipe.seed << "\n"
         << "comment label: 1 terrain, 2 tower, 3 insulator, 4 conductor, 5 shield_wire, "
-           "6 vegetation; instance: tower, wire or tree id, -1 for terrain\n"
+           "6 vegetation; instance: tower, wire or tree id, -1 for terrain and jumpers\n"
         << "element vertex " << m.vertices.size() << "\n"
         << "property float x\nproperty float y\nproperty float z\n"
         << "element face " << m.triangles.size() << "\n"
         << "property list uchar int vertex_indices\nproperty uchar label\nproperty int instance\n"
         << "end_header\n";
     static_assert(sizeof(float) == 4 && sizeof(int) == 4, "PLY needs 32-bit float and int");
-    for (const Eigen::Vector3f& v : m.vertices) out.write(reinterpret_cast<const char*>(v.data()), 12);
+    for (const Eigen::Vector3f& v : m.vertices)
+        out.write(reinterpret_cast<const char*>(v.data()), 12);
     for (std::size_t i = 0; i < m.triangles.size(); ++i) {
         char rec[1 + 12 + 1 + 4];
         rec[0] = 3;
@@ -190,7 +191,8 @@ void WritePly(std::ostream& out, const World& w) {
 
 void SaveWorld(const World& world, const std::string& dir) {
     std::filesystem::create_directories(dir);
-    io::WriteAtomically(dir + "/world.ply", [&](std::ostream& out) { WritePly(out, world); }, true);
+    io::WriteAtomically(
+        dir + "/world.ply", [&](std::ostream& out) { WritePly(out, world); }, true);
     io::WriteTextAtomically(dir + "/world.yaml", WorldYaml(world));
 }
 
@@ -220,9 +222,8 @@ std::string Summary(const World& w) {
     s.setf(std::ios::fixed);
     s.precision(1);
     const WorldRecipe& r = w.recipe;
-    s << "world '" << r.name << "' (seed " << r.seed << "): " << r.voltage_kv << " kV, "
-      << r.layout << ", " << r.conductor << " x" << r.bundle << ", " << r.shield_wires
-      << " shield wire(s)\n";
+    s << "world '" << r.name << "' (seed " << r.seed << "): " << r.voltage_kv << " kV, " << r.layout
+      << ", " << r.conductor << " x" << r.bundle << ", " << r.shield_wires << " shield wire(s)\n";
     s << "towers " << w.towers.size() << ":";
     for (const Tower& t : w.towers) {
         s << " " << t.id << (t.tension ? "T" : "S") << "(" << t.height_m << " m)";
@@ -233,7 +234,8 @@ std::string Summary(const World& w) {
         const double len = (w.towers[i + 1].base - w.towers[i].base).head<2>().norm();
         double sag = 0.0;
         for (const Wire& wire : w.wires) {
-            if (wire.span == static_cast<int>(i) && wire.phase >= 0) sag = std::max(sag, wire.curve.Sag());
+            if (wire.span == static_cast<int>(i) && wire.phase >= 0)
+                sag = std::max(sag, wire.curve.Sag());
         }
         total += len;
         s << " " << i << ": " << len << " m, sag " << sag << " m;";

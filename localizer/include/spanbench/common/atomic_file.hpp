@@ -13,8 +13,8 @@
 namespace spanbench::io {
 
 /// Calls `write(stream)` on a temporary file and renames it to `path` when it succeeded.
-inline void WriteAtomically(const std::string& path, const std::function<void(std::ostream&)>& write,
-                            bool binary = false) {
+inline void WriteAtomically(const std::string& path,
+                            const std::function<void(std::ostream&)>& write, bool binary = false) {
     const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
     {
         std::ofstream out(tmp, binary ? std::ios::binary | std::ios::out : std::ios::out);

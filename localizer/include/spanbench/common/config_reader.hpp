@@ -16,7 +16,7 @@ namespace spanbench::config {
 
 /// Bad input: the one-line message is "file:line: key: what is wrong".
 class ConfigError : public std::runtime_error {
-public:
+  public:
     ConfigError(const std::string& file, int line, const std::string& key, const std::string& what)
         : std::runtime_error(file + ":" + std::to_string(line) + ": " +
                              (key.empty() ? "" : key + ": ") + what),
@@ -27,14 +27,14 @@ public:
     int line() const { return line_; }  ///< 1-based; 0 when unknown
     const std::string& key() const { return key_; }
 
-private:
+  private:
     std::string file_;
     int line_;
     std::string key_;
 };
 
 class Reader {
-public:
+  public:
     /// `path` is the dotted key prefix used in messages ("flight.hover").
     Reader(YAML::Node node, std::string file, std::string path = "")
         : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {
@@ -125,7 +125,7 @@ public:
     const std::string& file() const { return file_; }
     const YAML::Node& node() const { return node_; }
 
-private:
+  private:
     // Const look-up: a non-const operator[] on a yaml-cpp map may insert the key.
     YAML::Node Get(const std::string& key) const {
         const YAML::Node& n = node_;

@@ -24,7 +24,7 @@ constexpr std::uint64_t Key(std::uint64_t a, std::uint64_t b, Rest... rest) {
 
 /// A small sequential stream started from a key; cheap to create per ray or sample.
 class Stream {
-public:
+  public:
     explicit constexpr Stream(std::uint64_t key) : state_(key) {}
     std::uint64_t NextU64() { return Mix(state_++); }
     /// Uniform in [0, 1).
@@ -38,7 +38,7 @@ public:
     }
     bool Bernoulli(double p) { return Uniform() < p; }
 
-private:
+  private:
     std::uint64_t state_;
 };
 

@@ -7,7 +7,7 @@
 namespace spanbench::worlds {
 
 class Catenary {
-public:
+  public:
     Catenary() = default;
     /// Through supports p0 and p1 (world), catenary parameter a = H/w [m].
     Catenary(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double a);
@@ -40,7 +40,7 @@ public:
     /// Distance from a world point to the curve (Newton on the squared distance).
     double Distance(const Eigen::Vector3d& p) const;
 
-private:
+  private:
     Eigen::Vector3d p0_ = Eigen::Vector3d::Zero();
     Eigen::Vector3d p1_ = Eigen::Vector3d::Zero();
     Eigen::Vector2d dir_ = Eigen::Vector2d::UnitX();

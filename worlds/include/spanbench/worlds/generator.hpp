@@ -10,7 +10,7 @@ namespace spanbench::worlds {
 
 /// The recipe cannot be built as asked (e.g. ground clearance cannot be met).
 class GenerationError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 

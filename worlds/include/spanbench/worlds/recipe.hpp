@@ -17,13 +17,13 @@ struct Turn {
 };
 
 struct TerrainRecipe {
-    double cell_m = 4.0;          ///< heightfield grid step
-    double margin_m = 150.0;      ///< extent beyond the corridor's bounding box
-    double base_height_m = 100.0; ///< mean elevation
-    double amplitude_m = 15.0;    ///< fractal noise amplitude (0 = flat)
-    double wavelength_m = 500.0;  ///< largest noise feature
+    double cell_m = 4.0;           ///< heightfield grid step
+    double margin_m = 150.0;       ///< extent beyond the corridor's bounding box
+    double base_height_m = 100.0;  ///< mean elevation
+    double amplitude_m = 15.0;     ///< fractal noise amplitude (0 = flat)
+    double wavelength_m = 500.0;   ///< largest noise feature
     int octaves = 4;
-    double persistence = 0.5;     ///< amplitude ratio between octaves
+    double persistence = 0.5;  ///< amplitude ratio between octaves
 };
 
 struct TreeRecipe {
@@ -37,28 +37,28 @@ struct TreeRecipe {
 struct WorldRecipe {
     std::string name = "default";
     std::uint64_t seed = 1;
-    int voltage_kv = 220;              ///< 110, 220 or 400: selects the defaults below
-    std::string layout = "donau";      ///< donau (double), barrel (double), delta (single)
+    int voltage_kv = 220;          ///< 110, 220 or 400: selects the defaults below
+    std::string layout = "donau";  ///< donau (double), barrel (double), delta (single)
     int towers = 5;
-    double span_m = 375.0;             ///< mean span length
-    double span_variation_m = 50.0;    ///< uniform ± variation per span
-    double heading_deg = 0.0;          ///< direction of the first span, from east (ENU)
+    double span_m = 375.0;           ///< mean span length
+    double span_variation_m = 50.0;  ///< uniform ± variation per span
+    double heading_deg = 0.0;        ///< direction of the first span, from east (ENU)
     std::vector<Turn> turns;
     std::string conductor = "acsr_240_40";  ///< acsr_240_40, snowbird, moose
-    int bundle = 0;                    ///< sub-conductors per phase (0 = class default)
-    double bundle_spacing_m = 0.0;     ///< (0 = class default)
-    double sag_ratio = 0.03;           ///< level-span sag / span, used when no tension is given
-    double horizontal_tension_n = 0.0; ///< > 0: a = H / (m g) instead of the sag ratio
-    int shield_wires = 1;              ///< 0, 1 or 2 on the tower peaks
+    int bundle = 0;                         ///< sub-conductors per phase (0 = class default)
+    double bundle_spacing_m = 0.0;          ///< (0 = class default)
+    double sag_ratio = 0.03;            ///< level-span sag / span, used when no tension is given
+    double horizontal_tension_n = 0.0;  ///< > 0: a = H / (m g) instead of the sag ratio
+    int shield_wires = 1;               ///< 0, 1 or 2 on the tower peaks
     double shield_diameter_m = 0.011;
     double shield_mass_kg_per_m = 0.45;
-    double tower_height_m = 0.0;       ///< peak height (0 = class default)
-    double base_width_m = 0.0;         ///< footprint side (0 = class default)
-    double insulator_length_m = 0.0;   ///< (0 = class default)
-    double phase_spacing_m = 0.0;      ///< (0 = class default)
-    double clearance_m = 0.0;          ///< ground clearance at max sag (0 = class default)
+    double tower_height_m = 0.0;             ///< peak height (0 = class default)
+    double base_width_m = 0.0;               ///< footprint side (0 = class default)
+    double insulator_length_m = 0.0;         ///< (0 = class default)
+    double phase_spacing_m = 0.0;            ///< (0 = class default)
+    double clearance_m = 0.0;                ///< ground clearance at max sag (0 = class default)
     std::string clearance_policy = "raise";  ///< raise: extend towers; refuse: error
-    double max_extension_m = 15.0;     ///< largest body extension "raise" may add
+    double max_extension_m = 15.0;           ///< largest body extension "raise" may add
     double tower_zone_radius_m = 40.0;
     TerrainRecipe terrain;
     TreeRecipe trees;

@@ -14,8 +14,8 @@ struct Mesh;
 struct Terrain {
     Eigen::Vector2d origin = Eigen::Vector2d::Zero();  ///< world xy of grid node (0, 0)
     double cell_m = 1.0;
-    int nx = 0;  ///< nodes along x
-    int ny = 0;  ///< nodes along y
+    int nx = 0;             ///< nodes along x
+    int ny = 0;             ///< nodes along y
     std::vector<double> z;  ///< node heights, row-major: z[iy * nx + ix]
 
     double Node(int ix, int iy) const { return z[static_cast<std::size_t>(iy) * nx + ix]; }

@@ -53,8 +53,8 @@ struct Tower {
     int id = 0;
     bool tension = false;  ///< tension (angle/dead-end) tower: strings along the conductor
     Eigen::Vector3d base = Eigen::Vector3d::Zero();  ///< ground centre of the footprint
-    double yaw = 0.0;  ///< [rad] local x axis (along the line, bisector at turns) from east
-    double height_m = 0.0;  ///< peak above the base, including leg extension
+    double yaw = 0.0;          ///< [rad] local x axis (along the line, bisector at turns) from east
+    double height_m = 0.0;     ///< peak above the base, including leg extension
     double extension_m = 0.0;  ///< body extension added to respect ground clearance
     std::vector<Attachment> attachments;
 };
