@@ -7,3 +7,38 @@ target_include_directories(spanbench_common INTERFACE
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(spanbench_common INTERFACE yaml-cpp Eigen3::Eigen)
 target_compile_features(spanbench_common INTERFACE cxx_std_17)
+
+# The localizer library users embed: methods, prior map, motion model. PCL stays private and
+# is confined to ndt_aligner.cpp / gicp_aligner.cpp.
+find_package(PCL 1.10 REQUIRED COMPONENTS common kdtree search registration)
+add_library(spanbench_localizer
+  src/cloud.cpp
+  src/csm_localizer.cpp
+  src/csm_matcher.cpp
+  src/factory.cpp
+  src/gicp_aligner.cpp
+  src/likelihood_grid.cpp
+  src/map_io.cpp
+  src/method_common.cpp
+  src/motion.cpp
+  src/ndt_aligner.cpp
+  src/pcd_io.cpp
+  src/scan_to_map.cpp
+  src/secant_correction.cpp
+  src/secant_match.cpp
+  src/wire_fit.cpp
+  src/wire_model.cpp
+)
+add_library(spanbench::localizer ALIAS spanbench_localizer)
+target_include_directories(spanbench_localizer PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(spanbench_localizer
+  PUBLIC spanbench_common Eigen3::Eigen yaml-cpp
+  PRIVATE TBB::tbb ${PCL_LIBRARIES})
+target_include_directories(spanbench_localizer SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(spanbench_localizer PRIVATE ${PCL_DEFINITIONS})
+spanbench_configure_target(spanbench_localizer)
+# GCC 12 reports false -Warray-bounds inside Eigen code instantiated by PCL's registration.
+set_source_files_properties(src/gicp_aligner.cpp src/ndt_aligner.cpp PROPERTIES
+  COMPILE_OPTIONS -Wno-array-bounds)

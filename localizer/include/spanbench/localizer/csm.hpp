@@ -1,0 +1,67 @@
+// Correlative scan matching (Olson 2009) in 3D over x, y, z and yaw, made fast by precomputed
+// max grids and branch-and-bound (Cartographer's fast correlative matcher). The branch-and-bound
+// search returns exactly the optimum of the exhaustive search (same score, same candidate).
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "spanbench/common/config_reader.hpp"
+
+namespace spanbench::localizer {
+
+struct CsmConfig {
+    double resolution_m = 0.4;     ///< grid cell and translation step
+    double blur_sigma_m = 0.4;     ///< Gaussian blur of the occupancy likelihood
+    double window_xy_m = 3.0;      ///< search half-width in x and y
+    double window_z_m = 1.0;       ///< search half-width in z
+    double window_yaw_deg = 6.0;   ///< search half-width in yaw
+    double yaw_step_deg = 0.0;     ///< 0: the step moving the farthest point by one cell
+    int branch_depth = 3;          ///< coarsest max grid covers 2^depth cells per axis
+    bool branch_and_bound = true;  ///< false: exhaustive search (same result, slower)
+    bool refine = true;            ///< sub-cell parabolic refinement around the optimum
+};
+
+CsmConfig LoadCsmConfig(config::Reader& reader);
+
+struct CsmMatch {
+    bool found = false;
+    Eigen::Isometry3d T_map_scan = Eigen::Isometry3d::Identity();
+    std::int64_t score = 0;         ///< sum of grid likelihoods (0..255 per point)
+    double normalized_score = 0.0;  ///< score / (255 * points), in [0, 1]
+    std::int64_t nodes = 0;         ///< grid sums evaluated (search effort)
+    std::int64_t candidate = -1;    ///< index of the winning candidate on the search lattice
+};
+
+class LikelihoodGrid;
+
+class CorrelativeMatcher {
+  public:
+    explicit CorrelativeMatcher(const CsmConfig& config);
+    ~CorrelativeMatcher();
+    CorrelativeMatcher(CorrelativeMatcher&&) noexcept;
+    CorrelativeMatcher& operator=(CorrelativeMatcher&&) noexcept;
+
+    /// Builds the likelihood grid and its max grids from reference points in the map frame.
+    void SetReference(const std::vector<Eigen::Vector3f>& points_map);
+    bool has_reference() const { return grid_ != nullptr; }
+
+    /// Searches T = Translation(t_guess + dt) * Rz(dyaw) * R_guess over the window for the scan
+    /// points (sensor frame). `branch_and_bound` overrides the config's choice.
+    CsmMatch Match(const std::vector<Eigen::Vector3f>& scan, const Eigen::Isometry3d& T_guess,
+                   bool branch_and_bound) const;
+    CsmMatch Match(const std::vector<Eigen::Vector3f>& scan,
+                   const Eigen::Isometry3d& T_guess) const {
+        return Match(scan, T_guess, config_.branch_and_bound);
+    }
+
+    const CsmConfig& config() const { return config_; }
+
+  private:
+    CsmConfig config_;
+    std::unique_ptr<LikelihoodGrid> grid_;
+};
+
+}  // namespace spanbench::localizer

@@ -1,0 +1,43 @@
+// The common interface of every localization method and the factory that makes one by name.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "spanbench/localizer/prior_map.hpp"
+#include "spanbench/localizer/types.hpp"
+
+namespace spanbench::localizer {
+
+class Localizer {
+  public:
+    virtual ~Localizer() = default;
+
+    /// Estimates T_map_lidar at `frame.t_start`. `since_last` holds the IMU samples received
+    /// since the previous call, up to the end of this frame (empty when there is no IMU).
+    /// Never throws on an empty or feature-less frame: it returns kLost/kDegraded instead.
+    virtual FrameResult process(const LidarFrame& frame,
+                                const std::vector<ImuSample>& since_last) = 0;
+
+    virtual std::string name() const = 0;
+};
+
+/// Names accepted by MakeLocalizer.
+std::vector<std::string> LocalizerNames();
+
+/// Makes method `name` ("csm", "imu_csm", "ndt", "gicp") from its YAML config (null node: all
+/// defaults). `config_file` names the source in error messages. Throws config::ConfigError on
+/// an unknown method or a bad config. `map` must outlive the localizer.
+std::unique_ptr<Localizer> MakeLocalizer(const std::string& name, const YAML::Node& config,
+                                         const std::string& config_file, const PriorMap& map,
+                                         const LocalizerInit& init);
+
+/// The same, reading the config from a file.
+std::unique_ptr<Localizer> MakeLocalizerFromFile(const std::string& name,
+                                                 const std::string& config_file,
+                                                 const PriorMap& map, const LocalizerInit& init);
+
+}  // namespace spanbench::localizer

@@ -1,0 +1,88 @@
+// Motion prediction and deskewing shared by every method: gyro integration (or constant
+// velocity without an IMU), a tilt-corrected IMU attitude, and per-point scan deskewing.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <deque>
+#include <vector>
+
+#include "spanbench/common/config_reader.hpp"
+#include "spanbench/localizer/types.hpp"
+
+namespace spanbench::localizer {
+
+struct MotionConfig {
+    bool use_imu = true;              ///< rotation from the gyro; else constant angular velocity
+    bool deskew = true;               ///< undo the motion within a revolution
+    double velocity_smoothing = 0.5;  ///< weight of the newest finite-difference velocity
+    double tilt_gain = 0.01;          ///< complementary-filter gain per IMU sample (accel tilt)
+    double tilt_accel_tolerance_mps2 = 0.5;  ///< use accel only when |f| is this close to g
+    double gravity_mps2 = 9.80665;
+};
+
+MotionConfig LoadMotionConfig(config::Reader& reader);
+
+/// Tracks the last corrected pose and predicts the motion from it. Times are absolute [s].
+class MotionModel {
+  public:
+    MotionModel(const MotionConfig& config, const LocalizerInit& init);
+
+    /// Appends IMU samples (in time order); ignored when use_imu is off.
+    void AddImu(const std::vector<ImuSample>& samples);
+    /// Predicted T_map_lidar at time t >= the last corrected time.
+    Eigen::Isometry3d Predict(double t) const;
+    /// Lidar motion from t_a to t_b: T_lidar(t_a)_lidar(t_b).
+    Eigen::Isometry3d Relative(double t_a, double t_b) const;
+    /// True when the IMU attitude (roll/pitch from accel, Sec. V's IMU aid) is usable.
+    bool HasAttitude() const { return use_imu() && !history_.empty(); }
+    /// R_map_lidar from the tilt-corrected IMU attitude at time t (nearest sample).
+    Eigen::Matrix3d Attitude(double t) const;
+    /// Sets the estimate at time t; updates the velocity.
+    void Correct(double t, const Eigen::Isometry3d& T_map_lidar);
+
+    double last_time() const { return t_last_; }
+    const Eigen::Isometry3d& last_pose() const { return T_last_; }
+    bool use_imu() const { return config_.use_imu; }
+    bool deskew() const { return config_.deskew; }
+
+  private:
+    struct State {
+        double t;
+        Eigen::Quaterniond q_gyro;  ///< pure gyro integration, map <- imu
+        Eigen::Quaterniond q_att;   ///< tilt-corrected attitude, map <- imu
+    };
+    Eigen::Quaterniond GyroAt(double t) const;
+    bool Covers(double t_a, double t_b) const;
+
+    MotionConfig config_;
+    Eigen::Isometry3d T_imu_lidar_;
+    std::deque<State> history_;
+    ImuSample last_sample_;
+    double t_last_;
+    Eigen::Isometry3d T_last_;
+    Eigen::Vector3d v_map_ = Eigen::Vector3d::Zero();    ///< [m/s]
+    Eigen::Vector3d w_lidar_ = Eigen::Vector3d::Zero();  ///< [rad/s], lidar frame
+    bool has_velocity_ = false;
+};
+
+/// Deskewed points in the frame at the scan start: point at offset tau is moved by the motion
+/// T_start_end interpolated (slerp/lerp) at tau / duration.
+std::vector<Eigen::Vector3f> Deskew(const LidarFrame& frame, const Eigen::Isometry3d& T_start_end,
+                                    double duration_s);
+/// Points as given (no deskewing).
+std::vector<Eigen::Vector3f> Positions(const LidarFrame& frame);
+/// The largest point time offset (the revolution's duration) [s].
+double FrameDuration(const LidarFrame& frame);
+
+/// One point per occupied voxel (the first in input order), deterministic.
+std::vector<Eigen::Vector3f> VoxelDownsample(const std::vector<Eigen::Vector3f>& points,
+                                             double voxel_m);
+/// Points with min_m <= |p| <= max_m.
+std::vector<Eigen::Vector3f> CropRange(const std::vector<Eigen::Vector3f>& points, double min_m,
+                                       double max_m);
+
+/// ZYX Euler split: R = Rz(yaw) * tilt, tilt = Ry(pitch) Rx(roll).
+double YawOf(const Eigen::Matrix3d& R);
+Eigen::Matrix3d TiltOf(const Eigen::Matrix3d& R);
+
+}  // namespace spanbench::localizer

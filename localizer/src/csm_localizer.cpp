@@ -1,0 +1,107 @@
+// CSM and IMU-aided CSM localizers: scan-to-scan correlative matching (Olson 2009).
+#include "csm_localizer.hpp"
+
+namespace spanbench::localizer {
+namespace {
+
+class CsmLocalizer : public Localizer {
+  public:
+    CsmLocalizer(const CsmLocalizerConfig& config, const LocalizerInit& init)
+        : config_(config), init_(init), motion_(config.motion, init), matcher_(config.csm) {}
+
+    std::string name() const override { return config_.imu_aided ? "imu_csm" : "csm"; }
+
+    FrameResult process(const LidarFrame& frame, const std::vector<ImuSample>& imu) override {
+        const Stopwatch watch;
+        motion_.AddImu(imu);
+        const double t = frame.t_start;
+        FrameResult r;
+        r.T_map_lidar = first_ ? init_.T_map_lidar0 : Guess(t);
+        const std::vector<Eigen::Vector3f> scan = PrepareScan(frame, motion_, config_.scan);
+        if (static_cast<int>(scan.size()) < config_.scan.min_points) {
+            r.status = Status::kLost;
+        } else if (first_) {
+            r.status = Status::kOk;  // the start pose is known (Sec. V)
+            r.score = 1.0;
+        } else if (!matcher_.has_reference()) {
+            r.status = Status::kDegraded;
+        } else {
+            const CsmMatch m = matcher_.Match(scan, r.T_map_lidar);
+            r.T_map_lidar = m.T_map_scan;
+            r.score = m.normalized_score;
+            r.iterations = 1;
+            r.status =
+                m.score > 0 && r.score >= config_.degraded_score ? Status::kOk : Status::kDegraded;
+        }
+        first_ = false;
+        motion_.Correct(t, r.T_map_lidar);
+        if (r.status != Status::kLost) UpdateReference(scan, r.T_map_lidar);
+        r.wall_ms = watch.ms();
+        return r;
+    }
+
+  private:
+    // The search centre: yaw and translation predicted; roll/pitch held (csm) or from the IMU
+    // attitude (imu_csm).
+    Eigen::Isometry3d Guess(double t) const {
+        Eigen::Isometry3d T = motion_.Predict(t);
+        const Eigen::Matrix3d tilt = config_.imu_aided && motion_.HasAttitude()
+                                         ? TiltOf(motion_.Attitude(t))
+                                         : TiltOf(motion_.last_pose().rotation());
+        T.linear() = Eigen::AngleAxisd(YawOf(T.rotation()), Eigen::Vector3d::UnitZ()) * tilt;
+        return T;
+    }
+
+    void UpdateReference(const std::vector<Eigen::Vector3f>& scan, const Eigen::Isometry3d& T) {
+        std::vector<Eigen::Vector3f> in_map;
+        in_map.reserve(scan.size());
+        const Eigen::Isometry3f Tf = T.cast<float>();
+        for (const auto& p : scan) in_map.push_back(Tf * p);
+        refs_.push_back(std::move(in_map));
+        while (static_cast<int>(refs_.size()) > config_.reference_scans) refs_.pop_front();
+        std::vector<Eigen::Vector3f> all;
+        for (const auto& s : refs_) all.insert(all.end(), s.begin(), s.end());
+        matcher_.SetReference(all);
+    }
+
+    CsmLocalizerConfig config_;
+    LocalizerInit init_;
+    MotionModel motion_;
+    CorrelativeMatcher matcher_;
+    std::deque<std::vector<Eigen::Vector3f>> refs_;
+    bool first_ = true;
+};
+
+}  // namespace
+
+CsmLocalizerConfig LoadCsmLocalizerConfig(config::Reader& r, bool imu_aided) {
+    CsmLocalizerConfig c;
+    c.imu_aided = imu_aided;
+    c.motion.use_imu = imu_aided;
+    config::Reader csm = r.Child("csm");
+    c.csm = LoadCsmConfig(csm);
+    config::Reader motion = r.Child("motion");
+    c.motion.use_imu = imu_aided;
+    {
+        MotionConfig defaults = c.motion;
+        c.motion = LoadMotionConfig(motion);
+        if (!motion.Has("use_imu")) c.motion.use_imu = defaults.use_imu;
+    }
+    ScanConfig scan_defaults;
+    scan_defaults.voxel_m = c.csm.resolution_m;
+    config::Reader scan = r.Child("scan");
+    c.scan = LoadScanConfig(scan, scan_defaults);
+    r.Optional("reference_scans", &c.reference_scans);
+    r.Check(c.reference_scans >= 1 && c.reference_scans <= 20, "reference_scans", "in [1, 20]");
+    r.Optional("degraded_score", &c.degraded_score);
+    r.Check(c.degraded_score >= 0.0 && c.degraded_score <= 1.0, "degraded_score", "in [0, 1]");
+    r.Finish();
+    return c;
+}
+
+std::unique_ptr<Localizer> MakeCsmLocalizer(const CsmLocalizerConfig& config,
+                                            const LocalizerInit& init) {
+    return std::make_unique<CsmLocalizer>(config, init);
+}
+
+}  // namespace spanbench::localizer

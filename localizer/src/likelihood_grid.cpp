@@ -1,0 +1,81 @@
+// Likelihood grid construction: Gaussian-blurred occupancy, then max grids by doubling windows.
+#include "likelihood_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace spanbench::localizer {
+namespace {
+
+constexpr std::size_t kMaxCells = 96u << 20;  // refuse absurd boxes (bad resolution or range)
+
+// In place: v(c) = max(v(c), v(c + h e_axis)); forward order reads only unmodified cells.
+void MaxShift(std::vector<std::uint8_t>& v, const Eigen::Vector3i& size, int axis, int h) {
+    const int nx = size.x(), ny = size.y(), nz = size.z();
+    const auto row = [&](int y, int z) { return v.data() + (std::size_t(z) * ny + y) * nx; };
+    for (int z = 0; z < nz; ++z) {
+        for (int y = 0; y < ny; ++y) {
+            std::uint8_t* a = row(y, z);
+            if (axis == 0) {
+                for (int x = 0; x + h < nx; ++x) a[x] = std::max(a[x], a[x + h]);
+                continue;
+            }
+            if (axis == 1 && y + h >= ny) continue;
+            if (axis == 2 && z + h >= nz) continue;
+            const std::uint8_t* b = axis == 1 ? row(y + h, z) : row(y, z + h);
+            for (int x = 0; x < nx; ++x) a[x] = std::max(a[x], b[x]);
+        }
+    }
+}
+
+}  // namespace
+
+LikelihoodGrid::LikelihoodGrid(const std::vector<Eigen::Vector3f>& points, double resolution_m,
+                               double blur_sigma_m, int depth)
+    : resolution_(resolution_m), levels_(depth + 1) {
+    if (points.empty()) return;
+    const int kernel = std::max(1, static_cast<int>(std::ceil(3.0 * blur_sigma_m / resolution_m)));
+    Eigen::Vector3d lo = points[0].cast<double>(), hi = lo;
+    for (const auto& p : points) {
+        lo = lo.cwiseMin(p.cast<double>());
+        hi = hi.cwiseMax(p.cast<double>());
+    }
+    // Level d is non-zero up to 2^d cells below the blurred points.
+    origin_ = lo - Eigen::Vector3d::Constant((kernel + (1 << depth)) * resolution_m);
+    const Eigen::Vector3d extent =
+        hi - origin_ + Eigen::Vector3d::Constant((kernel + 1) * resolution_m);
+    size_ = (extent / resolution_m).array().ceil().cast<int>();
+    const std::size_t cells = std::size_t(size_.x()) * size_.y() * size_.z();
+    if (cells > kMaxCells) {
+        levels_.assign(depth + 1, {});
+        return;
+    }
+    std::vector<std::uint8_t>& l0 = levels_[0];
+    l0.assign(cells, 0);
+    const double inv2s2 = 1.0 / (2.0 * blur_sigma_m * blur_sigma_m);
+    for (const auto& pf : points) {
+        const Eigen::Vector3d p = pf.cast<double>();
+        const Eigen::Vector3i c = CellOf(p);
+        for (int dz = -kernel; dz <= kernel; ++dz) {
+            for (int dy = -kernel; dy <= kernel; ++dy) {
+                for (int dx = -kernel; dx <= kernel; ++dx) {
+                    const Eigen::Vector3i q = c + Eigen::Vector3i(dx, dy, dz);
+                    const Eigen::Vector3d center =
+                        origin_ +
+                        (q.cast<double>() + Eigen::Vector3d::Constant(0.5)) * resolution_m;
+                    const double v = 255.0 * std::exp(-(center - p).squaredNorm() * inv2s2);
+                    std::uint8_t& cell =
+                        l0[(std::size_t(q.z()) * size_.y() + q.y()) * size_.x() + q.x()];
+                    cell = std::max(cell, static_cast<std::uint8_t>(std::lround(v)));
+                }
+            }
+        }
+    }
+    for (int d = 1; d <= depth; ++d) {
+        levels_[d] = levels_[d - 1];
+        const int h = 1 << (d - 1);  // window 2^(d-1) doubled to 2^d
+        for (int axis = 0; axis < 3; ++axis) MaxShift(levels_[d], size_, axis, h);
+    }
+}
+
+}  // namespace spanbench::localizer

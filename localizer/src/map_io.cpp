@@ -1,0 +1,114 @@
+// map.yaml + towers.pcd: the prior map on disk (DESIGN.md "Data on disk"), loaded back exactly.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "spanbench/common/atomic_file.hpp"
+#include "spanbench/common/config_reader.hpp"
+#include "spanbench/localizer/prior_map.hpp"
+
+namespace spanbench::localizer {
+namespace {
+
+// Shortest text that reads back to the same binary value.
+std::string Num(double v) {
+    char buf[40];
+    std::snprintf(buf, sizeof(buf), "%.17g", v);
+    return buf;
+}
+std::string Num(float v) {
+    char buf[40];
+    std::snprintf(buf, sizeof(buf), "%.9g", static_cast<double>(v));
+    return buf;
+}
+template <class Vec>
+std::string List(const Vec& v) {
+    std::string s = "[";
+    for (int i = 0; i < static_cast<int>(v.size()); ++i) s += (i ? ", " : "") + Num(v[i]);
+    return s + "]";
+}
+
+template <int N>
+Eigen::Matrix<float, N, 1> ReadVec(config::Reader& r, const std::string& key) {
+    std::vector<float> v;
+    r.Required(key, &v);
+    r.Check(static_cast<int>(v.size()) == N, key, std::to_string(N) + " numbers");
+    Eigen::Matrix<float, N, 1> out;
+    for (int i = 0; i < N; ++i) out[i] = v[i];
+    return out;
+}
+
+WireModel ReadWire(config::Reader& r) {
+    WireModel w;
+    r.Required("coefficients", &w.coefficients);
+    r.Check(w.coefficients.size() >= 1 && w.coefficients.size() <= 16, "coefficients",
+            "1 to 16 numbers");
+    w.end_a = ReadVec<3>(r, "end_a");
+    w.end_b = ReadVec<3>(r, "end_b");
+    w.curve_a = ReadVec<2>(r, "curve_a");
+    w.curve_b = ReadVec<2>(r, "curve_b");
+    r.Check(w.curve_b.x() > w.curve_a.x(), "curve_b", "after curve_a along the span");
+    r.Required("fit_error_m", &w.fit_error_m);
+    double yaw = 0.0;
+    int degree = 0, bytes = 0;
+    r.Required("yaw", &yaw);
+    r.Check(std::abs(yaw - w.yaw()) < 1e-6, "yaw", "the yaw of end_a -> end_b (Eq. (1))");
+    r.Required("degree", &degree);
+    r.Check(degree == w.degree(), "degree", "the number of coefficients minus one");
+    r.Required("bytes", &bytes);
+    r.Check(bytes == w.bytes(), "bytes", std::to_string(w.bytes()));
+    r.Finish();
+    return w;
+}
+
+}  // namespace
+
+void SaveMap(const PriorMap& map, const std::string& dir) {
+    std::filesystem::create_directories(dir);
+    WritePcdXyz(dir + "/towers.pcd", map.towers);
+    std::ostringstream y;
+    y << "# spanbench prior map: parametric wires (Sec. III-B) + voxelized tower/terrain cloud\n"
+      << "schema: spanbench.map/1\n"
+      << "voxel_m: " << Num(map.voxel_m) << "\n"
+      << "towers: towers.pcd\n"
+      << "tower_points: " << map.towers.size() << "\n"
+      << "wires:\n";
+    for (const WireModel& w : map.wires) {
+        y << "  - coefficients: " << List(w.coefficients) << "\n"
+          << "    end_a: " << List(w.end_a) << "\n"
+          << "    end_b: " << List(w.end_b) << "\n"
+          << "    curve_a: " << List(w.curve_a) << "\n"
+          << "    curve_b: " << List(w.curve_b) << "\n"
+          << "    yaw: " << Num(w.yaw()) << "\n"
+          << "    fit_error_m: " << Num(w.fit_error_m) << "\n"
+          << "    degree: " << w.degree() << "\n"
+          << "    bytes: " << w.bytes() << "\n";
+    }
+    if (map.wires.empty()) y.seekp(-1, std::ios::end), y << " []\n";
+    io::WriteTextAtomically(dir + "/map.yaml", y.str());
+}
+
+PriorMap LoadMap(const std::string& dir) {
+    config::Reader r = config::Reader::FromFile(dir + "/map.yaml");
+    PriorMap map;
+    std::string schema, towers;
+    r.Required("schema", &schema);
+    r.Check(schema == "spanbench.map/1", "schema", "spanbench.map/1");
+    r.Required("voxel_m", &map.voxel_m);
+    r.Required("towers", &towers);
+    long long tower_points = 0;
+    r.Required("tower_points", &tower_points);
+    for (config::Reader& w : r.ChildList("wires")) map.wires.push_back(ReadWire(w));
+    r.Finish();
+    try {
+        map.towers = ReadPcdXyz(dir + "/" + towers);
+    } catch (const std::runtime_error& e) {
+        r.Fail("towers", e.what());
+    }
+    r.Check(static_cast<long long>(map.towers.size()) == tower_points, "tower_points",
+            "the number of points in " + towers);
+    return map;
+}
+
+}  // namespace spanbench::localizer

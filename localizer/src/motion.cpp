@@ -1,0 +1,136 @@
+// Motion prediction from the gyro (or constant velocity) and a tilt-corrected IMU attitude.
+#include "spanbench/localizer/motion.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace spanbench::localizer {
+namespace {
+
+Eigen::Quaterniond ExpQ(const Eigen::Vector3d& w) {
+    const double angle = w.norm();
+    if (angle < 1e-12) return Eigen::Quaterniond::Identity();
+    return Eigen::Quaterniond(Eigen::AngleAxisd(angle, w / angle));
+}
+
+Eigen::Vector3d LogR(const Eigen::Matrix3d& R) {
+    const Eigen::AngleAxisd aa(R);
+    return aa.angle() * aa.axis();
+}
+
+}  // namespace
+
+MotionConfig LoadMotionConfig(config::Reader& r) {
+    MotionConfig c;
+    r.Optional("use_imu", &c.use_imu);
+    r.Optional("deskew", &c.deskew);
+    r.Optional("velocity_smoothing", &c.velocity_smoothing);
+    r.Check(c.velocity_smoothing > 0.0 && c.velocity_smoothing <= 1.0, "velocity_smoothing",
+            "in (0, 1]");
+    r.Optional("tilt_gain", &c.tilt_gain);
+    r.Check(c.tilt_gain >= 0.0 && c.tilt_gain < 1.0, "tilt_gain", "in [0, 1)");
+    r.Optional("tilt_accel_tolerance_mps2", &c.tilt_accel_tolerance_mps2);
+    r.Check(c.tilt_accel_tolerance_mps2 >= 0.0, "tilt_accel_tolerance_mps2", ">= 0");
+    r.Optional("gravity_mps2", &c.gravity_mps2);
+    r.Check(c.gravity_mps2 > 0.0, "gravity_mps2", "> 0");
+    r.Finish();
+    return c;
+}
+
+MotionModel::MotionModel(const MotionConfig& config, const LocalizerInit& init)
+    : config_(config),
+      T_imu_lidar_(init.T_imu_lidar),
+      t_last_(init.t0),
+      T_last_(init.T_map_lidar0) {}
+
+void MotionModel::AddImu(const std::vector<ImuSample>& samples) {
+    if (!config_.use_imu) return;
+    const Eigen::Matrix3d R_il = T_imu_lidar_.rotation();
+    for (const ImuSample& s : samples) {
+        if (history_.empty()) {
+            const Eigen::Quaterniond q(T_last_.rotation() * R_il.transpose());
+            history_.push_back({s.t, q, q});
+            last_sample_ = s;
+            continue;
+        }
+        const State& prev = history_.back();
+        const double dt = s.t - prev.t;
+        if (!(dt > 0.0)) continue;
+        // Zero-order hold of the previous rate over the interval.
+        const Eigen::Quaterniond dq = ExpQ(last_sample_.gyro * dt);
+        State next{s.t, (prev.q_gyro * dq).normalized(), (prev.q_att * dq).normalized()};
+        // Tilt correction: pull the measured specific force towards +z when not accelerating.
+        const double f = s.accel.norm();
+        if (std::abs(f - config_.gravity_mps2) < config_.tilt_accel_tolerance_mps2 && f > 0.0) {
+            const Eigen::Vector3d up = (next.q_att * s.accel) / f;
+            const Eigen::Vector3d axis = up.cross(Eigen::Vector3d::UnitZ());
+            const double angle = std::atan2(axis.norm(), up.z());
+            if (axis.norm() > 1e-12) {
+                const Eigen::Quaterniond corr(
+                    Eigen::AngleAxisd(config_.tilt_gain * angle, axis.normalized()));
+                next.q_att = (corr * next.q_att).normalized();
+            }
+        }
+        history_.push_back(next);
+        last_sample_ = s;
+    }
+    while (history_.size() > 2 && history_[1].t < t_last_ - 2.0) history_.pop_front();
+}
+
+Eigen::Quaterniond MotionModel::GyroAt(double t) const {
+    if (t >= history_.back().t) {
+        return history_.back().q_gyro * ExpQ(last_sample_.gyro * (t - history_.back().t));
+    }
+    if (t <= history_.front().t) return history_.front().q_gyro;
+    const auto it = std::lower_bound(history_.begin(), history_.end(), t,
+                                     [](const State& s, double x) { return s.t < x; });
+    const State& b = *it;
+    const State& a = *(it - 1);
+    return a.q_gyro.slerp((t - a.t) / (b.t - a.t), b.q_gyro);
+}
+
+bool MotionModel::Covers(double t_a, double t_b) const {
+    return config_.use_imu && history_.size() >= 2 && history_.front().t <= t_a + 1e-3 &&
+           history_.back().t >= t_b - 0.05;
+}
+
+Eigen::Isometry3d MotionModel::Relative(double t_a, double t_b) const {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    const double dt = t_b - t_a;
+    if (Covers(t_a, t_b)) {
+        const Eigen::Matrix3d R_il = T_imu_lidar_.rotation();
+        const Eigen::Matrix3d dR_imu = (GyroAt(t_a).inverse() * GyroAt(t_b)).toRotationMatrix();
+        T.linear() = R_il.transpose() * dR_imu * R_il;
+    } else {
+        T.linear() = ExpQ(w_lidar_ * dt).toRotationMatrix();
+    }
+    T.translation() = T_last_.rotation().transpose() * v_map_ * dt;
+    return T;
+}
+
+Eigen::Isometry3d MotionModel::Predict(double t) const { return T_last_ * Relative(t_last_, t); }
+
+Eigen::Matrix3d MotionModel::Attitude(double t) const {
+    if (history_.empty()) return T_last_.rotation();
+    auto it = std::lower_bound(history_.begin(), history_.end(), t,
+                               [](const State& s, double x) { return s.t < x; });
+    if (it == history_.end()) --it;
+    return it->q_att.toRotationMatrix() * T_imu_lidar_.rotation();
+}
+
+void MotionModel::Correct(double t, const Eigen::Isometry3d& T_map_lidar) {
+    const double dt = t - t_last_;
+    if (dt > 1e-6) {
+        const Eigen::Vector3d v = (T_map_lidar.translation() - T_last_.translation()) / dt;
+        const Eigen::Vector3d w =
+            LogR(T_last_.rotation().transpose() * T_map_lidar.rotation()) / dt;
+        const double a = has_velocity_ ? config_.velocity_smoothing : 1.0;
+        v_map_ = (1.0 - a) * v_map_ + a * v;
+        w_lidar_ = (1.0 - a) * w_lidar_ + a * w;
+        has_velocity_ = true;
+    }
+    t_last_ = t;
+    T_last_ = T_map_lidar;
+}
+
+}  // namespace spanbench::localizer

@@ -1,0 +1,111 @@
+// The pose correction from all wires of one scan (Sec. IV-D, Sec. V key frames): each matched
+// secant fixes the position along its wire; the wire's plane fixes lateral position and height.
+#include <algorithm>
+#include <cmath>
+
+#include "spanbench/localizer/secant.hpp"
+
+namespace spanbench::localizer {
+namespace {
+
+double Median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Plane coordinates (x', y', z) of a map point for wire w.
+Eigen::Vector3d ToPlane(const WireModel& w, const Eigen::Vector3d& p) {
+    const Eigen::Vector2d q = RotateToWirePlane(w.yaw(), p.head<2>());
+    return {q.x(), q.y(), p.z()};
+}
+
+// Index of the map wire whose curve is nearest to p within the gate, or -1.
+int NearestWire(const PriorMap& map, const Eigen::Vector3d& p, double gate) {
+    int best = -1;
+    double best_d = gate;
+    for (std::size_t i = 0; i < map.wires.size(); ++i) {
+        const WireModel& w = map.wires[i];
+        const Eigen::Vector3d q = ToPlane(w, p);
+        if (q.y() < w.curve_a.x() || q.y() > w.curve_b.x()) continue;
+        const double d = std::hypot(q.x() - w.Lateral(), q.z() - w.Height(q.y()));
+        if (d < best_d) {
+            best_d = d;
+            best = static_cast<int>(i);
+        }
+    }
+    return best;
+}
+
+// Least-squares slope of x' over y' (the line's direction in the wire plane).
+double LateralSlope(const std::vector<Eigen::Vector3d>& q) {
+    double my = 0, mx = 0;
+    for (const auto& p : q) {
+        my += p.y();
+        mx += p.x();
+    }
+    my /= q.size();
+    mx /= q.size();
+    double syy = 0, sxy = 0;
+    for (const auto& p : q) {
+        syy += (p.y() - my) * (p.y() - my);
+        sxy += (p.y() - my) * (p.x() - mx);
+    }
+    return syy > 0 ? sxy / syy : 0.0;
+}
+
+}  // namespace
+
+SecantCorrection EstimateSecantCorrection(const PriorMap& map,
+                                          const std::vector<Eigen::Vector3d>& scan_map,
+                                          const Eigen::Vector3d& sensor_map,
+                                          const SecantConfig& config) {
+    SecantCorrection out;
+    std::vector<std::vector<Eigen::Vector3d>> assigned(map.wires.size());
+    for (const Eigen::Vector3d& p : scan_map) {
+        const int w = NearestWire(map, p, config.gate_m);
+        if (w >= 0) assigned[w].push_back(p);
+    }
+    // Yaw first: a line long enough shows a yaw error as a lateral drift x'(y'), rotating the
+    // scan about the sensor; x'_est ≈ L − sin(ε)(y' − y'_s), so the correction is atan(slope).
+    std::vector<double> yaws;
+    for (std::size_t i = 0; i < assigned.size(); ++i) {
+        if (static_cast<int>(assigned[i].size()) < config.min_points) continue;
+        std::vector<Eigen::Vector3d> q;
+        for (const auto& p : assigned[i]) q.push_back(ToPlane(map.wires[i], p));
+        const auto [lo, hi] = std::minmax_element(
+            q.begin(), q.end(), [](const auto& a, const auto& b) { return a.y() < b.y(); });
+        if (hi->y() - lo->y() >= config.min_yaw_extent_m) yaws.push_back(std::atan(LateralSlope(q)));
+    }
+    out.yaw_rad = yaws.empty() ? 0.0 : Median(yaws);
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(out.yaw_rad, Eigen::Vector3d::UnitZ()).matrix();
+
+    // Then translation: along the wire from the secant match, across and up from its plane.
+    std::vector<double> dx, dy, dz;
+    for (std::size_t i = 0; i < assigned.size(); ++i) {
+        const WireModel& w = map.wires[i];
+        std::vector<Eigen::Vector3d> q;
+        for (const auto& p : assigned[i]) q.push_back(ToPlane(w, sensor_map + R * (p - sensor_map)));
+        Secant secant;
+        if (!ExtractSecant(q, config, &secant)) continue;
+        const SecantMatch match = MatchSecant(w, secant, config);
+        if (!match.ok) continue;
+        double mean_x = 0.0;
+        for (const auto& p : q) mean_x += p.x();
+        mean_x /= q.size();
+        const Eigen::Vector2d shift = 0.5 * (match.e0 + match.e1 - secant.t0 - secant.t1);
+        const Eigen::Vector2d d_xy =
+            RotateFromWirePlane(w.yaw(), Eigen::Vector2d(w.Lateral() - mean_x, shift.x()));
+        dx.push_back(d_xy.x());
+        dy.push_back(d_xy.y());
+        dz.push_back(shift.y());
+        out.error_rad = std::max(out.error_rad, std::abs(match.error_rad));
+        ++out.wires_matched;
+    }
+    if (out.wires_matched == 0) return out;
+    out.translation = Eigen::Vector3d(Median(dx), Median(dy), Median(dz));
+    out.ok = true;
+    return out;
+}
+
+}  // namespace spanbench::localizer
