@@ -14,3 +14,4 @@ function(spanbench_add_test name)
 endfunction()
 
 add_subdirectory(worlds)
+add_subdirectory(localizer)
