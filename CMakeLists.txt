@@ -23,6 +23,7 @@ find_package(TBB REQUIRED)
 
 add_subdirectory(localizer)
 add_subdirectory(worlds)
+add_subdirectory(sim)
 add_subdirectory(tools)
 
 if(SPANBENCH_BUILD_TESTS)

@@ -14,4 +14,5 @@ function(spanbench_add_test name)
 endfunction()
 
 add_subdirectory(worlds)
+add_subdirectory(sim)
 add_subdirectory(localizer)

@@ -1,0 +1,21 @@
+# spanbench_sim: Embree scene, VLP-16 and IMU models, flights, faults, flight recordings.
+find_package(embree 3 REQUIRED)
+find_package(PCL 1.10 REQUIRED COMPONENTS common io)
+
+add_library(spanbench_sim
+  src/embree_scene.cpp
+  src/faults.cpp
+  src/flight.cpp
+  src/flight_config.cpp
+  src/imu.cpp
+  src/lidar.cpp
+  src/lidar_config.cpp
+  src/returns.cpp
+  src/spline.cpp
+  src/scoring.cpp
+)
+add_library(spanbench::sim ALIAS spanbench_sim)
+target_include_directories(spanbench_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(spanbench_sim PUBLIC spanbench_worlds spanbench_common embree TBB::tbb
+                                            Eigen3::Eigen yaml-cpp)
+spanbench_configure_target(spanbench_sim)

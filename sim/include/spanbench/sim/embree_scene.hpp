@@ -1,0 +1,114 @@
+// Embree 3 scene built from a world: triangles for the mesh (terrain, towers, insulators, trees),
+// round linear curves with the true conductor radius for the wires. Hits map back to labels.
+#pragma once
+
+#include <embree3/rtcore.h>
+
+#include <Eigen/Core>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "spanbench/worlds/world.hpp"
+
+namespace spanbench::sim {
+
+/// A removed section of one wire, in horizontal position s along its span [m].
+struct WireGap {
+    int wire = 0;  ///< index into World::wires
+    double s_begin_m = 0.0;
+    double s_end_m = 0.0;
+};
+
+/// Move-only owner of an RTCDevice. Embree reports errors through a callback; the callback
+/// records the first message and Check() turns it into std::runtime_error.
+class EmbreeDevice {
+  public:
+    EmbreeDevice();  ///< no "threads=" config: thread count stays with the caller's TBB control
+    ~EmbreeDevice();
+    EmbreeDevice(EmbreeDevice&& other) noexcept;
+    EmbreeDevice& operator=(EmbreeDevice&& other) noexcept;
+    EmbreeDevice(const EmbreeDevice&) = delete;
+    EmbreeDevice& operator=(const EmbreeDevice&) = delete;
+
+    RTCDevice get() const { return device_; }
+    /// Throws std::runtime_error("embree: <what>: <message>") if an error was reported.
+    void Check(const std::string& what) const;
+
+  private:
+    struct ErrorState {
+        std::mutex mutex;
+        std::string message;
+    };
+    static void OnError(void* user, RTCError code, const char* message);
+    RTCDevice device_ = nullptr;
+    std::unique_ptr<ErrorState> errors_;
+};
+
+/// Move-only owner of an RTCScene.
+class EmbreeScene {
+  public:
+    explicit EmbreeScene(const EmbreeDevice& device);
+    ~EmbreeScene();
+    EmbreeScene(EmbreeScene&& other) noexcept;
+    EmbreeScene& operator=(EmbreeScene&& other) noexcept;
+    EmbreeScene(const EmbreeScene&) = delete;
+    EmbreeScene& operator=(const EmbreeScene&) = delete;
+
+    RTCScene get() const { return scene_; }
+
+  private:
+    RTCScene scene_ = nullptr;
+};
+
+/// Sampling of a catenary by straight segments whose chord error stays under `max_error_m`.
+struct CurveSamplingConfig {
+    double max_chord_error_m = 0.5e-3;  ///< sagitta bound; the brief asks < 1 mm
+    double max_segment_m = 5.0;
+};
+
+/// Horizontal positions s of the polyline vertices over [s_begin, s_end] of one catenary: the
+/// segment length h satisfies h²·κ_max/8 ≤ max error with κ_max = 1/a (curvature at the vertex).
+std::vector<double> SampleCatenary(const worlds::Catenary& curve, double s_begin, double s_end,
+                                   const CurveSamplingConfig& config = {});
+
+/// Lambertian albedo near 905 nm per label (physical-defaults.md, reflectivity table).
+double AlbedoOf(worlds::Label label);
+
+/// What a ray hit, in world terms.
+struct SurfaceHit {
+    worlds::Label label = worlds::Label::kNone;
+    int wire = -1;      ///< index into World::wires for conductors and shield wires
+    int instance = -1;  ///< mesh instance (tower id, tree id) or -1
+    double albedo = 0.0;
+};
+
+class WorldScene {
+  public:
+    /// Builds and commits the scene; `gaps` are wire sections left out (missing-segment faults).
+    explicit WorldScene(const worlds::World& world, const std::vector<WireGap>& gaps = {},
+                        const CurveSamplingConfig& sampling = {});
+
+    RTCScene scene() const { return scene_.get(); }
+    /// Semantic meaning of an Embree hit (geomID, primID).
+    SurfaceHit Resolve(unsigned geom_id, unsigned prim_id) const;
+    std::size_t triangle_count() const { return triangle_labels_.size(); }
+    std::size_t curve_segment_count() const { return segment_wire_.size(); }
+
+  private:
+    void AddMesh(const worlds::Mesh& mesh);
+    void AddWires(const worlds::World& world, const std::vector<WireGap>& gaps,
+                  const CurveSamplingConfig& sampling);
+
+    EmbreeDevice device_;
+    EmbreeScene scene_;
+    unsigned mesh_geom_ = RTC_INVALID_GEOMETRY_ID;
+    unsigned curve_geom_ = RTC_INVALID_GEOMETRY_ID;
+    std::vector<worlds::Label> triangle_labels_;
+    std::vector<int> triangle_instances_;
+    std::vector<int> segment_wire_;  ///< primID of a curve segment → wire index
+    std::vector<worlds::Label> wire_labels_;
+};
+
+}  // namespace spanbench::sim

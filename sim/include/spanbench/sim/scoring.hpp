@@ -1,0 +1,54 @@
+// Scoring an estimated trajectory against ground truth, as evo / the TUM benchmark / the KITTI
+// devkit do: no alignment (localization in a known map is absolute), rotation error = angle of
+// R_estᵀ R_gt, frames split into tower and span zones.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "spanbench/common/tum.hpp"
+#include "spanbench/worlds/world.hpp"
+
+namespace spanbench::sim {
+
+struct ErrorStats {
+    double mean = 0.0;
+    double rmse = 0.0;
+    double max = 0.0;
+    int count = 0;
+};
+
+struct FrameError {
+    double t = 0.0;
+    double distance_m = 0.0;  ///< travelled along the ground truth up to this frame
+    double trans_m = 0.0;     ///< ‖p_est − p_gt‖
+    double along_m = 0.0;     ///< |error · span direction| (the secant method's weak axis)
+    double rot_deg = 0.0;     ///< angle of R_estᵀ R_gt
+    worlds::Zone zone;
+};
+
+struct ScoreOptions {
+    double max_dt_s = 1e-3;  ///< largest stamp difference for a ground-truth match
+    std::vector<double> segment_lengths_m = {10, 20, 50, 100, 200, 400};  ///< KITTI-style drift
+};
+
+struct Score {
+    std::vector<FrameError> frames;
+    ErrorStats ate_all, ate_tower, ate_span;  ///< translation [m]
+    ErrorStats are_all, are_tower, are_span;  ///< rotation [deg]
+    ErrorStats along_span;                    ///< along-span translation in span zones [m]
+    double trans_err_pct = 0.0;               ///< KITTI drift, translation %
+    double rot_err_deg_per_100m = 0.0;        ///< KITTI drift, rotation
+    int unmatched = 0;                        ///< estimates with no ground truth within max_dt_s
+};
+
+/// Matches each estimate to the ground-truth pose with the nearest stamp (within max_dt_s).
+/// `world` supplies the zones; without it every frame counts as a span frame.
+Score ScoreTrajectory(const std::vector<io::StampedPose>& groundtruth,
+                      const std::vector<io::StampedPose>& estimate, const worlds::World* world,
+                      const ScoreOptions& options = {});
+
+/// The per-method object of report.json ("ate_m", "are_deg", "trans_err_pct", ...).
+std::string ScoreJson(const Score& score);
+
+}  // namespace spanbench::sim

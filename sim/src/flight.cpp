@@ -1,0 +1,204 @@
+// Flight path from the world's towers and catenaries, speed profile and the ground-truth state.
+#include "spanbench/sim/flight.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace spanbench::sim {
+
+SpeedProfile::SpeedProfile(double length_m, double cruise_mps, double max_accel_mps2,
+                           const std::vector<double>& stops_m, double hover_s) {
+    std::vector<double> stops = {0.0};
+    for (double s : stops_m) {
+        if (s > 1.0 && s < length_m - 1.0) stops.push_back(s);
+    }
+    std::sort(stops.begin(), stops.end());
+    stops.push_back(length_m);
+    double t = 0.0;
+    for (std::size_t i = 0; i + 1 < stops.size(); ++i) {
+        const double a = stops[i], d = stops[i + 1] - stops[i];
+        if (d <= 0.0) continue;
+        // A cosine ramp 0 → v takes T = πv/(2·a_max) over v·T/2; shorten v when d is too short.
+        const double v = std::min(cruise_mps, std::sqrt(2.0 * max_accel_mps2 * d / M_PI));
+        const double T_ramp = M_PI * v / (2.0 * max_accel_mps2);
+        const double d_ramp = 0.5 * v * T_ramp;
+        const double T_cruise = std::max(0.0, (d - 2.0 * d_ramp) / v);
+        pieces_.push_back({t, T_ramp, a, 0.0, v});
+        t += T_ramp;
+        if (T_cruise > 0.0) pieces_.push_back({t, T_cruise, a + d_ramp, v, v});
+        t += T_cruise;
+        pieces_.push_back({t, T_ramp, a + d - d_ramp, v, 0.0});
+        t += T_ramp;
+        if (hover_s > 0.0 && i + 2 < stops.size()) {
+            pieces_.push_back({t, hover_s, a + d, 0.0, 0.0});
+            t += hover_s;
+        }
+    }
+    if (pieces_.empty()) pieces_.push_back({0.0, 0.0, 0.0, 0.0, 0.0});
+}
+
+double SpeedProfile::duration_s() const { return pieces_.back().t0 + pieces_.back().T; }
+
+void SpeedProfile::At(double t, double* s, double* v, double* a) const {
+    t = std::clamp(t, 0.0, duration_s());
+    auto it = std::upper_bound(pieces_.begin(), pieces_.end(), t,
+                               [](double x, const Piece& p) { return x < p.t0; });
+    const Piece& p = *(it == pieces_.begin() ? it : it - 1);
+    const double tau = std::clamp(t - p.t0, 0.0, p.T);
+    const double dv = p.v1 - p.v0;
+    if (p.T <= 0.0 || dv == 0.0) {
+        *s = p.s0 + p.v0 * tau;
+        *v = p.v0;
+        *a = 0.0;
+        return;
+    }
+    const double w = M_PI / p.T;
+    *s = p.s0 + p.v0 * tau + 0.5 * dv * (tau - std::sin(w * tau) / w);
+    *v = p.v0 + 0.5 * dv * (1.0 - std::cos(w * tau));
+    *a = 0.5 * dv * w * std::sin(w * tau);
+}
+
+namespace {
+
+// Lateral offset (positive = left of dir) of a point from the axis through `base` along `dir`.
+double Lateral(const Eigen::Vector2d& base, const Eigen::Vector2d& dir, const Eigen::Vector3d& p) {
+    const Eigen::Vector2d d = p.head<2>() - base;
+    return dir.x() * d.y() - dir.y() * d.x();
+}
+
+// Box filter of half-width `half` samples, applied twice (triangular kernel); clamped at ends.
+void Smooth(std::vector<Eigen::Vector3d>& pts, int half) {
+    if (half <= 0 || pts.size() < 3) return;
+    for (int pass = 0; pass < 2; ++pass) {
+        std::vector<Eigen::Vector3d> prefix(pts.size() + 1, Eigen::Vector3d::Zero());
+        for (std::size_t i = 0; i < pts.size(); ++i) prefix[i + 1] = prefix[i] + pts[i];
+        const int n = static_cast<int>(pts.size());
+        for (int i = 0; i < n; ++i) {
+            const int lo = std::max(0, i - half), hi = std::min(n - 1, i + half);
+            pts[i] = (prefix[hi + 1] - prefix[lo]) / (hi - lo + 1);
+        }
+    }
+}
+
+}  // namespace
+
+namespace {
+SpeedProfile BuildPath(const worlds::World& world, const FlightConfig& c, CubicSpline* x,
+                       CubicSpline* y, CubicSpline* z) {
+    const int last = c.last_tower < 0 ? static_cast<int>(world.towers.size()) - 1 : c.last_tower;
+    if (last >= static_cast<int>(world.towers.size()) || last <= c.first_tower) {
+        throw std::invalid_argument("flight: towers " + std::to_string(c.first_tower) + ".." +
+                                    std::to_string(last) + " not in a world of " +
+                                    std::to_string(world.towers.size()) + " towers");
+    }
+    const double sign = c.left_side ? 1.0 : -1.0;
+    std::vector<Eigen::Vector3d> pts;
+    for (int i = c.first_tower; i < last; ++i) {
+        const Eigen::Vector2d b0 = world.towers[i].base.head<2>();
+        const Eigen::Vector2d b1 = world.towers[i + 1].base.head<2>();
+        const double L = (b1 - b0).norm();
+        const Eigen::Vector2d dir = (b1 - b0) / L, normal(-dir.y(), dir.x());
+        const worlds::Wire* ref = nullptr;  // outermost conductor on the flight side
+        double ref_lat = -std::numeric_limits<double>::infinity();
+        for (const worlds::Wire& w : world.wires) {
+            if (w.span != i || (c.pattern == FlightPattern::kInspection && w.phase < 0)) continue;
+            const double lat = sign * Lateral(b0, dir, w.curve.p0());
+            if (lat > ref_lat) ref_lat = lat, ref = &w;
+        }
+        if (!ref)
+            throw std::invalid_argument("flight: span " + std::to_string(i) + " has no wires");
+        const int n = std::max(2, static_cast<int>(std::ceil(L)));
+        for (int k = 0; k < n + (i + 1 == last ? 1 : 0); ++k) {
+            const double f = static_cast<double>(k) / n;
+            double lat = 0.0, zc = -std::numeric_limits<double>::infinity();
+            if (c.pattern == FlightPattern::kInspection) {
+                lat = (1 - f) * Lateral(b0, dir, ref->curve.p0()) +
+                      f * Lateral(b0, dir, ref->curve.p1()) + sign * c.lateral_offset_m;
+                zc = ref->curve.Z(f * ref->curve.length());
+            } else {
+                lat = sign * c.lateral_offset_m;
+                for (const worlds::Wire& w : world.wires) {
+                    if (w.span == i) zc = std::max(zc, w.curve.Z(f * w.curve.length()));
+                }
+            }
+            const Eigen::Vector2d xy = b0 + dir * (f * L) + normal * lat;
+            pts.emplace_back(xy.x(), xy.y(), zc + c.height_offset_m);
+        }
+    }
+    // Straight lead-in / lead-out along the first / last span, level.
+    const Eigen::Vector3d d0 = (pts[1] - pts[0]).normalized(),
+                          d1 = (pts.back() - pts[pts.size() - 2]).normalized();
+    const int lead = static_cast<int>(std::ceil(c.lead_m));
+    std::vector<Eigen::Vector3d> all;
+    for (int k = lead; k >= 1; --k) {
+        Eigen::Vector3d p = pts.front() - Eigen::Vector3d(d0.x(), d0.y(), 0.0).normalized() * k;
+        p.z() = pts.front().z();
+        all.push_back(p);
+    }
+    all.insert(all.end(), pts.begin(), pts.end());
+    for (int k = 1; k <= lead; ++k) {
+        Eigen::Vector3d p = pts.back() + Eigen::Vector3d(d1.x(), d1.y(), 0.0).normalized() * k;
+        p.z() = pts.back().z();
+        all.push_back(p);
+    }
+    Smooth(all, static_cast<int>(std::lround(0.5 * c.smoothing_m)));
+    // Knots every ~2 m at the cumulative chord length (≈ arc length) of the smoothed samples.
+    std::vector<double> s = {0.0}, xs = {all[0].x()}, ys = {all[0].y()}, zs = {all[0].z()};
+    double acc = 0.0;
+    for (std::size_t i = 1; i < all.size(); ++i) {
+        acc += (all[i] - all[i - 1]).norm();
+        if (acc - s.back() < 2.0 && i + 1 < all.size()) continue;
+        s.push_back(acc), xs.push_back(all[i].x()), ys.push_back(all[i].y()),
+            zs.push_back(all[i].z());
+    }
+    *x = CubicSpline(s, xs), *y = CubicSpline(s, ys), *z = CubicSpline(s, zs);
+    std::vector<double> stops;
+    if (c.hover_at_towers_s > 0.0) {
+        for (int i = c.first_tower + 1; i < last; ++i) {
+            double best = std::numeric_limits<double>::infinity(), best_s = 0.0;
+            for (std::size_t k = 0; k < s.size(); ++k) {
+                const double d =
+                    (Eigen::Vector2d(xs[k], ys[k]) - world.towers[i].base.head<2>()).norm();
+                if (d < best) best = d, best_s = s[k];
+            }
+            stops.push_back(best_s);
+        }
+    }
+    return SpeedProfile(s.back(), c.speed_kmh / 3.6, c.max_accel_mps2, stops, c.hover_at_towers_s);
+}
+}  // namespace
+
+FlightTrajectory::FlightTrajectory(const worlds::World& world, const FlightConfig& config)
+    : speed_(BuildPath(world, config, &x_, &y_, &z_)) {
+    duration_ = config.duration_s > 0.0 ? std::min(config.duration_s, speed_.duration_s())
+                                        : speed_.duration_s();
+}
+
+double FlightTrajectory::duration_s() const { return duration_; }
+
+BodyState FlightTrajectory::At(double t) const {
+    double s = 0, v = 0, a = 0;
+    speed_.At(t, &s, &v, &a);
+    double p[3], d1[3], d2[3], d3[3];
+    x_.Evaluate(s, &p[0], &d1[0], &d2[0], &d3[0]);
+    y_.Evaluate(s, &p[1], &d1[1], &d2[1], &d3[1]);
+    z_.Evaluate(s, &p[2], &d1[2], &d2[2], &d3[2]);
+    const Eigen::Vector3d P(p[0], p[1], p[2]), P1(d1[0], d1[1], d1[2]), P2(d2[0], d2[1], d2[2]);
+    BodyState st;
+    // Yaw follows the horizontal tangent: ψ = atan2(y', x'), dψ/ds = (x'y'' − y'x'')/(x'² + y'²).
+    const double N = d1[0] * d2[1] - d1[1] * d2[0], D = d1[0] * d1[0] + d1[1] * d1[1];
+    const double dN = d1[0] * d3[1] - d1[1] * d3[0], dD = 2.0 * (d1[0] * d2[0] + d1[1] * d2[1]);
+    const double psi_s = N / D, psi_ss = (dN * D - N * dD) / (D * D);
+    const double yaw = std::atan2(d1[1], d1[0]);
+    st.T_world_body.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    st.T_world_body.translation() = P;
+    st.velocity_world = P1 * v;
+    st.acceleration_world = P2 * (v * v) + P1 * a;
+    st.angular_velocity_body = Eigen::Vector3d(0, 0, psi_s * v);
+    st.angular_acceleration_body = Eigen::Vector3d(0, 0, psi_ss * v * v + psi_s * a);
+    return st;
+}
+
+}  // namespace spanbench::sim

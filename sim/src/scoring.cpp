@@ -1,0 +1,158 @@
+#include "spanbench/sim/scoring.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace spanbench::sim {
+namespace {
+
+double RotationDeg(const Eigen::Matrix3d& R_est, const Eigen::Matrix3d& R_gt) {
+    return Eigen::AngleAxisd(R_est.transpose() * R_gt).angle() * 180.0 / M_PI;
+}
+
+ErrorStats Stats(const std::vector<double>& v) {
+    ErrorStats s;
+    s.count = static_cast<int>(v.size());
+    if (v.empty()) return s;
+    double sum = 0.0, sq = 0.0;
+    for (double x : v) {
+        sum += x;
+        sq += x * x;
+        s.max = std::max(s.max, x);
+    }
+    s.mean = sum / v.size();
+    s.rmse = std::sqrt(sq / v.size());
+    return s;
+}
+
+// Index of the ground-truth pose nearest in time (gt sorted by stamp), or -1.
+int Match(const std::vector<io::StampedPose>& gt, double t, double max_dt) {
+    auto it = std::lower_bound(gt.begin(), gt.end(), t,
+                               [](const io::StampedPose& p, double x) { return p.t < x; });
+    int best = -1;
+    double best_dt = max_dt;
+    for (auto c : {it, it == gt.begin() ? it : it - 1}) {
+        if (c == gt.end()) continue;
+        const double dt = std::abs(c->t - t);
+        if (dt <= best_dt) {
+            best_dt = dt;
+            best = static_cast<int>(c - gt.begin());
+        }
+    }
+    return best;
+}
+
+// KITTI devkit drift over segments of the given lengths, first frames every 10th pair.
+void Drift(const std::vector<Eigen::Isometry3d>& gt, const std::vector<Eigen::Isometry3d>& est,
+           const std::vector<double>& dist, const std::vector<double>& lengths, Score& score) {
+    double t_sum = 0.0, r_sum = 0.0;
+    int n = 0;
+    for (std::size_t first = 0; first < gt.size(); first += 10) {
+        for (double len : lengths) {
+            std::size_t last = first;
+            while (last < gt.size() && dist[last] < dist[first] + len) ++last;
+            if (last >= gt.size()) continue;
+            const Eigen::Isometry3d d_gt = gt[first].inverse() * gt[last];
+            const Eigen::Isometry3d d_est = est[first].inverse() * est[last];
+            const Eigen::Isometry3d e = d_est.inverse() * d_gt;
+            t_sum += e.translation().norm() / len;
+            r_sum += Eigen::AngleAxisd(e.rotation()).angle() / len;
+            ++n;
+        }
+    }
+    if (n == 0) return;
+    score.trans_err_pct = 100.0 * t_sum / n;
+    score.rot_err_deg_per_100m = 100.0 * (180.0 / M_PI) * r_sum / n;
+}
+
+void AppendStats(std::string& out, const char* name, const ErrorStats& s) {
+    char buf[160];
+    std::snprintf(buf, sizeof(buf), "\"%s\": {\"mean\": %.6g, \"rmse\": %.6g, \"max\": %.6g}", name,
+                  s.mean, s.rmse, s.max);
+    out += buf;
+}
+
+}  // namespace
+
+Score ScoreTrajectory(const std::vector<io::StampedPose>& groundtruth,
+                      const std::vector<io::StampedPose>& estimate, const worlds::World* world,
+                      const ScoreOptions& options) {
+    Score score;
+    std::vector<double> trans[3], rot[3], along;  // all, tower, span
+    std::vector<Eigen::Isometry3d> gt_poses, est_poses;
+    std::vector<double> dist;
+    Eigen::Vector3d last_p = Eigen::Vector3d::Zero();
+    double travelled = 0.0;
+    for (const io::StampedPose& e : estimate) {
+        const int i = Match(groundtruth, e.t, options.max_dt_s);
+        if (i < 0) {
+            ++score.unmatched;
+            continue;
+        }
+        const Eigen::Isometry3d& g = groundtruth[i].T;
+        if (!gt_poses.empty()) travelled += (g.translation() - last_p).norm();
+        last_p = g.translation();
+        FrameError f;
+        f.t = e.t;
+        f.distance_m = travelled;
+        const Eigen::Vector3d err = e.T.translation() - g.translation();
+        f.trans_m = err.norm();
+        f.rot_deg = RotationDeg(e.T.rotation(), g.rotation());
+        f.zone = {worlds::Zone::Kind::kSpan, 0};
+        Eigen::Vector2d span_dir = Eigen::Vector2d::UnitX();
+        if (world && world->towers.size() >= 2) {
+            f.zone = world->ZoneAt(g.translation().head<2>());
+            // In a tower zone, the span that leaves that tower (the last span for the last).
+            const int s = std::min<int>(f.zone.index, static_cast<int>(world->towers.size()) - 2);
+            span_dir = (world->towers[s + 1].base - world->towers[s].base).head<2>().normalized();
+        }
+        f.along_m = std::abs(err.head<2>().dot(span_dir));
+        const int zone = f.zone.kind == worlds::Zone::Kind::kTower ? 1 : 2;
+        for (int k : {0, zone}) {
+            trans[k].push_back(f.trans_m);
+            rot[k].push_back(f.rot_deg);
+        }
+        if (zone == 2) along.push_back(f.along_m);
+        score.frames.push_back(f);
+        gt_poses.push_back(g);
+        est_poses.push_back(e.T);
+        dist.push_back(travelled);
+    }
+    score.ate_all = Stats(trans[0]);
+    score.ate_tower = Stats(trans[1]);
+    score.ate_span = Stats(trans[2]);
+    score.are_all = Stats(rot[0]);
+    score.are_tower = Stats(rot[1]);
+    score.are_span = Stats(rot[2]);
+    score.along_span = Stats(along);
+    Drift(gt_poses, est_poses, dist, options.segment_lengths_m, score);
+    return score;
+}
+
+std::string ScoreJson(const Score& s) {
+    std::string out = "{\"ate_m\": {";
+    AppendStats(out, "all", s.ate_all);
+    out += ", ";
+    AppendStats(out, "tower", s.ate_tower);
+    out += ", ";
+    AppendStats(out, "span", s.ate_span);
+    out += "}, \"are_deg\": {";
+    AppendStats(out, "all", s.are_all);
+    out += ", ";
+    AppendStats(out, "tower", s.are_tower);
+    out += ", ";
+    AppendStats(out, "span", s.are_span);
+    out += "}, ";
+    AppendStats(out, "along_span_m", s.along_span);
+    char buf[200];
+    std::snprintf(buf, sizeof(buf),
+                  ", \"trans_err_pct\": %.6g, \"rot_err_deg_per_100m\": %.6g, \"frames\": %d, "
+                  "\"unmatched\": %d}",
+                  s.trans_err_pct, s.rot_err_deg_per_100m, static_cast<int>(s.frames.size()),
+                  s.unmatched);
+    return out + buf;
+}
+
+}  // namespace spanbench::sim
