@@ -1,4 +1,6 @@
 # The spanbench CLI: thin subcommands over the room libraries.
+add_subdirectory(render)
+add_subdirectory(plot)
 add_executable(spanbench
   cli/main.cpp
   cli/args.cpp
