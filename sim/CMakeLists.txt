@@ -10,12 +10,19 @@ add_library(spanbench_sim
   src/imu.cpp
   src/lidar.cpp
   src/lidar_config.cpp
+  src/pcd_io.cpp
+  src/recorder.cpp
+  src/recording.cpp
   src/returns.cpp
   src/spline.cpp
+  src/throughput.cpp
   src/scoring.cpp
 )
 add_library(spanbench::sim ALIAS spanbench_sim)
 target_include_directories(spanbench_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(spanbench_sim PUBLIC spanbench_worlds spanbench_common embree TBB::tbb
                                             Eigen3::Eigen yaml-cpp)
+# PCL only for reading PCD files, in one translation unit.
+target_include_directories(spanbench_sim PRIVATE ${PCL_INCLUDE_DIRS})
+target_link_libraries(spanbench_sim PRIVATE pcl_io pcl_common)
 spanbench_configure_target(spanbench_sim)

@@ -6,7 +6,10 @@ add_executable(spanbench
   cli/args.cpp
   cli/world_cmd.cpp
   cli/demo_cmd.cpp
+  cli/fly_cmd.cpp
+  cli/bench_cmd.cpp
+  cli/bench_sim_cmd.cpp
 )
 target_include_directories(spanbench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(spanbench PRIVATE spanbench_worlds)
+target_link_libraries(spanbench PRIVATE spanbench_worlds spanbench_sim)
 spanbench_configure_target(spanbench)

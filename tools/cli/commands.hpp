@@ -6,5 +6,8 @@ namespace spanbench::cli {
 
 int RunWorld(int argc, char** argv);
 int RunDemo(int argc, char** argv);
+int RunFly(int argc, char** argv);
+int RunBench(int argc, char** argv);
+int RunBenchSim(int argc, char** argv);
 
 }  // namespace spanbench::cli

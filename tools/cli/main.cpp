@@ -20,6 +20,8 @@ struct Command {
 const Command kCommands[] = {
     {"world", spanbench::cli::RunWorld, "generate a procedural world (towers, spans, terrain)"},
     {"demo", spanbench::cli::RunDemo, "run the default experiment"},
+    {"fly", spanbench::cli::RunFly, "record a simulated flight (VLP-16 scans, IMU, ground truth)"},
+    {"bench", spanbench::cli::RunBench, "throughput figures side by side (bench sim|localizer)"},
 };
 
 void PrintUsage() {

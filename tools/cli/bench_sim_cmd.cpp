@@ -1,0 +1,73 @@
+// spanbench bench sim [--json] [--frames N] [--threads N] [--world-config YAML] [--flight YAML]
+//                     [--sensor YAML]: raw Embree vs the full simulator on one flight's rays.
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+
+#include <cstdio>
+#include <iostream>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "spanbench/sim/throughput.hpp"
+#include "spanbench/worlds/generator.hpp"
+
+namespace spanbench::cli {
+
+int RunBenchSim(int argc, char** argv) {
+    const Args args(argc, argv, {"frames", "threads", "world-config", "flight", "sensor"},
+                    {"json"});
+    if (args.help()) {
+        std::cout
+            << "usage: spanbench bench sim [--json] [--frames N] [--threads N]\n"
+               "         [--world-config worlds/presets/default.yaml]\n"
+               "         [--flight configs/flights/inspect.yaml] [--sensor "
+               "configs/sensors/vlp16.yaml]\n"
+               "Generates the world in memory, then measures raw Embree rays/s on the exact\n"
+               "rays of the flight's scans and the full simulator (single-ray and divergence).\n";
+        return 0;
+    }
+    const worlds::World world = worlds::GenerateWorld(
+        worlds::LoadWorldRecipeFile(args.Get("world-config", "worlds/presets/default.yaml")));
+    const sim::FlightConfig flight =
+        sim::LoadFlightConfigFile(args.Get("flight", "configs/flights/inspect.yaml"));
+    const sim::LidarConfig lidar =
+        sim::LoadLidarConfigFile(args.Get("sensor", "configs/sensors/vlp16.yaml"));
+    sim::ThroughputConfig config;
+    config.frames = args.GetInt("frames", config.frames);
+    if (config.frames < 1) throw UsageError("--frames must be >= 1");
+    const int threads = args.GetInt("threads", tbb::info::default_concurrency());
+    if (threads < 1) throw UsageError("--threads must be >= 1");
+    const tbb::global_control control(tbb::global_control::max_allowed_parallelism,
+                                      static_cast<std::size_t>(threads));
+    const sim::ThroughputReport r = sim::MeasureThroughput(world, flight, lidar, config);
+    if (args.Has("json")) {
+        std::printf(
+            "{\"frames\": %d, \"rays\": %lld, \"threads\": %d, \"subrays\": %d, "
+            "\"hit_fraction\": %.4f, \"raw_embree_rays_per_s\": %.0f, "
+            "\"sim_single_rays_per_s\": %.0f, \"sim_divergence_rays_per_s\": %.0f, "
+            "\"sim_divergence_firings_per_s\": %.0f, \"sim_single_vs_raw\": %.3f, "
+            "\"points_per_s_single\": %.0f, \"points_per_s_divergence\": %.0f, "
+            "\"points_per_scan_single\": %.1f, \"points_per_scan_divergence\": %.1f, "
+            "\"realtime_factor_single\": %.2f, \"realtime_factor_divergence\": %.2f}\n",
+            r.frames, static_cast<long long>(r.rays), threads, r.subrays, r.hit_fraction,
+            r.raw_embree_rays_per_s, r.sim_single_rays_per_s, r.sim_divergence_rays_per_s,
+            r.sim_divergence_firings_per_s, r.sim_single_rays_per_s / r.raw_embree_rays_per_s,
+            r.points_per_s_single, r.points_per_s_divergence, r.points_per_scan_single,
+            r.points_per_scan_divergence, r.realtime_factor_single, r.realtime_factor_divergence);
+        return 0;
+    }
+    std::printf("bench sim: %d frames, %lld rays, %d threads, %.1f %% of rays hit\n", r.frames,
+                static_cast<long long>(r.rays), threads, 100.0 * r.hit_fraction);
+    std::printf("  %-28s %12.3g rays/s\n", "raw Embree (rtcIntersect1)", r.raw_embree_rays_per_s);
+    std::printf("  %-28s %12.3g rays/s  %5.1f %% of raw  %6.1fx real time  %8.3g points/s\n",
+                "sim, single ray", r.sim_single_rays_per_s,
+                100.0 * r.sim_single_rays_per_s / r.raw_embree_rays_per_s, r.realtime_factor_single,
+                r.points_per_s_single);
+    std::printf("  %-28s %12.3g rays/s  (%d sub-rays) %6.1fx real time  %8.3g points/s\n",
+                "sim, beam divergence", r.sim_divergence_rays_per_s, r.subrays,
+                r.realtime_factor_divergence, r.points_per_s_divergence);
+    std::printf("  real time = 10 Hz VLP-16, %.0f firings/s\n", lidar.firings_per_s());
+    return 0;
+}
+
+}  // namespace spanbench::cli
