@@ -18,6 +18,8 @@ add_library(spanbench_localizer
   src/factory.cpp
   src/gicp_aligner.cpp
   src/likelihood_grid.cpp
+  src/map_builder.cpp
+  src/map_ground_towers.cpp
   src/map_io.cpp
   src/method_common.cpp
   src/motion.cpp
@@ -26,6 +28,8 @@ add_library(spanbench_localizer
   src/scan_to_map.cpp
   src/secant_correction.cpp
   src/secant_match.cpp
+  src/wire_candidates.cpp
+  src/wire_clustering.cpp
   src/wire_fit.cpp
   src/wire_model.cpp
 )

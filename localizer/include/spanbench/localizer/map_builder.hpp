@@ -1,0 +1,64 @@
+// Building the prior map (Sec. III) from aggregated mapping points: separate wire points from
+// tower/terrain geometrically, cluster them per span and conductor, reconstruct each wire
+// (Sec. III-B) and keep a voxelized cloud of everything else.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "spanbench/common/config_reader.hpp"
+#include "spanbench/localizer/prior_map.hpp"
+#include "spanbench/localizer/wire_fit.hpp"
+
+namespace spanbench::localizer {
+
+struct MapBuildConfig {
+    // Ground: the lowest point of each cell (3x3 cells around a point).
+    double ground_cell_m = 5.0;
+    double min_wire_height_m = 4.0;  ///< wire points sit at least this high above ground
+    // Towers (and trees): columns filled with points from low to high.
+    double column_cell_m = 1.0;
+    double column_bin_m = 1.0;
+    double column_min_fill = 0.5;  ///< fraction of occupied height bins
+    double column_min_extent_m = 6.0;
+    double tower_margin_m = 1.0;  ///< around each tower's footprint box
+    // Wire points: locally linear, near-horizontal neighbourhoods.
+    double neighbour_radius_m = 1.0;
+    int min_neighbours = 2;
+    double min_linearity = 0.8;  ///< (l1 - l2) / l1 of the neighbourhood covariance
+    double max_inclination_deg = 40.0;
+    // Clustering per conductor, then merging fragments that lie on one curve.
+    double cluster_radius_m = 0.25;
+    double merge_lateral_m = 0.15;
+    double merge_height_m = 0.1;  ///< RMS of one quadratic through group + fragment
+    double merge_gap_m = 150.0;   ///< largest along-span gap a merge may bridge
+    int min_wire_points = 30;
+    double min_wire_length_m = 20.0;
+    WireFitConfig fit;
+    double tower_voxel_m = 0.3;  ///< voxel of the stored tower/terrain cloud
+};
+
+MapBuildConfig LoadMapBuildConfig(config::Reader& reader);
+
+struct MapBuildResult {
+    PriorMap map;
+    std::vector<std::uint8_t> is_wire;  ///< per input point: assigned to a reconstructed wire
+    std::vector<int> wire_index;        ///< per input point: index into map.wires or -1
+    std::size_t wire_points = 0;
+    std::size_t raw_wire_bytes = 0;  ///< 12 B per wire point (x, y, z floats), as the paper
+    int rejected_clusters = 0;       ///< wire-like clusters too small to reconstruct
+};
+
+MapBuildResult BuildPriorMap(const std::vector<Eigen::Vector3f>& points,
+                             const MapBuildConfig& config);
+
+struct SeparationScore {
+    double precision = 0.0, recall = 0.0;
+    std::size_t true_positive = 0, false_positive = 0, false_negative = 0;
+};
+
+/// Precision/recall of predicted wire points against labels (used only for scoring).
+SeparationScore ScoreSeparation(const std::vector<std::uint8_t>& predicted,
+                                const std::vector<std::uint8_t>& truth);
+
+}  // namespace spanbench::localizer

@@ -1,0 +1,120 @@
+// Local ground height and tower footprints for the wire/tower separation.
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <unordered_map>
+
+#include "map_builder_steps.hpp"
+
+namespace spanbench::localizer {
+namespace {
+
+using Cell = std::pair<int, int>;
+
+Cell CellOf(float x, float y, double size) {
+    return {int(std::floor(x / size)), int(std::floor(y / size))};
+}
+
+}  // namespace
+
+std::vector<float> HeightAboveGround(const std::vector<Eigen::Vector3f>& points,
+                                     const MapBuildConfig& c) {
+    std::map<Cell, float> lowest;
+    for (const auto& p : points) {
+        const Cell k = CellOf(p.x(), p.y(), c.ground_cell_m);
+        auto it = lowest.find(k);
+        if (it == lowest.end())
+            lowest.emplace(k, p.z());
+        else
+            it->second = std::min(it->second, p.z());
+    }
+    std::vector<float> h(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const Cell k = CellOf(points[i].x(), points[i].y(), c.ground_cell_m);
+        float g = points[i].z();
+        for (int dx = -1; dx <= 1; ++dx)
+            for (int dy = -1; dy <= 1; ++dy) {
+                const auto it = lowest.find({k.first + dx, k.second + dy});
+                if (it != lowest.end()) g = std::min(g, it->second);
+            }
+        h[i] = points[i].z() - g;
+    }
+    return h;
+}
+
+TowerMask::TowerMask(const std::vector<Eigen::Vector3f>& points, const std::vector<float>& height,
+                     const MapBuildConfig& c) {
+    // Occupied height bins per column, counted from 1 m above ground.
+    std::map<Cell, std::vector<bool>> bins;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        if (height[i] < 1.0f) continue;
+        auto& b = bins[CellOf(points[i].x(), points[i].y(), c.column_cell_m)];
+        const std::size_t k = std::size_t((height[i] - 1.0f) / c.column_bin_m);
+        if (b.size() <= k) b.resize(k + 1, false);
+        b[k] = true;
+    }
+    std::map<Cell, float> filled;  // column -> top [m above ground]
+    for (const auto& [cell, b] : bins) {
+        int lo = -1, hi = -1, n = 0;
+        for (int k = 0; k < int(b.size()); ++k) {
+            if (!b[k]) continue;
+            if (lo < 0) lo = k;
+            hi = k;
+            ++n;
+        }
+        const double extent = (hi - lo + 1) * c.column_bin_m;
+        if (extent >= c.column_min_extent_m && n >= c.column_min_fill * (hi - lo + 1)) {
+            filled[cell] = float(1.0 + (hi + 1) * c.column_bin_m);
+        }
+    }
+    // Connected groups of filled columns (8-neighbourhood), one box each.
+    std::map<Cell, bool> seen;
+    for (const auto& [start, unused] : filled) {
+        if (seen[start]) continue;
+        std::vector<Cell> stack{start};
+        seen[start] = true;
+        Box box{Eigen::Vector4f(1e30f, 1e30f, -1e30f, -1e30f), 0.0f};
+        while (!stack.empty()) {
+            const Cell k = stack.back();
+            stack.pop_back();
+            Eigen::Vector4f& r = box.xy;
+            r[0] = std::min(r[0], float(k.first * c.column_cell_m));
+            r[1] = std::min(r[1], float(k.second * c.column_cell_m));
+            r[2] = std::max(r[2], float((k.first + 1) * c.column_cell_m));
+            r[3] = std::max(r[3], float((k.second + 1) * c.column_cell_m));
+            box.top = std::max(box.top, filled.at(k));
+            for (int dx = -1; dx <= 1; ++dx)
+                for (int dy = -1; dy <= 1; ++dy) {
+                    const Cell n{k.first + dx, k.second + dy};
+                    if (filled.count(n) && !seen[n]) {
+                        seen[n] = true;
+                        stack.push_back(n);
+                    }
+                }
+        }
+        const float m = float(c.tower_margin_m);
+        box.xy += Eigen::Vector4f(-m, -m, m, m);
+        box.top += m;
+        boxes_.push_back(box);
+    }
+}
+
+bool TowerMask::Contains(float x, float y, float height) const {
+    for (const Box& box : boxes_) {
+        const Eigen::Vector4f& b = box.xy;
+        if (x >= b[0] && y >= b[1] && x <= b[2] && y <= b[3] && height <= box.top) return true;
+    }
+    return false;
+}
+
+bool TowerMask::Crosses(const Eigen::Vector2f& a, const Eigen::Vector2f& b, float height) const {
+    const float len = (b - a).norm();
+    const int n = std::max(1, int(std::ceil(len / 0.5f)));
+    for (int i = 0; i <= n; ++i) {
+        const Eigen::Vector2f p = a + (b - a) * (float(i) / n);
+        if (Contains(p.x(), p.y(), height)) return true;
+    }
+    return false;
+}
+
+}  // namespace spanbench::localizer

@@ -1,0 +1,52 @@
+// Wire candidates: high above ground, outside towers, with a linear, near-horizontal
+// neighbourhood (PCA of the points within a radius).
+#include <tbb/parallel_for.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+#include "map_builder_steps.hpp"
+#include "spatial_hash.hpp"
+
+namespace spanbench::localizer {
+
+std::vector<std::uint8_t> WireCandidates(const std::vector<Eigen::Vector3f>& points,
+                                         const std::vector<float>& height, const TowerMask& mask,
+                                         const MapBuildConfig& c) {
+    std::vector<int> high;  // above ground and outside every tower
+    std::vector<Eigen::Vector3f> high_pts;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        if (height[i] < c.min_wire_height_m) continue;
+        if (mask.Contains(points[i].x(), points[i].y(), height[i])) continue;
+        high.push_back(int(i));
+        high_pts.push_back(points[i]);
+    }
+    const SpatialHash hash(high_pts, c.neighbour_radius_m);
+    const double max_dz = std::sin(c.max_inclination_deg * M_PI / 180.0);
+    std::vector<std::uint8_t> out(points.size(), 0);
+    // Each task grades its own points; writes go to distinct entries.
+    tbb::parallel_for(std::size_t(0), high.size(), [&](std::size_t k) {
+        const Eigen::Vector3f& p = high_pts[k];
+        Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+        Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
+        int n = 0;
+        hash.ForEachNear(p, c.neighbour_radius_m, [&](int j) {
+            const Eigen::Vector3d q = (high_pts[j] - p).cast<double>();
+            mean += q;
+            sum += q * q.transpose();
+            ++n;
+        });
+        if (n < c.min_neighbours + 1) return;
+        mean /= n;
+        const Eigen::Matrix3d cov = sum / n - mean * mean.transpose();
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+        const Eigen::Vector3d l = eig.eigenvalues();  // ascending
+        if (!(l[2] > 0.0)) return;
+        const double linearity = (l[2] - l[1]) / l[2];
+        const double dz = std::abs(eig.eigenvectors().col(2).z());
+        if (linearity >= c.min_linearity && dz <= max_dz) out[high[k]] = 1;
+    });
+    return out;
+}
+
+}  // namespace spanbench::localizer

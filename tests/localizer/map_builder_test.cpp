@@ -1,0 +1,120 @@
+// Prior map: wire/tower separation on a synthetic corridor, per-wire reconstruction, bridging
+// of a missing section, compact storage, and an exact save/load round trip.
+#include "spanbench/localizer/map_builder.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "corridor.hpp"
+#include "spanbench/common/config_reader.hpp"
+
+namespace spanbench::localizer {
+namespace {
+
+TEST(MapBuilder, SeparatesWiresFromTowersAndTerrain) {
+    const test::Corridor c = test::MakeCorridor(1);
+    const MapBuildResult r = BuildPriorMap(c.points, MapBuildConfig{});
+    const SeparationScore s = ScoreSeparation(r.is_wire, c.is_wire);
+    RecordProperty("precision", std::to_string(s.precision));
+    RecordProperty("recall", std::to_string(s.recall));
+    EXPECT_GE(s.precision, 0.95);
+    EXPECT_GE(s.recall, 0.95);
+    EXPECT_EQ(r.map.wires.size(), c.wires.size());  // one per conductor and span
+    for (const WireModel& w : r.map.wires) {
+        EXPECT_LE(w.bytes(), 120);
+        EXPECT_GE(w.bytes(), 64);
+        EXPECT_LT(w.fit_error_m, 0.1);
+    }
+    EXPECT_GT(r.raw_wire_bytes, 100u * 120u * r.map.wires.size());
+}
+
+TEST(MapBuilder, ReconstructionBridgesTheMissingSection) {
+    const test::Corridor c = test::MakeCorridor(2);
+    const MapBuildResult r = BuildPriorMap(c.points, MapBuildConfig{});
+    const test::CorridorWire& truth = c.wires[0];
+    // The reconstructed wire nearest to the gap's true mid point.
+    const Eigen::Vector3d mid(truth.x, 0.5 * (c.gap_lo + c.gap_hi),
+                              truth.Z(0.5 * (c.gap_lo + c.gap_hi)));
+    const WireModel* best = nullptr;
+    double best_d = 1e9;
+    for (const WireModel& w : r.map.wires) {
+        const double y = RotateToWirePlane(w.yaw(), mid.head<2>()).y();
+        if (y < w.curve_a.x() || y > w.curve_b.x()) continue;
+        const double d = (w.PointAt(y) - mid).norm();
+        if (d < best_d) best_d = d, best = &w;
+    }
+    ASSERT_NE(best, nullptr);
+    double max_err = 0.0;
+    for (double y = c.gap_lo; y <= c.gap_hi; y += 1.0) {
+        const Eigen::Vector3d p(truth.x, y, truth.Z(y));
+        const double yr = RotateToWirePlane(best->yaw(), p.head<2>()).y();
+        max_err = std::max(max_err, (best->PointAt(yr) - p).norm());
+    }
+    RecordProperty("bridged_max_error_m", std::to_string(max_err));
+    EXPECT_LT(max_err, 0.1);  // E_T of Sec. V
+}
+
+TEST(MapBuilder, SavesAndLoadsExactly) {
+    const test::Corridor c = test::MakeCorridor(3);
+    const MapBuildResult r = BuildPriorMap(c.points, MapBuildConfig{});
+    ASSERT_FALSE(r.map.wires.empty());
+    const std::string dir = testing::TempDir() + "/spanbench_map_roundtrip";
+    std::filesystem::remove_all(dir);
+    SaveMap(r.map, dir);
+    const PriorMap m = LoadMap(dir);
+    ASSERT_EQ(m.wires.size(), r.map.wires.size());
+    EXPECT_EQ(m.voxel_m, r.map.voxel_m);
+    ASSERT_EQ(m.towers.size(), r.map.towers.size());
+    for (std::size_t i = 0; i < m.towers.size(); ++i) EXPECT_EQ(m.towers[i], r.map.towers[i]);
+    for (std::size_t i = 0; i < m.wires.size(); ++i) {
+        const WireModel &a = m.wires[i], &b = r.map.wires[i];
+        EXPECT_EQ(a.coefficients, b.coefficients);
+        EXPECT_EQ(a.end_a, b.end_a);
+        EXPECT_EQ(a.end_b, b.end_b);
+        EXPECT_EQ(a.curve_a, b.curve_a);
+        EXPECT_EQ(a.curve_b, b.curve_b);
+        EXPECT_EQ(a.fit_error_m, b.fit_error_m);
+    }
+}
+
+TEST(MapBuilder, LoadRejectsBadMapWithFileLineKey) {
+    const std::string dir = testing::TempDir() + "/spanbench_map_bad";
+    std::filesystem::create_directories(dir);
+    PriorMap m;
+    WireModel w;
+    w.coefficients = {1, 2, 3};
+    w.end_b = Eigen::Vector3f(0, 100, 0);
+    w.curve_b = Eigen::Vector2f(100, 0);
+    m.wires.push_back(w);
+    SaveMap(m, dir);
+    {
+        std::ifstream in(dir + "/map.yaml");
+        std::string text((std::istreambuf_iterator<char>(in)), {});
+        text.replace(text.find("bytes: 64"), 9, "bytes: 99");
+        std::ofstream(dir + "/map.yaml") << text;
+    }
+    try {
+        LoadMap(dir);
+        FAIL() << "expected a ConfigError";
+    } catch (const config::ConfigError& e) {
+        EXPECT_EQ(e.key(), "wires[0].bytes");
+        EXPECT_GT(e.line(), 1);
+    }
+}
+
+TEST(MapBuilder, UnknownConfigKeyIsAnError) {
+    config::Reader r =
+        config::Reader::FromString("min_wire_height_m: 3\nmin_wire_hieght_m: 4\n", "m.yaml");
+    try {
+        LoadMapBuildConfig(r);
+        FAIL();
+    } catch (const config::ConfigError& e) {
+        EXPECT_EQ(e.line(), 2);
+        EXPECT_EQ(e.key(), "min_wire_hieght_m");
+    }
+}
+
+}  // namespace
+}  // namespace spanbench::localizer
