@@ -56,3 +56,47 @@ inline LidarConfig SidewaysLidar(LidarConfig c = {}) {
 }
 
 }  // namespace spanbench::sim::test
+
+namespace spanbench::sim::test {
+
+/// Three towers with a 20° turn at the middle one and three phases per span (lateral −4, 0, +4
+/// m at 30 m height): enough corridor for FlightTrajectory. Mesh: flat ground at z = 0 and a
+/// 2 × 2 × 30 m box per tower.
+inline worlds::World MiniCorridor() {
+    worlds::World w;
+    const double turn = 20.0 * M_PI / 180.0;
+    const Eigen::Vector3d b0(0, 0, 0), b1(300, 0, 0);
+    const Eigen::Vector3d b2 = b1 + 300.0 * Eigen::Vector3d(std::cos(turn), std::sin(turn), 0);
+    const std::vector<Eigen::Vector3d> bases = {b0, b1, b2};
+    const std::vector<double> yaws = {0.0, 0.5 * turn, turn};
+    for (int i = 0; i < 3; ++i) {
+        worlds::Tower t;
+        t.id = i;
+        t.base = bases[i];
+        t.yaw = yaws[i];
+        t.height_m = 32.0;
+        w.towers.push_back(t);
+        const Eigen::Vector3d c = bases[i];
+        AddQuad(w, c + Eigen::Vector3d(-1, -1, 0), c + Eigen::Vector3d(1, -1, 0),
+                c + Eigen::Vector3d(1, -1, 30), c + Eigen::Vector3d(-1, -1, 30));
+        AddQuad(w, c + Eigen::Vector3d(-1, 1, 0), c + Eigen::Vector3d(1, 1, 0),
+                c + Eigen::Vector3d(1, 1, 30), c + Eigen::Vector3d(-1, 1, 30));
+    }
+    AddQuad(w, {-200, -300, 0}, {800, -300, 0}, {800, 400, 0}, {-200, 400, 0},
+            worlds::Label::kTerrain);
+    for (int span = 0; span < 2; ++span) {
+        for (int phase = 0; phase < 3; ++phase) {
+            const double lat = 4.0 * (phase - 1);
+            auto attach = [&](int i) {
+                const Eigen::Vector3d n(-std::sin(yaws[i]), std::cos(yaws[i]), 0.0);
+                return Eigen::Vector3d(bases[i] + lat * n + Eigen::Vector3d(0, 0, 30));
+            };
+            const int id = AddWire(w, attach(span), attach(span + 1), 1200.0, 0.022);
+            w.wires[id].span = span;
+            w.wires[id].phase = phase;
+        }
+    }
+    return w;
+}
+
+}  // namespace spanbench::sim::test

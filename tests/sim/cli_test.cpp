@@ -1,0 +1,93 @@
+// spanbench fly end to end: bad YAML exits 2 naming file:line: key; a short flight records a
+// complete, readable directory.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "spanbench/sim/recording.hpp"
+
+namespace spanbench::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+    int code = -1;
+    std::string output;
+};
+
+CliRun Cli(const std::string& args) {
+    const std::string cmd = std::string(SPANBENCH_CLI) + " " + args + " 2>&1";
+    CliRun r;
+    FILE* p = popen(cmd.c_str(), "r");
+    char buf[512];
+    while (p && fgets(buf, sizeof(buf), p)) r.output += buf;
+    const int status = p ? pclose(p) : -1;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+void Write(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
+
+class FlyCli : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        dir_ = fs::temp_directory_path() / ("spanbench_fly_cli_" + std::to_string(::getpid()));
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+        Write(dir_ / "tiny.yaml",
+              "name: tiny\ntowers: 3\nspan_m: 150\nspan_variation_m: 0\n"
+              "terrain: {cell_m: 8, margin_m: 40}\ntrees: {count: 0}\n");
+        const CliRun w = Cli("world --config " + (dir_ / "tiny.yaml").string() + " --out " +
+                             (dir_ / "world").string());
+        ASSERT_EQ(w.code, 0) << w.output;
+    }
+    static void TearDownTestSuite() { fs::remove_all(dir_); }
+    static std::string Fly(const std::string& extra) {
+        return "fly --world " + (dir_ / "world").string() + " --out " + (dir_ / "flight").string() +
+               " --sensor configs/sensors/vlp16.yaml --imu configs/imus/adis16448.yaml " + extra;
+    }
+    static fs::path dir_;
+};
+fs::path FlyCli::dir_;
+
+TEST_F(FlyCli, BadFlightYamlExitsTwoWithFileLineKey) {
+    const fs::path bad = dir_ / "bad_flight.yaml";
+    Write(bad, "name: x\npattern: inspection\nspeed_kmh: 500\n");
+    const CliRun r = Cli(Fly("--flight " + bad.string()));
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find(bad.string() + ":3: speed_kmh"), std::string::npos) << r.output;
+    Write(bad, "name: x\nfaults:\n  dropout_rat: 0.1\n");
+    const CliRun typo = Cli(Fly("--flight " + bad.string()));
+    EXPECT_EQ(typo.code, 2);
+    EXPECT_NE(typo.output.find(bad.string() + ":3: faults.dropout_rat: unknown key"),
+              std::string::npos)
+        << typo.output;
+    EXPECT_FALSE(fs::exists(dir_ / "flight" / "meta.yaml"));
+}
+
+TEST_F(FlyCli, BadSensorYamlExitsTwoWithFileLineKey) {
+    const fs::path bad = dir_ / "bad_sensor.yaml";
+    Write(bad, "rotation_hz: 10\nsubrays: 40\n");
+    const CliRun r = Cli("fly --world " + (dir_ / "world").string() +
+                         " --flight configs/flights/inspect.yaml --sensor " + bad.string() +
+                         " --out " + (dir_ / "flight").string());
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find(bad.string() + ":2: subrays"), std::string::npos) << r.output;
+}
+
+TEST_F(FlyCli, ShortFlightIsCompleteAndReadable) {
+    const CliRun r = Cli(Fly("--flight configs/flights/inspect.yaml --frames 3 --threads 2"));
+    ASSERT_EQ(r.code, 0) << r.output;
+    const FlightReader reader((dir_ / "flight").string());
+    EXPECT_EQ(reader.frame_count(), 3);
+    EXPECT_EQ(fs::path(reader.world_dir()).filename(), "world");
+    EXPECT_NO_THROW(reader.Frame(2));
+}
+
+}  // namespace
+}  // namespace spanbench::sim
