@@ -15,5 +15,7 @@ endfunction()
 
 add_subdirectory(worlds)
 add_subdirectory(sim)
-add_subdirectory(localizer)
+add_subdirectory(scoring)
 add_subdirectory(render)
+add_subdirectory(localizer)
+add_subdirectory(secant)

@@ -9,6 +9,7 @@ add_executable(spanbench
   cli/fly_cmd.cpp
   cli/bench_cmd.cpp
   cli/bench_sim_cmd.cpp
+  cli/score_cmd.cpp
 )
 target_include_directories(spanbench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(spanbench PRIVATE spanbench_worlds spanbench_sim)

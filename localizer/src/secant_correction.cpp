@@ -1,5 +1,6 @@
 // The pose correction from all wires of one scan (Sec. IV-D, Sec. V key frames): each matched
 // secant fixes the position along its wire; the wire's plane fixes lateral position and height.
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
@@ -75,7 +76,8 @@ SecantCorrection EstimateSecantCorrection(const PriorMap& map,
         for (const auto& p : assigned[i]) q.push_back(ToPlane(map.wires[i], p));
         const auto [lo, hi] = std::minmax_element(
             q.begin(), q.end(), [](const auto& a, const auto& b) { return a.y() < b.y(); });
-        if (hi->y() - lo->y() >= config.min_yaw_extent_m) yaws.push_back(std::atan(LateralSlope(q)));
+        if (hi->y() - lo->y() >= config.min_yaw_extent_m)
+            yaws.push_back(std::atan(LateralSlope(q)));
     }
     out.yaw_rad = yaws.empty() ? 0.0 : Median(yaws);
     const Eigen::Matrix3d R = Eigen::AngleAxisd(out.yaw_rad, Eigen::Vector3d::UnitZ()).matrix();
@@ -85,7 +87,8 @@ SecantCorrection EstimateSecantCorrection(const PriorMap& map,
     for (std::size_t i = 0; i < assigned.size(); ++i) {
         const WireModel& w = map.wires[i];
         std::vector<Eigen::Vector3d> q;
-        for (const auto& p : assigned[i]) q.push_back(ToPlane(w, sensor_map + R * (p - sensor_map)));
+        for (const auto& p : assigned[i])
+            q.push_back(ToPlane(w, sensor_map + R * (p - sensor_map)));
         Secant secant;
         if (!ExtractSecant(q, config, &secant)) continue;
         const SecantMatch match = MatchSecant(w, secant, config);

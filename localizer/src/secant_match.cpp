@@ -32,7 +32,7 @@ Secant MakeSecant(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     Secant s;
     s.t0 = a.x() <= b.x() ? a : b;
     s.t1 = a.x() <= b.x() ? b : a;
-    s.d = s.t1.x() - s.t0.x();                           // Eq. (9)
+    s.d = s.t1.x() - s.t0.x();                            // Eq. (9)
     s.k = s.d > 0.0 ? (s.t1.y() - s.t0.y()) / s.d : 0.0;  // Eq. (9)
     return s;
 }

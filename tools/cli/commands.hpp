@@ -9,5 +9,8 @@ int RunDemo(int argc, char** argv);
 int RunFly(int argc, char** argv);
 int RunBench(int argc, char** argv);
 int RunBenchSim(int argc, char** argv);
+int RunScore(int argc, char** argv);
+int RunRender(int argc, char** argv);
+int RunPlot(int argc, char** argv);
 
 }  // namespace spanbench::cli

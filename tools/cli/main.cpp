@@ -22,6 +22,7 @@ const Command kCommands[] = {
     {"demo", spanbench::cli::RunDemo, "run the default experiment"},
     {"fly", spanbench::cli::RunFly, "record a simulated flight (VLP-16 scans, IMU, ground truth)"},
     {"bench", spanbench::cli::RunBench, "throughput figures side by side (bench sim|localizer)"},
+    {"score", spanbench::cli::RunScore, "score estimates against a flight's ground truth"},
 };
 
 void PrintUsage() {

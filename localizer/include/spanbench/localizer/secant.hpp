@@ -13,14 +13,14 @@
 namespace spanbench::localizer {
 
 struct SecantConfig {
-    double gate_m = 2.5;                   ///< scan points this close to a map wire belong to it
+    double gate_m = 3.0;                   ///< scan points this close to a map wire belong to it
     double propagation_distance_m = 60.0;  ///< T_distance of Sec. IV-A: largest gap in a line
     double endpoint_radius_m = 2.0;        ///< neighbours of an extreme point averaged, IV-A (5)
     int min_points = 4;                    ///< fewest points of a usable line
     double min_length_m = 15.0;            ///< shortest usable secant (horizontal)
     double error_threshold_rad = 1e-6;     ///< E_T of the bisection on Eq. (11)
     int max_iterations = 64;
-    double min_yaw_extent_m = 30.0;        ///< a line this long also corrects the yaw
+    double min_yaw_extent_m = 30.0;  ///< a line this long also corrects the yaw
 };
 
 SecantConfig LoadSecantConfig(config::Reader& reader);
@@ -60,9 +60,9 @@ bool ExtractSecant(const std::vector<Eigen::Vector3d>& points_plane, const Secan
 struct SecantCorrection {
     bool ok = false;
     Eigen::Vector3d translation = Eigen::Vector3d::Zero();  ///< add to the predicted position
-    double yaw_rad = 0.0;      ///< rotate the predicted pose by this about the sensor (z axis)
+    double yaw_rad = 0.0;  ///< rotate the predicted pose by this about the sensor (z axis)
     int wires_matched = 0;
-    double error_rad = 0.0;    ///< largest Eq. (11) error of the matched secants
+    double error_rad = 0.0;  ///< largest Eq. (11) error of the matched secants
 };
 
 /// Matches the wires in `scan_map` (scan points placed in the map by the predicted pose, with

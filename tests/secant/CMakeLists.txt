@@ -1,0 +1,1 @@
+spanbench_add_test(secant_test SOURCES secant_test.cpp LIBS spanbench_localizer)

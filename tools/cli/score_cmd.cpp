@@ -1,0 +1,59 @@
+// spanbench score --world W --flight F --estimate E.tum [--estimate ...] [--json]
+#include <filesystem>
+#include <iostream>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "spanbench/sim/scoring.hpp"
+#include "spanbench/worlds/generator.hpp"
+
+namespace spanbench::cli {
+namespace {
+
+std::vector<io::StampedPose> ReadTrajectory(const std::string& path) {
+    if (!std::filesystem::exists(path)) throw UsageError(path + ": no such file");
+    try {
+        return io::ReadTum(path);
+    } catch (const std::runtime_error& e) {
+        throw UsageError(e.what());  // malformed input: exit 2
+    }
+}
+
+}  // namespace
+
+int RunScore(int argc, char** argv) {
+    const Args args(argc, argv, {"world", "flight", "estimate"}, {"json"});
+    if (args.help()) {
+        std::cout << "usage: spanbench score --world DIR --flight DIR --estimate FILE.tum "
+                     "[--estimate ...] [--json]\n"
+                     "Scores estimates against FLIGHT/groundtruth.tum as evo_ape does (no "
+                     "alignment), split into tower and span zones, plus KITTI drift.\n";
+        return 0;
+    }
+    const worlds::World world = worlds::LoadWorld(args.Require("world"));
+    const auto gt = ReadTrajectory(args.Require("flight") + "/groundtruth.tum");
+    const std::vector<std::string> estimates = args.GetAll("estimate");
+    if (estimates.empty()) throw UsageError("missing required option --estimate");
+    if (args.Has("json")) std::cout << "{";
+    for (std::size_t i = 0; i < estimates.size(); ++i) {
+        const sim::Score s = sim::ScoreTrajectory(gt, ReadTrajectory(estimates[i]), &world);
+        const std::string name = std::filesystem::path(estimates[i]).stem().string();
+        if (args.Has("json")) {
+            std::cout << (i ? ", " : "") << "\"" << name << "\": " << sim::ScoreJson(s);
+            continue;
+        }
+        std::printf("%s: %zu frames (%d unmatched)\n", name.c_str(), s.frames.size(), s.unmatched);
+        std::printf("  ATE [m]   all mean %.3f rmse %.3f max %.3f | tower %.3f | span %.3f\n",
+                    s.ate_all.mean, s.ate_all.rmse, s.ate_all.max, s.ate_tower.mean,
+                    s.ate_span.mean);
+        std::printf("  ARE [deg] all mean %.3f rmse %.3f max %.3f | tower %.3f | span %.3f\n",
+                    s.are_all.mean, s.are_all.rmse, s.are_all.max, s.are_tower.mean,
+                    s.are_span.mean);
+        std::printf("  along-span [m] mean %.3f max %.3f; drift %.2f %% , %.3f deg/100 m\n",
+                    s.along_span.mean, s.along_span.max, s.trans_err_pct, s.rot_err_deg_per_100m);
+    }
+    if (args.Has("json")) std::cout << "}\n";
+    return 0;
+}
+
+}  // namespace spanbench::cli
