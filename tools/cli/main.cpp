@@ -23,6 +23,8 @@ const Command kCommands[] = {
     {"fly", spanbench::cli::RunFly, "record a simulated flight (VLP-16 scans, IMU, ground truth)"},
     {"bench", spanbench::cli::RunBench, "throughput figures side by side (bench sim|localizer)"},
     {"score", spanbench::cli::RunScore, "score estimates against a flight's ground truth"},
+    {"render", spanbench::cli::RunRender, "headless snapshot of a world, scan and trajectories (PNG)"},
+    {"plot", spanbench::cli::RunPlot, "error-vs-distance curves of estimates, or x/y series from CSV"},
 };
 
 void PrintUsage() {

@@ -80,11 +80,13 @@ ErrorPlotResult ErrorPlot(const PlotInput& input, const std::string& png_path) {
     gp << PngTerminal(input.width_px, input.height_px) << "set output \"out.png\"\n"
        << "set multiplot layout 2,1" << (input.title.empty() ? "" : " title " + Quote(input.title))
        << "\n"
-       << "set grid back linecolor rgb \"#c8c8c8\"\n"
-       << "set key top left opaque box linecolor rgb \"#a0a0a0\"\n"
+       << "set grid back linetype 1 linewidth 1 linecolor rgb \"#d4d4d4\"\n"
+       << "set key top left Left reverse opaque box linecolor rgb \"#a0a0a0\"\n"
        << "set border linewidth 1.2\n"
-       << "set xrange [0:" << (length > 0 ? length : 1.0) << "]\n"
-       << "set yrange [0:*]\n"
+       << "set xrange [0:" << (length > 0 ? length : 1.0)
+       << "]\n"
+       // Autoscaled from 0, but never to a range narrower than 0.1 (noise-level errors).
+       << "set yrange [0:0.1<*]\n"
        << "set lmargin 12\n"
        << ZoneObjects(input.tower_zones) << "set ylabel \"translation error [m]\"\n"
        << "set format x \"\"\n"

@@ -101,8 +101,8 @@ void SeriesPlot(const std::string& csv_path, const std::string& x_col,
     std::ostringstream gp;
     gp << PngTerminal(options.width_px, options.height_px) << "set output \"out.png\"\n";
     if (!options.title.empty()) gp << "set title " << Quote(options.title) << "\n";
-    gp << "set grid back linecolor rgb \"#c8c8c8\"\n"
-       << "set key top left opaque box linecolor rgb \"#a0a0a0\"\n"
+    gp << "set grid back linetype 1 linewidth 1 linecolor rgb \"#d4d4d4\"\n"
+       << "set key top left Left reverse opaque box linecolor rgb \"#a0a0a0\"\n"
        << "set xlabel " << Quote(options.x_label.empty() ? x_col : options.x_label) << "\n";
     if (!options.y_label.empty()) gp << "set ylabel " << Quote(options.y_label) << "\n";
     if (options.log_x) gp << "set logscale x\n";

@@ -71,26 +71,32 @@ void Title(const Scene& scene, double s, cv::Mat& bgr) {
 
 void Bar(const ColorBar& bar, double s, cv::Mat& bgr) {
     if (!bar.enabled) return;
-    const int pad = static_cast<int>(10 * s), w = static_cast<int>(16 * s);
+    const double font = 0.45 * s;
+    const int thick = std::max(1, static_cast<int>(std::lround(s)));
+    const int pad = static_cast<int>(std::lround(8 * s)), w = static_cast<int>(16 * s);
     const int h = bgr.rows / 3;
-    const int x = bgr.cols - w - static_cast<int>(70 * s), y = pad + static_cast<int>(20 * s);
-    Panel(bgr, cv::Rect(x - pad, y - static_cast<int>(22 * s), w + static_cast<int>(70 * s),
-                        h + static_cast<int>(34 * s)));
+    char hi[32], lo[32];
+    std::snprintf(hi, sizeof(hi), "%.3g", bar.hi);
+    std::snprintf(lo, sizeof(lo), "%.3g", bar.lo);
+    int base = 0;
+    const cv::Size title = cv::getTextSize(bar.title, kFont, font, thick, &base);
+    const int number_w = std::max(cv::getTextSize(hi, kFont, font, thick, &base).width,
+                                  cv::getTextSize(lo, kFont, font, thick, &base).width);
+    const int inner_w = std::max(title.width, w + pad + number_w);
+    const cv::Rect box(bgr.cols - inner_w - 3 * pad, pad, inner_w + 2 * pad,
+                       title.height + h + 3 * pad + base);
+    Panel(bgr, box);
+    cv::putText(bgr, bar.title, {box.x + pad, box.y + pad + title.height}, kFont, font,
+                {20, 20, 20}, thick, cv::LINE_AA);
+    const int x = box.x + pad, y = box.y + 2 * pad + title.height;
     for (int i = 0; i < h; ++i) {
         const Rgb c = ScalarColor(1.0 - static_cast<double>(i) / (h - 1));
         cv::line(bgr, {x, y + i}, {x + w - 1, y + i}, Bgr(c), 1);
     }
     cv::rectangle(bgr, cv::Rect(x, y, w, h), cv::Scalar(60, 60, 60), 1);
-    const double font = 0.42 * s;
-    const int thick = std::max(1, static_cast<int>(std::lround(s)));
-    char buf[64];
-    std::snprintf(buf, sizeof(buf), "%.3g", bar.hi);
-    cv::putText(bgr, buf, {x + w + 4, y + static_cast<int>(6 * s)}, kFont, font, {20, 20, 20},
-                thick, cv::LINE_AA);
-    std::snprintf(buf, sizeof(buf), "%.3g", bar.lo);
-    cv::putText(bgr, buf, {x + w + 4, y + h}, kFont, font, {20, 20, 20}, thick, cv::LINE_AA);
-    cv::putText(bgr, bar.title, {x - pad / 2, y - static_cast<int>(7 * s)}, kFont, font,
-                {20, 20, 20}, thick, cv::LINE_AA);
+    cv::putText(bgr, hi, {x + w + pad / 2, y + title.height}, kFont, font, {20, 20, 20}, thick,
+                cv::LINE_AA);
+    cv::putText(bgr, lo, {x + w + pad / 2, y + h}, kFont, font, {20, 20, 20}, thick, cv::LINE_AA);
 }
 
 // Anchored labels, centred above their point, dark text on a white halo.

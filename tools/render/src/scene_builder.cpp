@@ -123,13 +123,17 @@ void AddPolyline(const std::vector<Eigen::Vector3d>& points, const Rgb& color, f
 
 void AddPoints(const std::vector<Eigen::Vector3d>& points, const std::vector<Rgb>& colors,
                float size_px, Scene& scene) {
-    Batch b;
-    b.kind = Batch::Kind::kPoints;
-    b.size_px = size_px;
+    // A dark rim under each dot keeps light colours legible over terrain and sky.
+    Batch rim, dots;
+    rim.kind = dots.kind = Batch::Kind::kPoints;
+    rim.size_px = size_px + 2.0f;
+    dots.size_px = size_px;
     for (std::size_t i = 0; i < points.size(); ++i) {
-        b.Add(points[i], i < colors.size() ? colors[i] : Rgb{0, 0, 0});
+        rim.Add(points[i], Rgb{25, 25, 25});
+        dots.Add(points[i], i < colors.size() ? colors[i] : Rgb{0, 0, 0});
     }
-    scene.batches.push_back(std::move(b));
+    scene.batches.push_back(std::move(rim));
+    scene.batches.push_back(std::move(dots));
 }
 
 void AddUavMarker(const Eigen::Isometry3d& T_world_lidar, double size_m, Scene& scene) {

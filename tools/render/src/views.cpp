@@ -109,9 +109,9 @@ Camera SideCamera(const worlds::World& world, int span, double aspect, double cl
     Camera c;
     c.orthographic = true;
     c.ortho_height_m = std::max(size.z(), size.x() / aspect) * (1.0 + 2.0 * margin);
-    // Ground line a quarter of the way up when everything still fits, else centred.
+    // Ground line a fifth of the way up when everything still fits, else centred.
     double z = mid.z();
-    if (size.z() < 0.6 * c.ortho_height_m) z = box.lo.z() + 0.25 * c.ortho_height_m;
+    if (size.z() < 0.65 * c.ortho_height_m) z = box.lo.z() + 0.32 * c.ortho_height_m;
     const Eigen::Vector3d centre = mid.x() * u + mid.y() * v + z * Eigen::Vector3d::UnitZ();
     c.eye = centre - distance * v;  // on the right of the line, looking left: u points right
     c.target = centre;

@@ -1,0 +1,140 @@
+// `spanbench render` and `spanbench plot` end to end, as a user runs them: headless (DISPLAY
+// unset), on a recorded flight, with EGL broken on purpose, and with bad input.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "spanbench/common/tum.hpp"
+#include "spanbench/sim/recorder.hpp"
+#include "spanbench/worlds/generator.hpp"
+#include "spanbench/worlds/recipe.hpp"
+
+namespace spanbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+    int code = -1;
+    std::string err;
+};
+
+// Runs the CLI with `env` prefixed (e.g. "A=b"), DISPLAY always unset; stderr captured.
+CliRun Cli(const std::string& args, const std::string& env = "") {
+    const fs::path err =
+        fs::temp_directory_path() / ("spanbench_cli_test_" + std::to_string(::getpid()) + ".err");
+    const std::string cmd = "env -u DISPLAY " + env + " " + SPANBENCH_CLI + " " + args +
+                            " >/dev/null 2>" + err.string();
+    const int status = std::system(cmd.c_str());
+    CliRun r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::ifstream in(err);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    r.err = ss.str();
+    return r;
+}
+
+// One small world and a three-scan flight beside its first span, shared by all tests.
+class CliTest : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        // One directory per process: ctest runs the tests of this suite in parallel.
+        dir_ = new fs::path(fs::temp_directory_path() /
+                            ("spanbench_cli_render_" + std::to_string(::getpid())));
+        fs::remove_all(*dir_);
+        worlds::WorldRecipe recipe;
+        recipe.towers = 2;
+        recipe.terrain.margin_m = 60.0;
+        worlds::ResolveClassDefaults(recipe);
+        const worlds::World world = worlds::GenerateWorld(recipe);
+        worlds::SaveWorld(world, (*dir_ / "world").string());
+        sim::RecordOptions o;
+        o.out_dir = (*dir_ / "flight").string();
+        o.world_dir = (*dir_ / "world").string();
+        o.max_frames = 3;
+        sim::RecordFlight(world, o);
+        // An estimate 0.8 m off the ground truth.
+        auto gt = io::ReadTum((*dir_ / "flight" / "groundtruth.tum").string());
+        for (auto& p : gt) p.T.translation().y() += 0.8;
+        io::WriteTum((*dir_ / "estimate_shifted.tum").string(), gt);
+    }
+    static void TearDownTestSuite() {
+        fs::remove_all(*dir_);
+        delete dir_;
+    }
+    static std::string P(const std::string& name) { return (*dir_ / name).string(); }
+    static fs::path* dir_;
+};
+fs::path* CliTest::dir_ = nullptr;
+
+TEST_F(CliTest, ChaseSnapshotOfARecordedFrame) {
+    const std::string out = P("chase.png");
+    const CliRun r = Cli("render --world " + P("world") + " --flight " + P("flight") +
+                         " --estimate " + P("estimate_shifted.tum") +
+                         " --view chase --frame 1 --width 480 --height 270 --out " + out);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const cv::Mat img = cv::imread(out);
+    ASSERT_EQ(img.cols, 480);
+    ASSERT_EQ(img.rows, 270);
+    // Not one flat colour: the world, the scan and the legend are there.
+    cv::Scalar mean, dev;
+    cv::meanStdDev(img, mean, dev);
+    EXPECT_GT(dev[0] + dev[1] + dev[2], 30.0);
+}
+
+TEST_F(CliTest, FallsBackToOsmesaWhenEglHasNoVendor) {
+    const CliRun r = Cli("render --world " + P("world") + " --view top --width 320 --height 180 " +
+                             "--out " + P("top.png"),
+                         "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("fell back to osmesa"), std::string::npos) << r.err;
+    EXPECT_TRUE(fs::exists(P("top.png")));
+}
+
+TEST_F(CliTest, ClearErrorWhenTheForcedBackendFails) {
+    const CliRun r =
+        Cli("render --world " + P("world") + " --view top --backend egl --out " + P("never.png"),
+            "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json");
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.err.find("no headless OpenGL backend works"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(P("never.png")));
+}
+
+TEST_F(CliTest, BadRenderInputExitsTwo) {
+    EXPECT_EQ(Cli("render --world " + P("nowhere") + " --view top --out x.png").code, 2);
+    EXPECT_EQ(Cli("render --world " + P("world") + " --view side --span 7 --out x.png").code, 2);
+    const CliRun r =
+        Cli("render --world " + P("world") + " --flight " + P("flight") + " --frame 3 --out x.png");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("the flight has 3 frames"), std::string::npos) << r.err;
+}
+
+TEST_F(CliTest, ErrorPlotOfAnEstimate) {
+    const std::string out = P("errors.png");
+    const CliRun r = Cli("plot --flight " + P("flight") + " --estimate " +
+                         P("estimate_shifted.tum") + " --out " + out);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("shifted"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("translation mean 0.800 m"), std::string::npos) << r.err;
+    const cv::Mat img = cv::imread(out);
+    EXPECT_EQ(img.cols, 1200);
+    EXPECT_EQ(img.rows, 800);
+}
+
+TEST_F(CliTest, MissingPlotInputExitsTwoNamingTheFile) {
+    const CliRun r = Cli("plot --flight " + P("flight") + " --estimate " + P("estimate_gone.tum") +
+                         " --out " + P("x.png"));
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("estimate_gone.tum: no such file"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(P("x.png")));
+}
+
+}  // namespace
+}  // namespace spanbench

@@ -1,0 +1,368 @@
+// spanbench render: a headless snapshot of a world, optionally with a flight's scan, its ground
+// truth and estimates; --repeat times the render, --video writes a chase sequence.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "render_flight.hpp"
+#include "spanbench/render/renderer.hpp"
+#include "spanbench/render/scene_builder.hpp"
+#include "spanbench/render/video.hpp"
+#include "spanbench/render/views.hpp"
+#include "spanbench/worlds/generator.hpp"
+
+namespace spanbench::cli {
+
+namespace {
+
+const char* kHelp = R"(usage: spanbench render --world DIR [--flight DIR] [--estimate FILE.tum]...
+                        --view chase|top|side [--frame N] [--span N] --out snap.png
+  --world DIR          world directory (spanbench world)
+  --flight DIR         flight recording (spanbench fly): scan, ground truth, UAV
+  --estimate FILE.tum  an estimated trajectory (repeatable); estimate_<method>.tum names it
+  --view V             chase (behind the UAV at --frame), top (corridor), side (span --span)
+  --frame N            scan to draw [0]
+  --span N             span for the side view [0]
+  --color C            scan colouring: label, intensity, ring, error (needs --estimate) [label]
+  --width W --height H image size [1280 720]
+  --supersample K      anti-aliasing: render at K× and average down, 1..4 [3]
+  --point-size PX      scan point size [3]
+  --eye x,y,z --target x,y,z --fov-deg D   override the camera (perspective)
+  --title TEXT         caption ["" = automatic; "none" = no caption]
+  --backend B          auto (EGL, then OSMesa), egl, osmesa [auto]
+  --repeat N           render N times and print the time per snapshot
+  --video FILE.avi --frames A:B [--fps F]  chase sequence of frames A..B-1 (MJPEG)
+  --out FILE.png       output picture
+)";
+
+/// A missing or unreadable input file: exit code 2 with its message.
+class InputError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+enum class ColorMode { kLabel, kIntensity, kRing, kError };
+
+ColorMode ParseColor(const std::string& s) {
+    if (s == "label") return ColorMode::kLabel;
+    if (s == "intensity") return ColorMode::kIntensity;
+    if (s == "ring") return ColorMode::kRing;
+    if (s == "error") return ColorMode::kError;
+    throw UsageError("--color must be label, intensity, ring or error, got '" + s + "'");
+}
+
+Eigen::Vector3d ParseVector(const std::string& name, const std::string& v) {
+    Eigen::Vector3d out;
+    char c1 = 0, c2 = 0;
+    std::istringstream ss(v);
+    if (!(ss >> out.x() >> c1 >> out.y() >> c2 >> out.z()) || c1 != ',' || c2 != ',' || !ss.eof()) {
+        throw UsageError("--" + name + " expects x,y,z, got '" + v + "'");
+    }
+    return out;
+}
+
+struct Estimate {
+    std::string name;
+    std::vector<io::StampedPose> poses;
+};
+
+struct Inputs {
+    worlds::World world;
+    std::unique_ptr<sim::FlightReader> flight;
+    std::vector<Estimate> estimates;
+};
+
+std::vector<Eigen::Vector3d> Positions(const std::vector<io::StampedPose>& poses) {
+    std::vector<Eigen::Vector3d> out;
+    for (const auto& p : poses) out.push_back(p.T.translation());
+    return out;
+}
+
+// Robust range of a scalar for the colour bar: 1st to 99th percentile (from 0 when
+// `from_zero`), never narrower than 1e-3 of its magnitude.
+std::pair<double, double> Range(std::vector<double> v, bool from_zero) {
+    if (v.empty()) return {0.0, 1.0};
+    std::sort(v.begin(), v.end());
+    const double lo = from_zero ? 0.0 : v[v.size() / 100];
+    double hi = v[v.size() - 1 - v.size() / 100];
+    const double min_width = 1e-3 * std::max({1.0, std::abs(lo), std::abs(hi)});
+    if (hi - lo < min_width) hi = lo + min_width;
+    return {lo, hi};
+}
+
+// The scan's points, coloured as asked; `error` draws them where the first estimate puts them.
+void AddScan(const WorldScan& scan, ColorMode mode, const std::vector<Estimate>& estimates,
+             float size_px, render::Scene& scene) {
+    std::vector<Eigen::Vector3d> points = scan.points;
+    std::vector<render::Rgb> colors;
+    if (mode == ColorMode::kLabel) {
+        for (auto l : scan.labels) colors.push_back(render::PointColor(l));
+        render::AddLabelLegend(scan.labels, scene);
+    } else if (mode == ColorMode::kRing) {
+        for (int r : scan.ring) colors.push_back(render::RingColor(r));
+        scene.legend.push_back({render::LegendEntry::Kind::kPoint, render::RingColor(0),
+                                "scan points (colour = ring)"});
+    } else {
+        std::vector<double> value;
+        std::string title;
+        if (mode == ColorMode::kIntensity) {
+            value.assign(scan.intensity.begin(), scan.intensity.end());
+            title = "intensity";
+        } else {
+            if (estimates.empty()) throw UsageError("--color error needs an --estimate");
+            const Eigen::Isometry3d T_est = InterpolatePose(estimates[0].poses, scan.t_start);
+            for (std::size_t i = 0; i < points.size(); ++i) {
+                points[i] = T_est * scan.points_lidar[i];
+                value.push_back((points[i] - scan.points[i]).norm());
+            }
+            title = "point error [m], " + estimates[0].name;
+        }
+        const auto [lo, hi] = Range(value, mode == ColorMode::kError);
+        for (double x : value) colors.push_back(render::ScalarColor((x - lo) / (hi - lo)));
+        scene.color_bar = {true, title, lo, hi};
+    }
+    render::AddPoints(points, colors, size_px, scene);
+}
+
+Inputs LoadInputs(const Args& args) {
+    Inputs in;
+    const std::string world_dir = args.Require("world");
+    if (!std::filesystem::is_directory(world_dir)) {
+        throw InputError(world_dir + ": no such world directory");
+    }
+    in.world = worlds::LoadWorld(world_dir);
+    if (args.Has("flight")) {
+        const std::string dir = args.Get("flight", "");
+        if (!std::filesystem::is_directory(dir)) throw InputError(dir + ": no such directory");
+        try {
+            in.flight = std::make_unique<sim::FlightReader>(dir);
+        } catch (const std::runtime_error& e) {
+            throw InputError(e.what());
+        }
+    }
+    for (const std::string& path : args.GetAll("estimate")) {
+        if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such file");
+        try {
+            in.estimates.push_back({MethodName(path), io::ReadTum(path)});
+        } catch (const std::runtime_error& e) {
+            throw InputError(e.what());
+        }
+        if (in.estimates.back().poses.empty()) throw InputError(path + ": no poses");
+    }
+    return in;
+}
+
+render::Camera MakeCamera(const Args& args, const Inputs& in, const std::string& view,
+                          const WorldScan* scan, double aspect) {
+    render::Camera cam;
+    if (view == "chase") {
+        if (scan == nullptr) throw UsageError("--view chase needs --flight");
+        // Heading from the ground-truth motion around the frame (the LiDAR may be tilted).
+        const auto& gt = in.flight->groundtruth();
+        const Eigen::Vector3d p = scan->T_world_lidar.translation();
+        Eigen::Vector3d heading = scan->T_world_lidar.linear().col(0);
+        if (gt.size() >= 2) {
+            const Eigen::Vector3d a = InterpolatePose(gt, scan->t_start - 0.5).translation();
+            const Eigen::Vector3d b = InterpolatePose(gt, scan->t_start + 0.5).translation();
+            if ((b - a).head<2>().norm() > 0.2) heading = b - a;
+        }
+        cam = render::ChaseCamera(p, heading);
+    } else if (view == "top") {
+        std::vector<Eigen::Vector3d> extra;
+        if (in.flight) extra = Positions(in.flight->groundtruth());
+        cam = render::TopCamera(in.world, extra, aspect);
+    } else if (view == "side") {
+        const int span = args.GetInt("span", 0);
+        try {
+            cam = render::SideCamera(in.world, span, aspect);
+        } catch (const std::out_of_range& e) {
+            throw UsageError(std::string("--span: ") + e.what());
+        }
+    } else {
+        throw UsageError("--view must be chase, top or side, got '" + view + "'");
+    }
+    if (args.Has("eye") || args.Has("target")) {
+        cam.orthographic = false;
+        if (args.Has("eye")) cam.eye = ParseVector("eye", args.Get("eye", ""));
+        if (args.Has("target")) cam.target = ParseVector("target", args.Get("target", ""));
+        cam.near_m = 0.5;
+        cam.far_m = 6000.0;
+    }
+    cam.fov_y_deg = args.GetDouble("fov-deg", cam.fov_y_deg);
+    return cam;
+}
+
+render::Scene MakeScene(const Args& args, const Inputs& in, const std::string& view,
+                        const WorldScan* scan, const render::Camera& camera, double aspect) {
+    render::Scene scene;
+    render::AddWorld(in.world, render::WorldStyle{}, scene);
+    if (view == "side") render::AddSection(in.world, camera, aspect, scene);
+    if (view != "chase") render::AddTowerLabels(in.world, scene);
+    if (in.flight) {
+        render::AddPolyline(Positions(in.flight->groundtruth()), render::TrajectoryColor(0), 2.0f,
+                            "ground truth", scene);
+    }
+    for (std::size_t i = 0; i < in.estimates.size(); ++i) {
+        render::AddPolyline(Positions(in.estimates[i].poses),
+                            render::TrajectoryColor(static_cast<int>(i) + 1), 2.0f,
+                            in.estimates[i].name, scene);
+    }
+    if (scan != nullptr) {
+        AddScan(*scan, ParseColor(args.Get("color", "label")), in.estimates,
+                static_cast<float>(args.GetDouble("point-size", 3.0)), scene);
+        render::AddUavMarker(scan->T_world_lidar, view == "chase" ? 3.0 : 12.0, scene);
+    }
+    std::string title = args.Get("title", "");
+    if (title.empty()) {
+        char buf[160];
+        if (scan != nullptr) {
+            std::snprintf(buf, sizeof(buf), "%s - %s view - frame %d (t = %.1f s)",
+                          in.world.recipe.name.c_str(), view.c_str(), args.GetInt("frame", 0),
+                          scan->t_start);
+        } else {
+            std::snprintf(buf, sizeof(buf), "%s - %s view", in.world.recipe.name.c_str(),
+                          view.c_str());
+        }
+        title = buf;
+    }
+    scene.title = title == "none" ? "" : title;
+    return scene;
+}
+
+// Frames A..B-1 of the flight, one picture each, into an MJPEG AVI.
+int RenderVideo(const Args& args, const Inputs& in, render::Renderer& renderer,
+                const render::RenderOptions& options) {
+    if (!in.flight) throw UsageError("--video needs --flight");
+    const std::string range = args.Require("frames");
+    int a = 0, b = 0;
+    char colon = 0;
+    std::istringstream ss(range);
+    if (!(ss >> a >> colon >> b) || colon != ':' || !ss.eof() || a < 0 || b <= a ||
+        b > in.flight->frame_count()) {
+        throw UsageError("--frames expects A:B with 0 <= A < B <= " +
+                         std::to_string(in.flight->frame_count()) + ", got '" + range + "'");
+    }
+    const std::string view = args.Get("view", "chase");
+    const double aspect = static_cast<double>(options.width_px) / options.height_px;
+    const std::string path = args.Get("video", "");
+    render::VideoFile video(path, args.GetDouble("fps", 1.0 / in.flight->scan_period_s()),
+                            options.width_px, options.height_px);
+    for (int f = a; f < b; ++f) {
+        const WorldScan scan = LoadWorldScan(*in.flight, f);
+        const render::Camera camera = MakeCamera(args, in, view, &scan, aspect);
+        render::Scene scene = MakeScene(args, in, view, &scan, camera, aspect);
+        char title[160];
+        std::snprintf(title, sizeof(title), "%s - %s view - frame %d (t = %.1f s)",
+                      in.world.recipe.name.c_str(), view.c_str(), f, scan.t_start);
+        if (args.Get("title", "").empty()) scene.title = title;
+        video.Write(renderer.Render(scene, camera, options));
+    }
+    video.Close();
+    std::fprintf(stderr, "spanbench render: wrote %s (%d frames)\n", path.c_str(), b - a);
+    return 0;
+}
+
+double Ms(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+int Render(const Args& args) {
+    const std::string view = args.Get("view", "chase");
+    const std::string out = args.Has("video") ? args.Get("out", "") : args.Require("out");
+    render::RenderOptions options;
+    options.width_px = args.GetInt("width", 1280);
+    options.height_px = args.GetInt("height", 720);
+    options.supersample = args.GetInt("supersample", 3);
+    if (options.width_px < 8 || options.height_px < 8 || options.width_px > 8192 ||
+        options.height_px > 8192) {
+        throw UsageError("--width and --height must be within 8..8192");
+    }
+    if (options.supersample < 1 || options.supersample > 4) {
+        throw UsageError("--supersample must be 1..4");
+    }
+    ParseColor(args.Get("color", "label"));
+    render::ContextOptions context;
+    try {
+        context.backend = render::ParseBackend(args.Get("backend", "auto"));
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+    }
+
+    const auto t0 = std::chrono::steady_clock::now();
+    const Inputs in = LoadInputs(args);
+    const double aspect = static_cast<double>(options.width_px) / options.height_px;
+    if (view == "chase") options.fog_start_m = 400.0, options.fog_end_m = 3000.0;
+    render::Renderer renderer(context);
+    if (!renderer.context().fallback_reason().empty()) {
+        std::fprintf(stderr, "spanbench render: fell back to %s (%s)\n",
+                     render::BackendName(renderer.context().backend()),
+                     renderer.context().fallback_reason().c_str());
+    }
+    if (args.Has("video")) return RenderVideo(args, in, renderer, options);
+
+    std::unique_ptr<WorldScan> scan;
+    if (in.flight) {
+        const int frame = args.GetInt("frame", 0);
+        if (frame < 0 || frame >= in.flight->frame_count()) {
+            throw UsageError("--frame " + std::to_string(frame) + ": the flight has " +
+                             std::to_string(in.flight->frame_count()) + " frames");
+        }
+        scan = std::make_unique<WorldScan>(LoadWorldScan(*in.flight, frame));
+    }
+    const render::Camera camera = MakeCamera(args, in, view, scan.get(), aspect);
+    const render::Scene scene = MakeScene(args, in, view, scan.get(), camera, aspect);
+    const auto t1 = std::chrono::steady_clock::now();
+    render::Image image = renderer.Render(scene, camera, options);
+    const auto t2 = std::chrono::steady_clock::now();
+    const int repeat = args.GetInt("repeat", 0);
+    if (repeat > 0) {
+        double total = 0.0, best = 1e300;
+        for (int i = 0; i < repeat; ++i) {
+            const auto a = std::chrono::steady_clock::now();
+            image = renderer.Render(scene, camera, options);
+            const double ms = Ms(a, std::chrono::steady_clock::now());
+            total += ms, best = std::min(best, ms);
+        }
+        std::printf(
+            "render %dx%d supersample %d, %zu batches: %.1f ms per snapshot (mean of %d, "
+            "min %.1f), first %.1f ms, load + scene %.1f ms, backend %s\n",
+            options.width_px, options.height_px, options.supersample, scene.batches.size(),
+            total / repeat, repeat, best, Ms(t1, t2), Ms(t0, t1),
+            renderer.context().description().c_str());
+    }
+    render::WritePng(image, out);
+    std::fprintf(stderr, "spanbench render: wrote %s (%dx%d, %s, %.0f ms)\n", out.c_str(),
+                 image.width, image.height, renderer.context().description().c_str(),
+                 Ms(t0, std::chrono::steady_clock::now()));
+    return 0;
+}
+
+}  // namespace
+
+int RunRender(int argc, char** argv) {
+    const Args args(argc, argv,
+                    {"world", "flight",  "estimate",    "view",       "frame",  "span",   "color",
+                     "width", "height",  "supersample", "point-size", "eye",    "target", "fov-deg",
+                     "title", "backend", "repeat",      "video",      "frames", "fps",    "out"},
+                    {});
+    if (args.help()) {
+        std::fputs(kHelp, stdout);
+        return 0;
+    }
+    try {
+        return Render(args);
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "spanbench render: error: %s\n", e.what());
+        return 2;
+    } catch (const render::RenderError& e) {
+        std::fprintf(stderr, "spanbench render: error: %s\n", e.what());
+        return 1;
+    }
+}
+
+}  // namespace spanbench::cli
