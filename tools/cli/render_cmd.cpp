@@ -1,5 +1,7 @@
 // spanbench render: a headless snapshot of a world, optionally with a flight's scan, its ground
 // truth and estimates; --repeat times the render, --video writes a chase sequence.
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -32,6 +34,7 @@ const char* kHelp = R"(usage: spanbench render --world DIR [--flight DIR] [--est
   --width W --height H image size [1280 720]
   --supersample K      anti-aliasing: render at K× and average down, 1..4 [3]
   --point-size PX      scan point size [3]
+  --extent-m M         top view: a close-up M metres wide around the UAV
   --eye x,y,z --target x,y,z --fov-deg D   override the camera (perspective)
   --title TEXT         caption ["" = automatic; "none" = no caption]
   --backend B          auto (EGL, then OSMesa), egl, osmesa [auto]
@@ -176,6 +179,18 @@ render::Camera MakeCamera(const Args& args, const Inputs& in, const std::string&
         std::vector<Eigen::Vector3d> extra;
         if (in.flight) extra = Positions(in.flight->groundtruth());
         cam = render::TopCamera(in.world, extra, aspect);
+        if (args.Has("extent-m")) {
+            // A close-up: `extent-m` wide, centred on the UAV (or the corridor's centre).
+            const double extent = args.GetDouble("extent-m", 0.0);
+            if (!(extent > 1.0)) throw UsageError("--extent-m must be > 1");
+            const Eigen::Vector3d shift =
+                scan != nullptr
+                    ? Eigen::Vector3d(scan->T_world_lidar.translation().x() - cam.target.x(),
+                                      scan->T_world_lidar.translation().y() - cam.target.y(), 0.0)
+                    : Eigen::Vector3d::Zero();
+            cam.eye += shift, cam.target += shift;
+            cam.ortho_height_m = extent / aspect;
+        }
     } else if (view == "side") {
         const int span = args.GetInt("span", 0);
         try {
@@ -215,7 +230,10 @@ render::Scene MakeScene(const Args& args, const Inputs& in, const std::string& v
     if (scan != nullptr) {
         AddScan(*scan, ParseColor(args.Get("color", "label")), in.estimates,
                 static_cast<float>(args.GetDouble("point-size", 3.0)), scene);
-        render::AddUavMarker(scan->T_world_lidar, view == "chase" ? 3.0 : 12.0, scene);
+        // About 2 % of the image width in the orthographic views.
+        const double marker_m =
+            camera.orthographic ? std::max(1.0, 0.02 * camera.ortho_height_m * aspect) : 3.0;
+        render::AddUavMarker(scan->T_world_lidar, marker_m, scene);
     }
     std::string title = args.Get("title", "");
     if (title.empty()) {
@@ -261,8 +279,10 @@ int RenderVideo(const Args& args, const Inputs& in, render::Renderer& renderer,
                       in.world.recipe.name.c_str(), view.c_str(), f, scan.t_start);
         if (args.Get("title", "").empty()) scene.title = title;
         video.Write(renderer.Render(scene, camera, options));
+        if (::isatty(2)) std::fprintf(stderr, "\rrendering frame %d of %d", f - a + 1, b - a);
     }
     video.Close();
+    if (::isatty(2)) std::fputc('\n', stderr);
     std::fprintf(stderr, "spanbench render: wrote %s (%d frames)\n", path.c_str(), b - a);
     return 0;
 }
@@ -345,11 +365,12 @@ int Render(const Args& args) {
 }  // namespace
 
 int RunRender(int argc, char** argv) {
-    const Args args(argc, argv,
-                    {"world", "flight",  "estimate",    "view",       "frame",  "span",   "color",
-                     "width", "height",  "supersample", "point-size", "eye",    "target", "fov-deg",
-                     "title", "backend", "repeat",      "video",      "frames", "fps",    "out"},
-                    {});
+    const Args args(
+        argc, argv,
+        {"world",   "flight",      "estimate",   "view",   "frame",  "span",    "color",    "width",
+         "height",  "supersample", "point-size", "eye",    "target", "fov-deg", "extent-m", "title",
+         "backend", "repeat",      "video",      "frames", "fps",    "out"},
+        {});
     if (args.help()) {
         std::fputs(kHelp, stdout);
         return 0;

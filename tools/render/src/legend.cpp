@@ -1,6 +1,7 @@
 #include "legend.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 
@@ -116,10 +117,38 @@ void WorldLabels(const Scene& scene, const Camera& camera, double s, cv::Mat& bg
     }
 }
 
+// Orthographic views only: a bar of a round length (1, 2 or 5 × 10^k m) near 15 % of the width.
+void ScaleBar(const Camera& camera, double s, cv::Mat& bgr) {
+    if (!camera.orthographic) return;
+    const double m_per_px = camera.ortho_height_m / bgr.rows;
+    const double target = 0.15 * bgr.cols * m_per_px;
+    const double decade = std::pow(10.0, std::floor(std::log10(target)));
+    double length = decade;
+    for (double k : {2.0, 5.0}) {
+        if (k * decade <= target) length = k * decade;
+    }
+    const int px = static_cast<int>(std::lround(length / m_per_px));
+    const int pad = static_cast<int>(std::lround(10 * s));
+    const int x = pad + static_cast<int>(std::lround(6 * s)), y = bgr.rows - 2 * pad;
+    char text[32];
+    std::snprintf(text, sizeof(text), "%g m", length);
+    const double font = 0.45 * s;
+    const int thick = std::max(1, static_cast<int>(std::lround(s)));
+    int base = 0;
+    const cv::Size t = cv::getTextSize(text, kFont, font, thick, &base);
+    Panel(bgr, cv::Rect(pad, y - t.height - 2 * pad, px + 2 * pad + 2, t.height + 3 * pad));
+    cv::rectangle(bgr, cv::Rect(x, y - 3, px, 6), cv::Scalar(30, 30, 30), cv::FILLED);
+    cv::rectangle(bgr, cv::Rect(x + px / 2, y - 2, px - px / 2 - 1, 4), cv::Scalar(255, 255, 255),
+                  cv::FILLED);
+    cv::putText(bgr, text, {x + (px - t.width) / 2, y - pad / 2 - 3}, kFont, font,
+                cv::Scalar(20, 20, 20), thick, cv::LINE_AA);
+}
+
 }  // namespace
 
 void DrawOverlays(const Scene& scene, const Camera& camera, double scale, cv::Mat& bgr) {
     WorldLabels(scene, camera, scale, bgr);
+    ScaleBar(camera, scale, bgr);
     Title(scene, scale, bgr);
     Legend(scene, scale, bgr);
     Bar(scene.color_bar, scale, bgr);
