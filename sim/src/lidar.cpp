@@ -15,7 +15,7 @@ namespace spanbench::sim {
 
 namespace {
 
-constexpr int kSequencesPerChunk = 64;
+constexpr int kSequencesPerChunk = 16;
 constexpr std::uint64_t kFrameLossStream = 0x6c6f737300000000ull;  // "loss"
 constexpr std::uint64_t kOutlierSlot = 2;
 
@@ -35,6 +35,56 @@ inline void InitRay(RTCRayHit& rh, const Eigen::Vector3d& o, const Eigen::Vector
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+}
+
+template <int N>
+struct PacketOf;
+template <>
+struct PacketOf<8> {
+    using type = RTCRayHit8;
+};
+template <>
+struct PacketOf<16> {
+    using type = RTCRayHit16;
+};
+
+// Casts n ≤ N rays as one packet; got[k] tells whether ray k hit, out[k] what it hit.
+template <int N, class Intersect>
+void CastPacket(const WorldScene& scene, RTCIntersectContext* context, const Eigen::Vector3d* orgs,
+                const Eigen::Vector3d* dirs, int n, float tfar, SubHit* out, bool* got,
+                Intersect intersect) {
+    using Packet = typename PacketOf<N>::type;
+    Packet rh;
+    alignas(64) int valid[N];
+    for (int k = 0; k < N; ++k) {
+        valid[k] = k < n ? -1 : 0;
+        const int i = k < n ? k : 0;
+        rh.ray.org_x[k] = static_cast<float>(orgs[i].x());
+        rh.ray.org_y[k] = static_cast<float>(orgs[i].y());
+        rh.ray.org_z[k] = static_cast<float>(orgs[i].z());
+        rh.ray.dir_x[k] = static_cast<float>(dirs[i].x());
+        rh.ray.dir_y[k] = static_cast<float>(dirs[i].y());
+        rh.ray.dir_z[k] = static_cast<float>(dirs[i].z());
+        rh.ray.tnear[k] = 0.0f;
+        rh.ray.tfar[k] = tfar;
+        rh.ray.time[k] = 0.0f;
+        rh.ray.mask[k] = 0xFFFFFFFFu;
+        rh.ray.id[k] = static_cast<unsigned>(k);
+        rh.ray.flags[k] = 0;
+        rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.primID[k] = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+    }
+    intersect(valid, scene.scene(), context, &rh);
+    for (int k = 0; k < n; ++k) {
+        got[k] = rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
+        if (!got[k]) continue;
+        const SurfaceHit sh = scene.Resolve(rh.hit.geomID[k], rh.hit.primID[k]);
+        const Eigen::Vector3d ng(rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k]);
+        const double nn = ng.norm();
+        const double ci = nn > 0.0 ? std::abs(ng.dot(dirs[k])) / nn : 1.0;
+        out[k] = {rh.ray.tfar[k], 1.0, sh.albedo, ci, sh.label};
+    }
 }
 
 }  // namespace
@@ -124,6 +174,7 @@ Scan LidarSimulator::Simulate(const Trajectory& trajectory, int frame) const {
     tbb::parallel_for(tbb::blocked_range<int>(0, n_chunks), [&](const tbb::blocked_range<int>& r) {
         RTCIntersectContext context;
         rtcInitIntersectContext(&context);
+        if (n_sub > 1) context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
         std::vector<SubHit> hits;
         hits.reserve(16);
         for (int chunk = r.begin(); chunk != r.end(); ++chunk) {
@@ -135,6 +186,11 @@ Scan LidarSimulator::Simulate(const Trajectory& trajectory, int frame) const {
                 const SequencePose P = PoseAt(trajectory, t_seq);
                 const double az = 2.0 * M_PI * std::fmod(lidar_.rotation_hz * t_seq, 1.0);
                 const double ca = std::cos(az), sa = std::sin(az);
+                if (n_sub == 1 && n_lasers <= 16) {
+                    SingleRaySequence(P, ca, sa, j - j0, frame, t_seq - scan.t_start, &context,
+                                      hits, out);
+                    continue;
+                }
                 for (int l = 0; l < n_lasers; ++l) {
                     const Laser& L = lasers_[l];
                     const double dt = l * laser_dt;
@@ -162,18 +218,28 @@ Scan LidarSimulator::Simulate(const Trajectory& trajectory, int frame) const {
                         const Eigen::Vector3d e_az = P.Rotate(Eigen::Vector3d(-s, -c, 0.0), dt);
                         const Eigen::Vector3d e_el =
                             P.Rotate(Eigen::Vector3d(-L.sin_el * c, L.sin_el * s, L.cos_el), dt);
-                        for (const SubRay& sub : footprint_) {
-                            const Eigen::Vector3d d_k =
-                                (d_w + sub.h_rad * e_az + sub.v_rad * e_el).normalized();
-                            RTCRayHit rh;
-                            InitRay(rh, o_w, d_k, tfar);
-                            rtcIntersect1(scene_.scene(), &context, &rh);
-                            if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
-                            const SurfaceHit sh = scene_.Resolve(rh.hit.geomID, rh.hit.primID);
-                            const Eigen::Vector3d ng(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
-                            const double nn = ng.norm();
-                            const double ci = nn > 0.0 ? std::abs(ng.dot(d_k)) / nn : 1.0;
-                            hits.push_back({rh.ray.tfar, sub.weight, sh.albedo, ci, sh.label});
+                        Eigen::Vector3d dirs[16];
+                        for (std::size_t k = 0; k < n_sub; ++k) {
+                            const SubRay& sub = footprint_[k];
+                            dirs[k] = (d_w + sub.h_rad * e_az + sub.v_rad * e_el).normalized();
+                        }
+                        // One coherent packet per footprint (Embree's 8- or 16-wide kernels).
+                        Eigen::Vector3d orgs[16];
+                        SubHit res[16];
+                        bool got[16];
+                        std::fill(orgs, orgs + n_sub, o_w);
+                        const int n = static_cast<int>(n_sub);
+                        if (n_sub <= 8) {
+                            CastPacket<8>(scene_, &context, orgs, dirs, n, tfar, res, got,
+                                          rtcIntersect8);
+                        } else {
+                            CastPacket<16>(scene_, &context, orgs, dirs, n, tfar, res, got,
+                                           rtcIntersect16);
+                        }
+                        for (int k = 0; k < n; ++k) {
+                            if (!got[k]) continue;
+                            res[k].weight = footprint_[k].weight;
+                            hits.push_back(res[k]);
                         }
                     }
                     EmitPoints(hits, d_s, o_s, L, frame, ray,
@@ -190,6 +256,36 @@ Scan LidarSimulator::Simulate(const Trajectory& trajectory, int frame) const {
     scan.stats.rays = scan.stats.firings * static_cast<std::int64_t>(n_sub);
     scan.stats.points = static_cast<std::int64_t>(scan.points.size());
     return scan;
+}
+
+void LidarSimulator::SingleRaySequence(const SequencePose& P, double ca, double sa,
+                                       std::int64_t sequence, int frame, double t_offset,
+                                       RTCIntersectContext* context, std::vector<SubHit>& hits,
+                                       std::vector<ScanPoint>& out) const {
+    // The 16 firings of one sequence as one packet: same origin up to the vertical offsets.
+    const int n = lidar_.lasers();
+    Eigen::Vector3d d_s[16], o_s[16], orgs[16], dirs[16];
+    for (int l = 0; l < n; ++l) {
+        const Laser& L = lasers_[l];
+        const double dt = l * lidar_.laser_period_s();
+        const double c = ca * L.cos_daz - sa * L.sin_daz;
+        const double s = sa * L.cos_daz + ca * L.sin_daz;
+        d_s[l] = Eigen::Vector3d(L.cos_el * c, -L.cos_el * s, L.sin_el);
+        o_s[l] = Eigen::Vector3d(0.0, 0.0, L.offset_z);
+        orgs[l] = P.Origin(o_s[l], dt);
+        dirs[l] = P.Rotate(d_s[l], dt);
+    }
+    SubHit res[16];
+    bool got[16];
+    CastPacket<16>(scene_, context, orgs, dirs, n, static_cast<float>(lidar_.max_range_m), res, got,
+                   rtcIntersect16);
+    for (int l = 0; l < n; ++l) {
+        hits.clear();
+        if (got[l]) hits.push_back(res[l]);  // no hit still passes: outliers may appear
+        const std::uint64_t ray = static_cast<std::uint64_t>(sequence) * n + l;
+        EmitPoints(hits, d_s[l], o_s[l], lasers_[l], frame, ray,
+                   static_cast<float>(t_offset + l * lidar_.laser_period_s()), out);
+    }
 }
 
 void LidarSimulator::EmitPoints(std::vector<SubHit>& hits, const Eigen::Vector3d& d_s,

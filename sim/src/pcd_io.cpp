@@ -5,6 +5,7 @@
 #include <pcl/io/pcd_io.h>
 
 #include <cstring>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -100,7 +101,21 @@ void WritePcd(const std::string& path, const std::vector<ScanPoint>& points) {
         true);
 }
 
+namespace {
+// True when the header declares no points (PCL would warn on stderr for every empty scan).
+bool DeclaresNoPoints(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.rfind("POINTS ", 0) == 0) return std::stoll(line.substr(7)) == 0;
+        if (line.rfind("DATA", 0) == 0) break;
+    }
+    return false;
+}
+}  // namespace
+
 std::vector<ScanPoint> ReadPcd(const std::string& path) {
+    if (DeclaresNoPoints(path)) return {};
     pcl::PCLPointCloud2 cloud;
     if (pcl::io::loadPCDFile(path, cloud) < 0) throw std::runtime_error(path + ": cannot read PCD");
     const std::size_t n = static_cast<std::size_t>(cloud.width) * cloud.height;

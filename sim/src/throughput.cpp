@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <stdexcept>
 
 #include "spanbench/sim/lidar.hpp"
 
@@ -16,15 +17,12 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// Times f once and keeps the best (smallest) wall time in *best.
 template <class F>
-double BestOf(int repeats, F&& f) {
-    double best = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < repeats; ++i) {
-        const auto t0 = Clock::now();
-        f();
-        best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
-    }
-    return best;
+void Time(double* best, F&& f) {
+    const auto t0 = Clock::now();
+    f();
+    *best = std::min(*best, std::chrono::duration<double>(Clock::now() - t0).count());
 }
 
 // Casts every ray; returns the number of hits (so the work cannot be optimised away).
@@ -45,6 +43,40 @@ std::int64_t CastRaw(const WorldScene& scene, const std::vector<WorldRay>& rays)
                 rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
                 rtcIntersect1(scene.scene(), &context, &rh);
                 hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+            }
+            return hits;
+        },
+        [](std::int64_t a, std::int64_t b) { return a + b; });
+}
+
+// The same rays as 16-wide packets (one VLP-16 sequence per packet): Embree's best case.
+std::int64_t CastRawPackets(const WorldScene& scene, const std::vector<WorldRay>& rays) {
+    const std::size_t packets = (rays.size() + 15) / 16;
+    return tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, packets, 64), std::int64_t{0},
+        [&](const tbb::blocked_range<std::size_t>& r, std::int64_t hits) {
+            RTCIntersectContext context;
+            rtcInitIntersectContext(&context);
+            for (std::size_t p = r.begin(); p != r.end(); ++p) {
+                RTCRayHit16 rh;
+                alignas(64) int valid[16];
+                for (std::size_t k = 0; k < 16; ++k) {
+                    const std::size_t i = std::min(16 * p + k, rays.size() - 1);
+                    const WorldRay& w = rays[i];
+                    valid[k] = 16 * p + k < rays.size() ? -1 : 0;
+                    rh.ray.org_x[k] = w.org[0], rh.ray.org_y[k] = w.org[1];
+                    rh.ray.org_z[k] = w.org[2];
+                    rh.ray.dir_x[k] = w.dir[0], rh.ray.dir_y[k] = w.dir[1];
+                    rh.ray.dir_z[k] = w.dir[2];
+                    rh.ray.tnear[k] = 0.0f, rh.ray.tfar[k] = w.tfar, rh.ray.time[k] = 0.0f;
+                    rh.ray.mask[k] = 0xFFFFFFFFu, rh.ray.id[k] = 0, rh.ray.flags[k] = 0;
+                    rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+                    rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+                }
+                rtcIntersect16(valid, scene.scene(), &context, &rh);
+                for (int k = 0; k < 16; ++k) {
+                    hits += valid[k] && rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
+                }
             }
             return hits;
         },
@@ -74,23 +106,31 @@ ThroughputReport MeasureThroughput(const worlds::World& world, const FlightConfi
     out.frames = frames;
     out.rays = static_cast<std::int64_t>(rays.size());
     out.subrays = static_cast<int>(BeamFootprint(wide).size());
-    std::int64_t hits = 0;
-    const double t_raw = BestOf(c.repeats, [&] { hits = CastRaw(scene, rays); });
+    std::int64_t hits = 0, hits16 = 0;
     std::int64_t pts_single = 0, pts_wide = 0, rays_wide = 0, firings = 0;
-    const double t_single = BestOf(c.repeats, [&] {
-        pts_single = firings = 0;
-        for (int f = first; f < first + frames; ++f) {
-            const Scan s = sim_single.Simulate(trajectory, f);
-            pts_single += s.stats.points, firings += s.stats.firings;
-        }
-    });
-    const double t_wide = BestOf(c.repeats, [&] {
-        pts_wide = rays_wide = 0;
-        for (int f = first; f < first + frames; ++f) {
-            const Scan s = sim_wide.Simulate(trajectory, f);
-            pts_wide += s.stats.points, rays_wide += s.stats.rays;
-        }
-    });
+    const double inf = std::numeric_limits<double>::infinity();
+    double t_raw = inf, t_raw16 = inf, t_single = inf, t_wide = inf;
+    // Interleaved rounds, best of each: load from other processes hits all four alike.
+    for (int round = 0; round < c.repeats; ++round) {
+        Time(&t_raw, [&] { hits = CastRaw(scene, rays); });
+        Time(&t_raw16, [&] { hits16 = CastRawPackets(scene, rays); });
+        Time(&t_single, [&] {
+            pts_single = firings = 0;
+            for (int f = first; f < first + frames; ++f) {
+                const Scan s = sim_single.Simulate(trajectory, f);
+                pts_single += s.stats.points, firings += s.stats.firings;
+            }
+        });
+        Time(&t_wide, [&] {
+            pts_wide = rays_wide = 0;
+            for (int f = first; f < first + frames; ++f) {
+                const Scan s = sim_wide.Simulate(trajectory, f);
+                pts_wide += s.stats.points, rays_wide += s.stats.rays;
+            }
+        });
+    }
+    if (hits16 != hits) throw std::logic_error("packet and single-ray casts disagree");
+    out.raw_embree_packet16_rays_per_s = out.rays / t_raw16;
     out.hit_fraction = rays.empty() ? 0.0 : static_cast<double>(hits) / rays.size();
     out.raw_embree_rays_per_s = out.rays / t_raw;
     out.sim_single_rays_per_s = firings / t_single;

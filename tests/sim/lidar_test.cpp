@@ -164,6 +164,60 @@ TEST(Lidar, DropoutRateWithinStatisticalBounds) {
     EXPECT_NE(kept, n);
 }
 
+TEST(Lidar, IntensityDropOffFollowsTheCarlaRule) {
+    worlds::World world;
+    AddWallX(world, 10.0, 3.0);  // ρ = 0.3 at near-normal incidence: intensity ≈ 30
+    const WorldScene scene(world);
+    const ConstantTwistTrajectory still(Identity(), Eigen::Vector3d::Zero(), 0.0, 10.0);
+    const LidarSimulator clean(scene, SingleRay(), {}, 5);
+    FaultConfig faults;
+    faults.intensity_drop_limit = 0.8;
+    faults.zero_intensity_drop = 1.0;
+    const LidarSimulator lossy(scene, SingleRay(), faults, 5);
+    double expected = 0.0, n = 0.0, kept = 0.0;
+    for (int f = 0; f < 10; ++f) {
+        for (const ScanPoint& p : clean.Simulate(still, f).points) {
+            expected += p.intensity / 100.0 / 0.8;  // P(keep) = 1 − (1 − I'/limit)
+            ++n;
+        }
+        kept += static_cast<double>(lossy.Simulate(still, f).points.size());
+    }
+    ASSERT_GT(n, 1000);
+    EXPECT_NEAR(kept, expected, 4.0 * std::sqrt(n * 0.25));
+    EXPECT_LT(kept, 0.5 * n);
+}
+
+TEST(Lidar, OutliersAppearAtTheConfiguredRate) {
+    worlds::World world;  // empty: every point is an outlier
+    AddWallX(world, 500.0);
+    const WorldScene scene(world);
+    const ConstantTwistTrajectory still(Identity(), Eigen::Vector3d::Zero(), 0.0, 10.0);
+    FaultConfig faults;
+    faults.outlier_rate = 0.01;
+    const LidarSimulator sim(scene, SingleRay(), faults, 8);
+    const Scan s = sim.Simulate(still, 0);
+    const double n = static_cast<double>(s.stats.firings);
+    EXPECT_NEAR(static_cast<double>(s.points.size()), 0.01 * n, 4.0 * std::sqrt(n * 0.01));
+    for (const ScanPoint& p : s.points) {
+        EXPECT_EQ(p.label, static_cast<std::uint16_t>(worlds::Label::kOutlier));
+        EXPECT_LE(std::sqrt(p.x * p.x + p.y * p.y + p.z * p.z), faults.outlier_max_range_m + 0.02);
+    }
+}
+
+TEST(Lidar, IntensityFallsWithIncidence) {
+    worlds::World world;
+    AddWallX(world, 10.0);
+    const WorldScene scene(world);
+    const ConstantTwistTrajectory still(Identity(), Eigen::Vector3d::Zero(), 0.0, 10.0);
+    LidarConfig c = SingleRay();
+    c.range_noise_sigma_m = 0.0;
+    const LidarSimulator sim(scene, c, {}, 1);
+    for (const ScanPoint& p : sim.Simulate(still, 0).points) {
+        const double cos_incidence = p.x / std::sqrt(p.x * p.x + p.y * p.y + p.z * p.z);
+        ASSERT_NEAR(p.intensity, std::round(100.0 * 0.30 * cos_incidence), 1.0);
+    }
+}
+
 TEST(Lidar, FrameLossGivesEmptyScans) {
     worlds::World world;
     AddBox(world, 20.0);

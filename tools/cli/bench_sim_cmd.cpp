@@ -44,21 +44,25 @@ int RunBenchSim(int argc, char** argv) {
         std::printf(
             "{\"frames\": %d, \"rays\": %lld, \"threads\": %d, \"subrays\": %d, "
             "\"hit_fraction\": %.4f, \"raw_embree_rays_per_s\": %.0f, "
+            "\"raw_embree_packet16_rays_per_s\": %.0f, "
             "\"sim_single_rays_per_s\": %.0f, \"sim_divergence_rays_per_s\": %.0f, "
             "\"sim_divergence_firings_per_s\": %.0f, \"sim_single_vs_raw\": %.3f, "
             "\"points_per_s_single\": %.0f, \"points_per_s_divergence\": %.0f, "
             "\"points_per_scan_single\": %.1f, \"points_per_scan_divergence\": %.1f, "
             "\"realtime_factor_single\": %.2f, \"realtime_factor_divergence\": %.2f}\n",
             r.frames, static_cast<long long>(r.rays), threads, r.subrays, r.hit_fraction,
-            r.raw_embree_rays_per_s, r.sim_single_rays_per_s, r.sim_divergence_rays_per_s,
-            r.sim_divergence_firings_per_s, r.sim_single_rays_per_s / r.raw_embree_rays_per_s,
-            r.points_per_s_single, r.points_per_s_divergence, r.points_per_scan_single,
-            r.points_per_scan_divergence, r.realtime_factor_single, r.realtime_factor_divergence);
+            r.raw_embree_rays_per_s, r.raw_embree_packet16_rays_per_s, r.sim_single_rays_per_s,
+            r.sim_divergence_rays_per_s, r.sim_divergence_firings_per_s,
+            r.sim_single_rays_per_s / r.raw_embree_rays_per_s, r.points_per_s_single,
+            r.points_per_s_divergence, r.points_per_scan_single, r.points_per_scan_divergence,
+            r.realtime_factor_single, r.realtime_factor_divergence);
         return 0;
     }
     std::printf("bench sim: %d frames, %lld rays, %d threads, %.1f %% of rays hit\n", r.frames,
                 static_cast<long long>(r.rays), threads, 100.0 * r.hit_fraction);
     std::printf("  %-28s %12.3g rays/s\n", "raw Embree (rtcIntersect1)", r.raw_embree_rays_per_s);
+    std::printf("  %-28s %12.3g rays/s\n", "raw Embree (rtcIntersect16)",
+                r.raw_embree_packet16_rays_per_s);
     std::printf("  %-28s %12.3g rays/s  %5.1f %% of raw  %6.1fx real time  %8.3g points/s\n",
                 "sim, single ray", r.sim_single_rays_per_s,
                 100.0 * r.sim_single_rays_per_s / r.raw_embree_rays_per_s, r.realtime_factor_single,

@@ -59,6 +59,10 @@ class LidarSimulator {
     struct SequencePose;
     SequencePose PoseAt(const Trajectory& trajectory, double t) const;
     void SequenceRange(int frame, std::int64_t* first, std::int64_t* end) const;
+    /// Single-ray mode: the firings of one sequence cast as one 16-wide packet.
+    void SingleRaySequence(const SequencePose& P, double ca, double sa, std::int64_t sequence,
+                           int frame, double t_offset, RTCIntersectContext* context,
+                           std::vector<SubHit>& hits, std::vector<ScanPoint>& out) const;
     /// Returns of one firing → noisy, quantised, fault-filtered points in the sensor frame.
     void EmitPoints(std::vector<SubHit>& hits, const Eigen::Vector3d& d_s,
                     const Eigen::Vector3d& o_s, const Laser& laser, int frame, std::uint64_t ray,

@@ -15,8 +15,9 @@ struct ThroughputConfig {
 
 struct ThroughputReport {
     int frames = 0;
-    std::int64_t rays = 0;  ///< central-beam rays of those frames (= firings)
-    double raw_embree_rays_per_s = 0.0;
+    std::int64_t rays = 0;                        ///< central-beam rays of those frames (= firings)
+    double raw_embree_rays_per_s = 0.0;           ///< rtcIntersect1
+    double raw_embree_packet16_rays_per_s = 0.0;  ///< rtcIntersect16, one sequence a packet
     double sim_single_rays_per_s = 0.0;
     double sim_divergence_rays_per_s = 0.0;  ///< Embree sub-rays cast per second
     double sim_single_firings_per_s = 0.0;
@@ -31,7 +32,7 @@ struct ThroughputReport {
     int subrays = 0;
 };
 
-/// Raw: rtcIntersect1 over the pre-generated world rays of the frames (TBB, same chunking).
+/// Raw: rtcIntersect1 (and rtcIntersect16) over the pre-generated world rays of the frames.
 /// Sim: LidarSimulator::Simulate of the same frames (pose, returns, noise, faults off) in
 /// single-ray and divergence mode. Runs under the caller's thread control.
 ThroughputReport MeasureThroughput(const worlds::World& world, const FlightConfig& flight,
