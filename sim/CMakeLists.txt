@@ -10,6 +10,7 @@ add_library(spanbench_sim
   src/imu.cpp
   src/lidar.cpp
   src/lidar_config.cpp
+  src/lidar_firing.cpp
   src/pcd_io.cpp
   src/recorder.cpp
   src/recording.cpp

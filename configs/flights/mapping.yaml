@@ -1,10 +1,11 @@
-# Slow, dense corridor pass for map building (spanbench map): over the line axis, 10 m above
-# the highest wire, 10 km/h, no faults.
+# Slow, dense pass along the whole corridor for map building (spanbench map): beside the outer
+# phase and below the conductors, so that the upper rings cross every wire twice per scan and
+# the crossings sweep each span end to end as the UAV advances. No faults.
 name: mapping
-pattern: corridor
+pattern: inspection
 side: left
-lateral_offset_m: 0
-height_offset_m: 10
+lateral_offset_m: 20
+height_offset_m: -6
 speed_kmh: 10
 max_accel_mps2: 0.5
 first_tower: 0

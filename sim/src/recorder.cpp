@@ -74,18 +74,22 @@ RecordResult RecordFlight(const worlds::World& world, const RecordOptions& o) {
     RecordResult r;
     r.frames = frames;
     std::vector<io::StampedPose> groundtruth;
-    for (int f = 0; f < frames; ++f) {
+    constexpr int kBatch = 8;  // frames per parallel loop: keeps both cores busy to the end
+    for (int f0 = 0; f0 < frames; f0 += kBatch) {
         const auto ts = Clock::now();
-        const Scan scan = lidar.Simulate(trajectory, f);
+        const std::vector<Scan> scans =
+            lidar.Simulate(trajectory, f0, std::min(kBatch, frames - f0));
         r.raycast_s += Seconds(ts, Clock::now());
-        r.firings += scan.stats.firings;
-        r.rays += scan.stats.rays;
-        r.points += scan.stats.points;
-        if (scan.lost) r.lost_frames.push_back(f);
-        WritePcd(ScanPath(o.out_dir, f), scan.points);
-        groundtruth.push_back(
-            {scan.t_start, trajectory.At(scan.t_start).T_world_body * o.lidar.T_body_lidar});
-        if (o.progress) o.progress(f + 1, frames);
+        for (const Scan& scan : scans) {
+            r.firings += scan.stats.firings;
+            r.rays += scan.stats.rays;
+            r.points += scan.stats.points;
+            if (scan.lost) r.lost_frames.push_back(scan.frame);
+            WritePcd(ScanPath(o.out_dir, scan.frame), scan.points);
+            groundtruth.push_back(
+                {scan.t_start, trajectory.At(scan.t_start).T_world_body * o.lidar.T_body_lidar});
+            if (o.progress) o.progress(scan.frame + 1, frames);
+        }
     }
     const double end_s = frames * T;
     const std::vector<ImuRecord> imu = SimulateImu(trajectory, o.imu, seed, end_s);

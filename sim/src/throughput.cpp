@@ -116,15 +116,13 @@ ThroughputReport MeasureThroughput(const worlds::World& world, const FlightConfi
         Time(&t_raw16, [&] { hits16 = CastRawPackets(scene, rays); });
         Time(&t_single, [&] {
             pts_single = firings = 0;
-            for (int f = first; f < first + frames; ++f) {
-                const Scan s = sim_single.Simulate(trajectory, f);
+            for (const Scan& s : sim_single.Simulate(trajectory, first, frames)) {
                 pts_single += s.stats.points, firings += s.stats.firings;
             }
         });
         Time(&t_wide, [&] {
             pts_wide = rays_wide = 0;
-            for (int f = first; f < first + frames; ++f) {
-                const Scan s = sim_wide.Simulate(trajectory, f);
+            for (const Scan& s : sim_wide.Simulate(trajectory, first, frames)) {
                 pts_wide += s.stats.points, rays_wide += s.stats.rays;
             }
         });

@@ -45,6 +45,9 @@ class LidarSimulator {
     /// absolute time, so the azimuth grid drifts from scan to scan as on the real sensor.
     /// Parallel over firings (tbb::parallel_for); identical output on any thread count.
     Scan Simulate(const Trajectory& trajectory, int frame) const;
+    /// Frames first_frame .. first_frame + count − 1 in one parallel loop (better load balance);
+    /// each scan is identical to what Simulate(trajectory, frame) gives.
+    std::vector<Scan> Simulate(const Trajectory& trajectory, int first_frame, int count) const;
     /// The central-beam world rays of that scan, in firing order.
     std::vector<WorldRay> CollectRays(const Trajectory& trajectory, int frame) const;
 
@@ -56,13 +59,32 @@ class LidarSimulator {
         double cos_el, sin_el, offset_z, daz, cos_daz, sin_daz;
         std::uint16_t ring;
     };
-    struct SequencePose;
+    struct SequencePose {
+        Eigen::Matrix3d R;  ///< R_world_lidar
+        Eigen::Vector3d p;  ///< lidar origin, world
+        Eigen::Vector3d v;  ///< velocity of the lidar origin, world
+        Eigen::Vector3d w;  ///< angular velocity, world
+        /// World direction of a sensor-frame vector at dt after the sequence start (first order in
+        /// dt: within 55 µs the second-order term is below 1e-9 rad).
+        Eigen::Vector3d Rotate(const Eigen::Vector3d& x, double dt) const {
+            const Eigen::Vector3d Rx = R * x;
+            return Rx + dt * w.cross(Rx);
+        }
+        Eigen::Vector3d Origin(const Eigen::Vector3d& o_s, double dt) const {
+            return p + dt * v + Rotate(o_s, dt);
+        }
+    };
     SequencePose PoseAt(const Trajectory& trajectory, double t) const;
     void SequenceRange(int frame, std::int64_t* first, std::int64_t* end) const;
-    /// Single-ray mode: the firings of one sequence cast as one 16-wide packet.
-    void SingleRaySequence(const SequencePose& P, double ca, double sa, std::int64_t sequence,
-                           int frame, double t_offset, RTCIntersectContext* context,
-                           std::vector<SubHit>& hits, std::vector<ScanPoint>& out) const;
+    /// All firings of one sequence (16 lasers, 55.296 µs): single-ray mode casts them as 16-wide
+    /// packets, divergence mode casts each footprint as one packet.
+    void SimulateSequence(const SequencePose& P, double azimuth, std::int64_t sequence, int frame,
+                          double t_offset, RTCIntersectContext* context, std::vector<SubHit>& hits,
+                          std::vector<ScanPoint>& out) const;
+    /// Divergence mode: the sub-rays of one firing as one 8- or 16-wide packet.
+    void CastFootprint(const SequencePose& P, int laser, double cos_az, double sin_az,
+                       const Eigen::Vector3d& org, const Eigen::Vector3d& dir,
+                       RTCIntersectContext* context, std::vector<SubHit>& hits) const;
     /// Returns of one firing → noisy, quantised, fault-filtered points in the sensor frame.
     void EmitPoints(std::vector<SubHit>& hits, const Eigen::Vector3d& d_s,
                     const Eigen::Vector3d& o_s, const Laser& laser, int frame, std::uint64_t ray,

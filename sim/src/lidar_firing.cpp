@@ -1,0 +1,185 @@
+// One sequence of firings: sensor-frame beams, Embree packets (16 firings, or one footprint of
+// sub-rays), returns, range noise, quantisation and per-return faults.
+#include <algorithm>
+#include <cmath>
+
+#include "spanbench/common/random.hpp"
+#include "spanbench/sim/lidar.hpp"
+
+namespace spanbench::sim {
+
+namespace {
+
+constexpr std::uint64_t kOutlierSlot = 2;
+
+template <int N>
+struct PacketOf;
+template <>
+struct PacketOf<8> {
+    using type = RTCRayHit8;
+};
+template <>
+struct PacketOf<16> {
+    using type = RTCRayHit16;
+};
+
+// Casts n ≤ N rays as one packet; got[k] tells whether ray k hit, out[k] what it hit.
+template <int N, class Intersect>
+void CastPacket(const WorldScene& scene, RTCIntersectContext* context, const Eigen::Vector3d* orgs,
+                const Eigen::Vector3d* dirs, int n, float tfar, SubHit* out, bool* got,
+                Intersect intersect) {
+    using Packet = typename PacketOf<N>::type;
+    Packet rh;
+    alignas(64) int valid[N];
+    for (int k = 0; k < N; ++k) {
+        valid[k] = k < n ? -1 : 0;
+        const int i = k < n ? k : 0;
+        rh.ray.org_x[k] = static_cast<float>(orgs[i].x());
+        rh.ray.org_y[k] = static_cast<float>(orgs[i].y());
+        rh.ray.org_z[k] = static_cast<float>(orgs[i].z());
+        rh.ray.dir_x[k] = static_cast<float>(dirs[i].x());
+        rh.ray.dir_y[k] = static_cast<float>(dirs[i].y());
+        rh.ray.dir_z[k] = static_cast<float>(dirs[i].z());
+        rh.ray.tnear[k] = 0.0f;
+        rh.ray.tfar[k] = tfar;
+        rh.ray.time[k] = 0.0f;
+        rh.ray.mask[k] = 0xFFFFFFFFu;
+        rh.ray.id[k] = static_cast<unsigned>(k);
+        rh.ray.flags[k] = 0;
+        rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.primID[k] = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+    }
+    intersect(valid, scene.scene(), context, &rh);
+    for (int k = 0; k < n; ++k) {
+        got[k] = rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
+        if (!got[k]) continue;
+        const SurfaceHit sh = scene.Resolve(rh.hit.geomID[k], rh.hit.primID[k]);
+        const Eigen::Vector3d ng(rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k]);
+        const double nn = ng.norm();
+        const double ci = nn > 0.0 ? std::abs(ng.dot(dirs[k])) / nn : 1.0;
+        out[k] = {rh.ray.tfar[k], 1.0, sh.albedo, ci, sh.label};
+    }
+}
+
+}  // namespace
+
+void LidarSimulator::SimulateSequence(const SequencePose& P, double azimuth, std::int64_t sequence,
+                                      int frame, double t_offset, RTCIntersectContext* context,
+                                      std::vector<SubHit>& hits,
+                                      std::vector<ScanPoint>& out) const {
+    const int n = lidar_.lasers();
+    const float tfar = static_cast<float>(lidar_.max_range_m);
+    const double ca = std::cos(azimuth), sa = std::sin(azimuth);
+    const bool single = footprint_.size() == 1;
+    // Blocks of up to 16 lasers (one packet in single-ray mode).
+    for (int l0 = 0; l0 < n; l0 += 16) {
+        const int m = std::min(16, n - l0);
+        Eigen::Vector3d d_s[16], o_s[16], orgs[16], dirs[16];
+        double cos_az[16], sin_az[16];
+        for (int i = 0; i < m; ++i) {
+            // Laser l fires l·2.304 µs after the sequence; azimuth grows clockwise from above.
+            const Laser& L = lasers_[l0 + i];
+            const double dt = (l0 + i) * lidar_.laser_period_s();
+            cos_az[i] = ca * L.cos_daz - sa * L.sin_daz;
+            sin_az[i] = sa * L.cos_daz + ca * L.sin_daz;
+            d_s[i] = Eigen::Vector3d(L.cos_el * cos_az[i], -L.cos_el * sin_az[i], L.sin_el);
+            o_s[i] = Eigen::Vector3d(0.0, 0.0, L.offset_z);
+            orgs[i] = P.Origin(o_s[i], dt);
+            dirs[i] = P.Rotate(d_s[i], dt);
+        }
+        SubHit res[16];
+        bool got[16];
+        if (single) CastPacket<16>(scene_, context, orgs, dirs, m, tfar, res, got, rtcIntersect16);
+        for (int i = 0; i < m; ++i) {
+            const int l = l0 + i;
+            hits.clear();
+            if (single) {
+                if (got[i]) hits.push_back(res[i]);
+            } else {
+                CastFootprint(P, l, cos_az[i], sin_az[i], orgs[i], dirs[i], context, hits);
+            }
+            // Firings without a hit still pass: outliers may appear there.
+            const std::uint64_t ray = static_cast<std::uint64_t>(sequence) * n + l;
+            EmitPoints(hits, d_s[i], o_s[i], lasers_[l], frame, ray,
+                       static_cast<float>(t_offset + l * lidar_.laser_period_s()), out);
+        }
+    }
+}
+
+void LidarSimulator::CastFootprint(const SequencePose& P, int laser, double cos_az, double sin_az,
+                                   const Eigen::Vector3d& org, const Eigen::Vector3d& dir,
+                                   RTCIntersectContext* context, std::vector<SubHit>& hits) const {
+    // Sub-ray offsets along the azimuth and elevation directions of the beam.
+    const Laser& L = lasers_[laser];
+    const double dt = laser * lidar_.laser_period_s();
+    const Eigen::Vector3d e_az = P.Rotate(Eigen::Vector3d(-sin_az, -cos_az, 0.0), dt);
+    const Eigen::Vector3d e_el =
+        P.Rotate(Eigen::Vector3d(-L.sin_el * cos_az, L.sin_el * sin_az, L.cos_el), dt);
+    const int n = static_cast<int>(footprint_.size());
+    Eigen::Vector3d orgs[16], dirs[16];
+    for (int k = 0; k < n; ++k) {
+        orgs[k] = org;
+        dirs[k] = (dir + footprint_[k].h_rad * e_az + footprint_[k].v_rad * e_el).normalized();
+    }
+    SubHit res[16];
+    bool got[16];
+    const float tfar = static_cast<float>(lidar_.max_range_m);
+    if (n <= 8) {
+        CastPacket<8>(scene_, context, orgs, dirs, n, tfar, res, got, rtcIntersect8);
+    } else {
+        CastPacket<16>(scene_, context, orgs, dirs, n, tfar, res, got, rtcIntersect16);
+    }
+    for (int k = 0; k < n; ++k) {
+        if (!got[k]) continue;
+        res[k].weight = footprint_[k].weight;
+        hits.push_back(res[k]);
+    }
+}
+
+void LidarSimulator::EmitPoints(std::vector<SubHit>& hits, const Eigen::Vector3d& d_s,
+                                const Eigen::Vector3d& o_s, const Laser& laser, int frame,
+                                std::uint64_t ray, float time, std::vector<ScanPoint>& out) const {
+    Return returns[2];
+    const int n = FormReturns(hits, lidar_, returns);
+    auto push = [&](double range, double intensity, worlds::Label label) {
+        const Eigen::Vector3d p = o_s + range * d_s;
+        out.push_back({static_cast<float>(p.x()), static_cast<float>(p.y()),
+                       static_cast<float>(p.z()), static_cast<float>(intensity), laser.ring, time,
+                       static_cast<std::uint16_t>(label)});
+    };
+    for (int i = 0; i < n; ++i) {
+        // Draw order is fixed (noise, dropout, drop-off) so one fault does not shift another.
+        random::Stream rng(random::Key(seed_, frame, ray, i));
+        const double noise = rng.Normal();
+        const double u_drop = rng.Uniform();
+        const double u_intensity = rng.Uniform();
+        double range = returns[i].range_m + lidar_.range_noise_sigma_m * noise;
+        if (lidar_.range_quantum_m > 0.0) {
+            range = std::round(range / lidar_.range_quantum_m) * lidar_.range_quantum_m;
+        }
+        if (range < lidar_.min_range_m || range > lidar_.max_range_m) continue;
+        if (u_drop < faults_.dropout_rate) continue;
+        const double intensity =
+            std::round(std::clamp(100.0 * returns[i].reflectivity, 0.0, 100.0));
+        if (faults_.intensity_drop_limit > 0.0) {
+            const double level = intensity / 100.0 * std::exp(-faults_.attenuation_per_m * range);
+            if (level < faults_.intensity_drop_limit &&
+                u_intensity <
+                    faults_.zero_intensity_drop * (1.0 - level / faults_.intensity_drop_limit)) {
+                continue;
+            }
+        }
+        push(range, intensity, returns[i].label);
+    }
+    if (faults_.outlier_rate > 0.0) {
+        random::Stream rng(random::Key(seed_, frame, ray, kOutlierSlot));
+        if (rng.Bernoulli(faults_.outlier_rate)) {
+            const double hi = std::min(faults_.outlier_max_range_m, lidar_.max_range_m);
+            const double range = rng.Uniform(lidar_.min_range_m, std::max(hi, lidar_.min_range_m));
+            push(range, std::round(rng.Uniform(0.0, 10.0)), worlds::Label::kOutlier);
+        }
+    }
+}
+
+}  // namespace spanbench::sim
