@@ -12,5 +12,6 @@ int RunBenchSim(int argc, char** argv);
 int RunScore(int argc, char** argv);
 int RunRender(int argc, char** argv);
 int RunPlot(int argc, char** argv);
+int RunBenchRender(int argc, char** argv);
 
 }  // namespace spanbench::cli

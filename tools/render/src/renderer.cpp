@@ -95,7 +95,7 @@ void Renderer::Draw(const Scene& scene, const Camera& camera, const RenderOption
         if (b.positions.empty()) continue;
         (b.depth_test ? gl.Enable : gl.Disable)(GL_DEPTH_TEST);
         gl.VertexPointer(3, GL_FLOAT, 0, b.positions.data());
-        gl.ColorPointer(3, GL_UNSIGNED_BYTE, 0, b.colors.data());
+        gl.ColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Rgb), b.colors.data());
         const auto n = static_cast<GLsizei>(std::min(b.positions.size(), b.colors.size()));
         switch (b.kind) {
             case Batch::Kind::kTriangles:
@@ -134,19 +134,23 @@ Image Renderer::Render(const Scene& scene, const Camera& camera, const RenderOpt
     EnsureFramebuffer(options.width_px * k, options.height_px * k);
     Draw(scene, camera, options, k);
 
-    cv::Mat rgba(fb_height_, fb_width_, CV_8UC4);
+    // Read BGRA (llvmpipe's native order), average down first, then flip and drop alpha on
+    // the small image.
+    readback_.resize(static_cast<std::size_t>(fb_width_) * fb_height_ * 4);
+    cv::Mat bgra(fb_height_, fb_width_, CV_8UC4, readback_.data());
     gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
     gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
-    gl.ReadPixels(0, 0, fb_width_, fb_height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data);
+    gl.ReadPixels(0, 0, fb_width_, fb_height_, GL_BGRA, GL_UNSIGNED_BYTE, bgra.data);
     Check(gl, "glReadPixels");
-    cv::Mat bgr;
-    cv::cvtColor(rgba, bgr, cv::COLOR_RGBA2BGR);
-    cv::flip(bgr, bgr, 0);  // GL rows run bottom-up
     if (k > 1) {
         cv::Mat small;
-        cv::resize(bgr, small, cv::Size(options.width_px, options.height_px), 0, 0, cv::INTER_AREA);
-        bgr = small;
+        cv::resize(bgra, small, cv::Size(options.width_px, options.height_px), 0, 0,
+                   cv::INTER_AREA);
+        bgra = small;
     }
+    cv::flip(bgra, bgra, 0);  // GL rows run bottom-up
+    cv::Mat bgr;
+    cv::cvtColor(bgra, bgr, cv::COLOR_BGRA2BGR);
     DrawOverlays(scene, camera, options.legend_scale * options.height_px / 720.0, bgr);
 
     Image out;

@@ -53,6 +53,7 @@ class Renderer {
     GlContext context_;
     unsigned fbo_ = 0, color_ = 0, depth_ = 0;
     int fb_width_ = 0, fb_height_ = 0;
+    std::vector<std::uint8_t> readback_;  ///< kept between renders: no 33 MB page faults each time
 };
 
 /// PNG via OpenCV, written under a temporary name and renamed. Throws std::runtime_error.

@@ -9,8 +9,10 @@
 
 namespace spanbench::render {
 
+/// A colour; 4 bytes (alpha fixed at 255) so GL reads vertex colours on its aligned fast path.
 struct Rgb {
     std::uint8_t r = 0, g = 0, b = 0;
+    std::uint8_t a = 255;
     bool operator==(const Rgb& o) const { return r == o.r && g == o.g && b == o.b; }
 };
 
