@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
@@ -87,6 +88,20 @@ TEST_F(CliTest, ChaseSnapshotOfARecordedFrame) {
     cv::Scalar mean, dev;
     cv::meanStdDev(img, mean, dev);
     EXPECT_GT(dev[0] + dev[1] + dev[2], 30.0);
+}
+
+TEST_F(CliTest, SameInputGivesTheSameFile) {
+    auto bytes = [](const std::string& p) {
+        std::ifstream in(p, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    const std::string args = "render --world " + P("world") + " --flight " + P("flight") +
+                             " --view top --extent-m 150 --frame 2 --width 400 --height 300";
+    ASSERT_EQ(Cli(args + " --out " + P("a.png")).code, 0);
+    ASSERT_EQ(Cli(args + " --out " + P("b.png")).code, 0);
+    const std::string a = bytes(P("a.png"));
+    EXPECT_GT(a.size(), 1000u);
+    EXPECT_EQ(a, bytes(P("b.png")));
 }
 
 TEST_F(CliTest, FallsBackToOsmesaWhenEglHasNoVendor) {

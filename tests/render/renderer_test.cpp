@@ -124,6 +124,10 @@ TEST_F(RendererTest, EglAndOsmesaDrawTheSamePixels) {
     Renderer ro(osmesa);
     ASSERT_EQ(ro.context().backend(), Backend::kOsmesa);
     const Image b = ro.Render(scene, FacingTowerCamera(), SmallOptions());
+    // Both are llvmpipe here; on a machine whose EGL picks a GPU driver, pixels may differ.
+    if (re.context().description().find("llvmpipe") == std::string::npos) {
+        GTEST_SKIP() << "EGL runs on " << re.context().description();
+    }
     EXPECT_EQ(a.rgb, b.rgb);
 }
 

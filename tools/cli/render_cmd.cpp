@@ -228,6 +228,12 @@ render::Scene MakeScene(const Args& args, const Inputs& in, const std::string& v
                             in.estimates[i].name, scene);
     }
     if (scan != nullptr) {
+        // Where each estimate puts the UAV at this scan: a dot in its trajectory's colour.
+        for (std::size_t i = 0; i < in.estimates.size(); ++i) {
+            const Eigen::Vector3d p =
+                InterpolatePose(in.estimates[i].poses, scan->t_start).translation();
+            render::AddPoints({p}, {render::TrajectoryColor(static_cast<int>(i) + 1)}, 7.0f, scene);
+        }
         AddScan(*scan, ParseColor(args.Get("color", "label")), in.estimates,
                 static_cast<float>(args.GetDouble("point-size", 3.0)), scene);
         // About 2 % of the image width in the orthographic views.
