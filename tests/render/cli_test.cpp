@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
+#include "render_flight.hpp"
 #include "spanbench/common/tum.hpp"
 #include "spanbench/sim/recorder.hpp"
 #include "spanbench/worlds/generator.hpp"
@@ -88,6 +90,32 @@ TEST_F(CliTest, ChaseSnapshotOfARecordedFrame) {
     cv::Scalar mean, dev;
     cv::meanStdDev(img, mean, dev);
     EXPECT_GT(dev[0] + dev[1] + dev[2], 30.0);
+}
+
+// The scan placed in the world (pose at each point's own time) lands on the world: conductor
+// returns lie on their catenaries, the brute-force distance to the nearest wire as the oracle.
+TEST_F(CliTest, ScanPointsLandOnTheWires) {
+    const worlds::World world = worlds::LoadWorld(P("world"));
+    const sim::FlightReader flight(P("flight"));
+    std::vector<double> d;
+    for (int f = 0; f < flight.frame_count(); ++f) {
+        const cli::WorldScan scan = cli::LoadWorldScan(flight, f);
+        ASSERT_EQ(scan.points.size(), scan.labels.size());
+        for (std::size_t i = 0; i < scan.points.size(); ++i) {
+            if (scan.labels[i] != worlds::Label::kConductor) continue;
+            double nearest = 1e300;
+            for (const worlds::Wire& w : world.wires) {
+                nearest = std::min(nearest, w.curve.Distance(scan.points[i]));
+            }
+            d.push_back(nearest);
+        }
+    }
+    ASSERT_GT(d.size(), 20u);
+    std::sort(d.begin(), d.end());
+    // Range noise and the beam footprint spread returns by centimetres; a pose error of one
+    // scan's motion (5.6 m/s × 0.1 s) would move them by decimetres.
+    EXPECT_LT(d[d.size() / 2], 0.05);
+    EXPECT_LT(d.back(), 0.3);
 }
 
 TEST_F(CliTest, SameInputGivesTheSameFile) {
