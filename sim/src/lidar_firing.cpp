@@ -120,7 +120,9 @@ void LidarSimulator::CastFootprint(const SequencePose& P, int laser, double cos_
     Eigen::Vector3d orgs[16], dirs[16];
     for (int k = 0; k < n; ++k) {
         orgs[k] = org;
-        dirs[k] = (dir + footprint_[k].h_rad * e_az + footprint_[k].v_rad * e_el).normalized();
+        // dir, e_az, e_el are orthonormal (to 1e-10), so |d_k|² = 1 + h² + v² is precomputed.
+        const SubRay& sub = footprint_[k];
+        dirs[k] = (dir + sub.h_rad * e_az + sub.v_rad * e_el) * sub.inv_norm;
     }
     SubHit res[16];
     bool got[16];

@@ -21,6 +21,8 @@ std::vector<SubRay> BeamFootprint(const LidarConfig& config) {
         rays[i].h_rad = rho * std::cos(phi) * half_h;
         rays[i].v_rad = rho * std::sin(phi) * half_v;
         rays[i].weight = std::exp(-2.0 * rho * rho);
+        rays[i].inv_norm =
+            1.0 / std::sqrt(1.0 + rays[i].h_rad * rays[i].h_rad + rays[i].v_rad * rays[i].v_rad);
         sum += rays[i].weight;
     }
     for (SubRay& r : rays) r.weight /= sum;

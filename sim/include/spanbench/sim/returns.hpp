@@ -13,6 +13,7 @@ struct SubRay {
     double h_rad = 0.0;  ///< along the azimuth direction
     double v_rad = 0.0;  ///< along the elevation direction
     double weight = 1.0;
+    double inv_norm = 1.0;  ///< 1/√(1 + h² + v²): normalises axis + h·e_az + v·e_el
 };
 
 /// Sunflower pattern over the 1/e² ellipse of the divergence, Gaussian weights exp(−2ρ²)
