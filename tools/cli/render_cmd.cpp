@@ -76,6 +76,7 @@ struct Estimate {
 
 struct Inputs {
     worlds::World world;
+    render::Scene world_scene;  ///< AddWorld once; every frame of a video starts from a copy
     std::unique_ptr<sim::FlightReader> flight;
     std::vector<Estimate> estimates;
 };
@@ -139,6 +140,7 @@ Inputs LoadInputs(const Args& args) {
         throw InputError(world_dir + ": no such world directory");
     }
     in.world = worlds::LoadWorld(world_dir);
+    render::AddWorld(in.world, render::WorldStyle{}, in.world_scene);
     if (args.Has("flight")) {
         const std::string dir = args.Get("flight", "");
         if (!std::filesystem::is_directory(dir)) throw InputError(dir + ": no such directory");
@@ -214,8 +216,7 @@ render::Camera MakeCamera(const Args& args, const Inputs& in, const std::string&
 
 render::Scene MakeScene(const Args& args, const Inputs& in, const std::string& view,
                         const WorldScan* scan, const render::Camera& camera, double aspect) {
-    render::Scene scene;
-    render::AddWorld(in.world, render::WorldStyle{}, scene);
+    render::Scene scene = in.world_scene;
     if (view == "side") render::AddSection(in.world, camera, aspect, scene);
     if (view != "chase") render::AddTowerLabels(in.world, scene);
     if (in.flight) {
