@@ -10,6 +10,7 @@
 
 #include "likelihood_grid.hpp"
 #include "spanbench/localizer/csm.hpp"
+#include "spatial_hash.hpp"
 
 namespace spanbench::localizer {
 namespace {
@@ -93,11 +94,50 @@ void Branch(const LikelihoodGrid& g, const std::vector<Eigen::Vector3i>& cells, 
     for (int i = 0; i < n; ++i) Branch(g, cells, L, j, children[i], depth - 1, best, nodes);
 }
 
-// Parabola vertex through (-1, a), (0, b), (1, c), clamped to half a step.
-double Vertex(double a, double b, double c) {
-    const double den = a - 2.0 * b + c;
-    if (den >= 0.0) return 0.0;
-    return std::clamp(0.5 * (a - c) / den, -0.5, 0.5);
+// Sub-cell refinement of the lattice optimum: Gauss-Newton steps over (x, y, z, yaw) on the
+// Gaussian-weighted point-to-nearest-reference cost that the blurred likelihood grid samples
+// (the grid itself is piecewise linear between cell centres, so its optimum sticks to the cell
+// phase of planar structure such as the ground). Kept within one lattice step of the optimum.
+Eigen::Isometry3d Refine(const SpatialHash& ref, const std::vector<Eigen::Vector3f>& ref_pts,
+                         const std::vector<Eigen::Vector3f>& scan, const Eigen::Isometry3d& T0,
+                         double sigma, double max_shift_m, double max_yaw) {
+    const std::size_t stride = std::max<std::size_t>(1, scan.size() / 2000);
+    const double radius = 3.0 * sigma, inv2s2 = 1.0 / (2.0 * sigma * sigma);
+    Eigen::Isometry3d T = T0;
+    for (int it = 0; it < 6; ++it) {
+        Eigen::Matrix4d H = Eigen::Matrix4d::Zero();
+        Eigen::Vector4d b = Eigen::Vector4d::Zero();
+        for (std::size_t i = 0; i < scan.size(); i += stride) {
+            const Eigen::Vector3d q = T * scan[i].cast<double>();
+            double best = radius * radius;
+            int nn = -1;
+            ref.ForEachNear(q.cast<float>(), radius, [&](int j) {
+                const double d2 = (ref_pts[j].cast<double>() - q).squaredNorm();
+                if (d2 < best) best = d2, nn = j;
+            });
+            if (nn < 0) continue;
+            const Eigen::Vector3d e = q - ref_pts[nn].cast<double>();
+            const double w = std::exp(-e.squaredNorm() * inv2s2);  // Welsch weight
+            Eigen::Matrix<double, 3, 4> J;
+            J.leftCols<3>().setIdentity();
+            const Eigen::Vector3d arm = q - T.translation();
+            J.col(3) = Eigen::Vector3d(-arm.y(), arm.x(), 0.0);  // d q / d yaw about world z
+            H += w * J.transpose() * J;
+            b -= w * J.transpose() * e;
+        }
+        if (H(0, 0) <= 0.0) break;
+        const Eigen::Vector4d d = H.ldlt().solve(b);
+        if (!d.allFinite()) break;
+        const Eigen::Matrix3d Rz =
+            Eigen::AngleAxisd(d[3], Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        T.linear() = Rz * T.linear();
+        T.translation() += d.head<3>();
+        if (d.head<3>().norm() < 1e-4 && std::abs(d[3]) < 1e-6) break;
+    }
+    const Eigen::Vector3d shift = T.translation() - T0.translation();
+    const double yaw = Eigen::AngleAxisd(T.linear() * T0.linear().transpose()).angle();
+    if (shift.cwiseAbs().maxCoeff() > max_shift_m || yaw > max_yaw) return T0;
+    return T;
 }
 
 }  // namespace
@@ -133,6 +173,7 @@ void CorrelativeMatcher::SetReference(const std::vector<Eigen::Vector3f>& points
     grid_ = std::make_unique<LikelihoodGrid>(points_map, config_.resolution_m, config_.blur_sigma_m,
                                              config_.branch_depth);
     if (grid_->empty()) grid_.reset();
+    ref_hash_ = std::make_unique<SpatialHash>(points_map, 3.0 * config_.blur_sigma_m);
 }
 
 CsmMatch CorrelativeMatcher::Match(const std::vector<Eigen::Vector3f>& scan,
@@ -199,22 +240,14 @@ CsmMatch CorrelativeMatcher::Match(const std::vector<Eigen::Vector3f>& scan,
     index /= L.nx();
     const int dx = int(index % L.nx()) - L.wx;
     const int j = int(index / L.nx()) - L.n_yaw;
-    Eigen::Vector4d off(dx, dy, dz, j);
-    if (config_.refine) {
-        const auto cells = CellsAtYaw(g, scan, T_guess, j * L.yaw_step);
-        const auto s = [&](int x, int y, int z) { return double(Score(g, cells, 0, x, y, z)); };
-        const double s0 = double(out.score);
-        off.x() += Vertex(s(dx - 1, dy, dz), s0, s(dx + 1, dy, dz));
-        off.y() += Vertex(s(dx, dy - 1, dz), s0, s(dx, dy + 1, dz));
-        off.z() += Vertex(s(dx, dy, dz - 1), s0, s(dx, dy, dz + 1));
-        const auto at_yaw = [&](int jj) {
-            return double(Score(g, CellsAtYaw(g, scan, T_guess, jj * L.yaw_step), 0, dx, dy, dz));
-        };
-        off.w() += Vertex(at_yaw(j - 1), s0, at_yaw(j + 1));
-    }
+    const Eigen::Vector4d off(dx, dy, dz, j);
     out.T_map_scan.linear() =
         Eigen::AngleAxisd(off.w() * L.yaw_step, Eigen::Vector3d::UnitZ()) * T_guess.linear();
     out.T_map_scan.translation() = T_guess.translation() + res * off.head<3>();
+    if (config_.refine) {
+        out.T_map_scan = Refine(*ref_hash_, ref_hash_->points(), scan, out.T_map_scan,
+                                config_.blur_sigma_m, res, L.yaw_step);
+    }
     return out;
 }
 

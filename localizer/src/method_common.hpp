@@ -12,9 +12,9 @@ namespace spanbench::localizer {
 struct ScanConfig {
     double min_range_m = 1.0;
     double max_range_m = 60.0;
-    double voxel_m = 0.4;   ///< downsampling voxel; 0 keeps every point
-    int max_points = 8000;  ///< evenly thinned beyond this
-    int min_points = 20;    ///< fewer usable points: the frame is lost
+    double voxel_m = 0.4;    ///< downsampling voxel; 0 keeps every point
+    int max_points = 20000;  ///< evenly thinned beyond this (biases sub-cell refinement)
+    int min_points = 20;     ///< fewer usable points: the frame is lost
 };
 
 ScanConfig LoadScanConfig(config::Reader& reader, const ScanConfig& defaults);

@@ -41,7 +41,9 @@ MotionModel::MotionModel(const MotionConfig& config, const LocalizerInit& init)
     : config_(config),
       T_imu_lidar_(init.T_imu_lidar),
       t_last_(init.t0),
-      T_last_(init.T_map_lidar0) {}
+      T_last_(init.T_map_lidar0),
+      v_map_(init.v_map0),
+      has_velocity_(init.v_map0.squaredNorm() > 0.0) {}
 
 void MotionModel::AddImu(const std::vector<ImuSample>& samples) {
     if (!config_.use_imu) return;
@@ -59,10 +61,13 @@ void MotionModel::AddImu(const std::vector<ImuSample>& samples) {
         // Zero-order hold of the previous rate over the interval.
         const Eigen::Quaterniond dq = ExpQ(last_sample_.gyro * dt);
         State next{s.t, (prev.q_gyro * dq).normalized(), (prev.q_att * dq).normalized()};
-        // Tilt correction: pull the measured specific force towards +z when not accelerating.
-        const double f = s.accel.norm();
+        // Tilt correction: pull the measured specific force, less the centripetal acceleration
+        // w x v of a turn at the current velocity, towards +z when not otherwise accelerating.
+        const Eigen::Vector3d centripetal = (next.q_att * s.gyro).cross(v_map_);
+        const Eigen::Vector3d f_map = next.q_att * s.accel - centripetal;
+        const double f = f_map.norm();
         if (std::abs(f - config_.gravity_mps2) < config_.tilt_accel_tolerance_mps2 && f > 0.0) {
-            const Eigen::Vector3d up = (next.q_att * s.accel) / f;
+            const Eigen::Vector3d up = f_map / f;
             const Eigen::Vector3d axis = up.cross(Eigen::Vector3d::UnitZ());
             const double angle = std::atan2(axis.norm(), up.z());
             if (axis.norm() > 1e-12) {

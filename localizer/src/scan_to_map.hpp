@@ -13,7 +13,7 @@ namespace spanbench::localizer {
 struct NdtParams {
     double resolution_m = 2.0;  ///< NDT cell size
     double step_size_m = 0.1;   ///< More-Thuente maximum step
-    double epsilon = 0.01;      ///< transformation epsilon
+    double epsilon = 1e-4;      ///< transformation epsilon (0.01 stops PCL 1.13 after one step)
     int max_iterations = 30;
 };
 

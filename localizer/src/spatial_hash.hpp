@@ -32,6 +32,8 @@ class SpatialHash {
                 }
     }
 
+    const std::vector<Eigen::Vector3f>& points() const { return points_; }
+
   private:
     Eigen::Vector3i CellOf(const Eigen::Vector3f& p) const {
         return Eigen::Vector3i(int(std::floor(p.x() / cell_)), int(std::floor(p.y() / cell_)),
@@ -43,7 +45,7 @@ class SpatialHash {
     }
     std::uint64_t KeyOf(const Eigen::Vector3f& p) const { return Key(CellOf(p)); }
 
-    const std::vector<Eigen::Vector3f>& points_;
+    std::vector<Eigen::Vector3f> points_;
     double cell_;
     std::unordered_map<std::uint64_t, std::vector<int>> cells_;
 };

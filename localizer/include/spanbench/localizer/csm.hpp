@@ -21,7 +21,7 @@ struct CsmConfig {
     double yaw_step_deg = 0.0;     ///< 0: the step moving the farthest point by one cell
     int branch_depth = 3;          ///< coarsest max grid covers 2^depth cells per axis
     bool branch_and_bound = true;  ///< false: exhaustive search (same result, slower)
-    bool refine = true;            ///< sub-cell parabolic refinement around the optimum
+    bool refine = true;  ///< sub-cell Gauss-Newton refinement around the optimum around the optimum
 };
 
 CsmConfig LoadCsmConfig(config::Reader& reader);
@@ -36,6 +36,7 @@ struct CsmMatch {
 };
 
 class LikelihoodGrid;
+class SpatialHash;
 
 class CorrelativeMatcher {
   public:
@@ -62,6 +63,7 @@ class CorrelativeMatcher {
   private:
     CsmConfig config_;
     std::unique_ptr<LikelihoodGrid> grid_;
+    std::unique_ptr<SpatialHash> ref_hash_;  ///< for the sub-cell refinement
 };
 
 }  // namespace spanbench::localizer

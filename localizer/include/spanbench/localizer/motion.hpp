@@ -62,7 +62,7 @@ class MotionModel {
     Eigen::Isometry3d T_last_;
     Eigen::Vector3d v_map_ = Eigen::Vector3d::Zero();    ///< [m/s]
     Eigen::Vector3d w_lidar_ = Eigen::Vector3d::Zero();  ///< [rad/s], lidar frame
-    bool has_velocity_ = false;
+    bool has_velocity_;
 };
 
 /// Deskewed points in the frame at the scan start: point at offset tau is moved by the motion

@@ -43,7 +43,8 @@ struct FrameResult {
 /// What every method is started with: the paper assumes the start pose is known.
 struct LocalizerInit {
     Eigen::Isometry3d T_map_lidar0 = Eigen::Isometry3d::Identity();
-    double t0 = 0.0;                                                ///< [s]
+    double t0 = 0.0;                                   ///< [s]
+    Eigen::Vector3d v_map0 = Eigen::Vector3d::Zero();  ///< start velocity [m/s], for deskewing
     Eigen::Isometry3d T_imu_lidar = Eigen::Isometry3d::Identity();  ///< extrinsic
 };
 

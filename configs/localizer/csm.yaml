@@ -1,0 +1,24 @@
+# CSM (Olson 2009): scan-to-scan correlative matching over x, y, z, yaw; roll/pitch held.
+# Every key is optional; these are the defaults.
+csm:
+  resolution_m: 0.4       # grid cell and translation step
+  blur_sigma_m: 0.4       # Gaussian blur of the occupancy likelihood
+  window_xy_m: 3.0        # search half-width
+  window_z_m: 1.0
+  window_yaw_deg: 6.0
+  yaw_step_deg: 0.0       # 0: the step that moves the farthest point by one cell
+  branch_depth: 3         # max grids up to 2^3 cells
+  branch_and_bound: true  # false: exhaustive search (same result)
+  refine: true            # sub-cell Gauss-Newton refinement
+motion:
+  use_imu: false          # constant-velocity prediction and deskewing
+  deskew: true
+  velocity_smoothing: 0.5
+scan:
+  min_range_m: 1.0
+  max_range_m: 60.0
+  voxel_m: 0.4
+  max_points: 20000
+  min_points: 20
+reference_scans: 1        # previous scans in the likelihood grid
+degraded_score: 0.2
