@@ -11,7 +11,8 @@ target_compile_features(spanbench_common INTERFACE cxx_std_17)
 # The localizer library users embed: methods, prior map, motion model. PCL stays private and
 # is confined to ndt_aligner.cpp / gicp_aligner.cpp.
 find_package(PCL 1.10 REQUIRED COMPONENTS common kdtree search registration)
-add_library(spanbench_localizer
+# Shared, so PCL and TBB stay private dependencies of the installed library.
+add_library(spanbench_localizer SHARED
   src/cloud.cpp
   src/csm_localizer.cpp
   src/csm_matcher.cpp
@@ -46,3 +47,21 @@ spanbench_configure_target(spanbench_localizer)
 # GCC 12 reports false -Warray-bounds inside Eigen code instantiated by PCL's registration.
 set_source_files_properties(src/gicp_aligner.cpp src/ndt_aligner.cpp PROPERTIES
   COMPILE_OPTIONS -Wno-array-bounds)
+
+# Install + export: an outside project does find_package(spanbench) and links spanbench::localizer.
+include(CMakePackageConfigHelpers)
+set_target_properties(spanbench_localizer PROPERTIES EXPORT_NAME localizer)
+set_target_properties(spanbench_common PROPERTIES EXPORT_NAME common)
+install(TARGETS spanbench_localizer spanbench_common EXPORT spanbenchTargets COMPONENT localizer
+  LIBRARY DESTINATION lib ARCHIVE DESTINATION lib RUNTIME DESTINATION bin
+  INCLUDES DESTINATION include)
+install(DIRECTORY include/ DESTINATION include COMPONENT localizer)
+install(EXPORT spanbenchTargets NAMESPACE spanbench:: DESTINATION lib/cmake/spanbench
+  COMPONENT localizer)
+configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/cmake/spanbenchConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/spanbenchConfig.cmake INSTALL_DESTINATION lib/cmake/spanbench)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/spanbenchConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/spanbenchConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/spanbenchConfigVersion.cmake
+  DESTINATION lib/cmake/spanbench COMPONENT localizer)

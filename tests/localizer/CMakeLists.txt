@@ -3,3 +3,10 @@ spanbench_add_test(localizer_test
   LIBS spanbench_localizer)
 # The synthetic flight generator is shared with `spanbench bench localizer`.
 target_include_directories(localizer_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/cli)
+
+# Packaging: an outside project finds the installed spanbench and links spanbench::localizer.
+add_test(NAME localizer_install_outside_project
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+          -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/outside_project
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)

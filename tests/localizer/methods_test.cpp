@@ -96,7 +96,7 @@ INSTANTIATE_TEST_SUITE_P(
     // csm holds roll/pitch, so its rotation error is the flight's roll (1.7 deg).
     testing::Values(Bound{"csm", 0.4, 2.5}, Bound{"imu_csm", 0.15, 0.3}, Bound{"ndt", 0.05, 0.1},
                     Bound{"gicp", 0.05, 0.1}),
-    [](const auto& info) { return std::string(info.param.method); });
+    [](const auto& p) { return std::string(p.param.method); });
 
 TEST(Factory, UnknownMethodIsAConfigError) {
     EXPECT_THROW(MakeLocalizer("slam9000", YAML::Node(), "x.yaml", PriorMap{}, {}),
