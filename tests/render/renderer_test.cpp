@@ -161,6 +161,34 @@ TEST_F(RendererTest, ClearErrorWhenNoBackendWorks) {
     EXPECT_THROW(Renderer{forced}, RenderError);
 }
 
+// A coarser terrain stride draws fewer triangles over exactly the same area.
+TEST(SceneBuilderTest, TerrainStrideCoversTheSameGround) {
+    worlds::World w;
+    w.terrain.origin = {-50, -30};
+    w.terrain.cell_m = 2.0;
+    w.terrain.nx = 52;  // 51 cells: not a multiple of the stride
+    w.terrain.ny = 31;
+    for (int i = 0; i < w.terrain.nx * w.terrain.ny; ++i) w.terrain.z.push_back(0.1 * (i % 7));
+    auto bounds = [&](int stride, std::size_t* n) {
+        WorldStyle style;
+        style.terrain_stride = stride;
+        Scene s;
+        AddWorld(w, style, s);
+        *n = s.batches[0].positions.size();
+        Eigen::Vector3f lo = Eigen::Vector3f::Constant(1e9f), hi = -lo;
+        for (const auto& p : s.batches[0].positions) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+        return std::pair{lo, hi};
+    };
+    std::size_t n1 = 0, n3 = 0;
+    const auto [lo1, hi1] = bounds(1, &n1);
+    const auto [lo3, hi3] = bounds(3, &n3);
+    EXPECT_EQ(n1, 51u * 30u * 6u);
+    EXPECT_EQ(n3, 17u * 10u * 6u);
+    EXPECT_TRUE(lo1.head<2>().isApprox(lo3.head<2>()));
+    EXPECT_TRUE(hi1.head<2>().isApprox(hi3.head<2>()));
+    EXPECT_FLOAT_EQ(hi1.x(), 52.0f);
+}
+
 TEST_F(RendererTest, RejectsDegenerateSize) {
     Renderer r;
     RenderOptions o;

@@ -82,3 +82,21 @@ TEST(ViewsTest, ChaseCameraKeepsTheUavAheadAndBelowCentre) {
 
 }  // namespace
 }  // namespace spanbench::render
+
+namespace spanbench::render {
+namespace {
+
+TEST(ViewsTest, TerrainStrideKeepsCellsSmallOnScreen) {
+    Camera c;
+    EXPECT_EQ(TerrainStride(c, 720, 4.0), 1);  // perspective: near cells are large
+    c.orthographic = true;
+    c.ortho_height_m = 720.0;                  // 1 m per pixel: 4 m cells are 4 px
+    EXPECT_EQ(TerrainStride(c, 720, 4.0), 2);  // 8 px cells
+    c.ortho_height_m = 72.0;                   // 10 px per metre
+    EXPECT_EQ(TerrainStride(c, 720, 4.0), 1);
+    c.ortho_height_m = 72000.0;
+    EXPECT_EQ(TerrainStride(c, 720, 4.0), 8);  // clamped
+}
+
+}  // namespace
+}  // namespace spanbench::render

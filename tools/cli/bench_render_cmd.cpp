@@ -87,8 +87,7 @@ int RunBenchRender(int argc, char** argv) {
 
     // Scene: the world, the scan in the world frame (pose at each point's time), the UAV.
     const auto t0 = Clock::now();
-    render::Scene scene;
-    render::AddWorld(world, render::WorldStyle{}, scene);
+    render::Scene scene;  // everything but the world, whose terrain detail depends on the view
     render::AddTowerLabels(world, scene);
     std::vector<Eigen::Vector3d> points;
     std::vector<render::Rgb> colors;
@@ -124,7 +123,7 @@ int RunBenchRender(int argc, char** argv) {
     if (!args.Has("json")) {
         std::printf(
             "bench render: %s\n  world '%s': %zu triangles, %zu wires; scan %d: %zu points;"
-            " %dx%d, supersample %d\n  scene build %.1f ms, context %.1f ms\n",
+            " %dx%d, supersample %d\n  scan + overlays %.1f ms, context %.1f ms\n",
             renderer.context().description().c_str(), world.recipe.name.c_str(),
             world.mesh.triangles.size(), world.wires.size(), frame, scan.points.size(),
             options.width_px, options.height_px, options.supersample, scene_ms, context_ms);
@@ -136,15 +135,23 @@ int RunBenchRender(int argc, char** argv) {
                        ", \"supersample\": " + std::to_string(options.supersample) +
                        ", \"points\": " + std::to_string(scan.points.size());
     for (const View& v : views) {
+        render::WorldStyle style;
+        style.terrain_stride =
+            render::TerrainStride(v.camera, options.height_px, world.terrain.cell_m);
+        render::Scene full;
+        render::AddWorld(world, style, full);
+        full.batches.insert(full.batches.end(), scene.batches.begin(), scene.batches.end());
+        full.legend.insert(full.legend.end(), scene.legend.begin(), scene.legend.end());
+        full.labels = scene.labels;
         const auto a = Clock::now();
-        renderer.Render(scene, v.camera, options);  // cold: shader compilation, buffers
+        renderer.Render(full, v.camera, options);  // cold: shader compilation, buffers
         const double first_ms = Ms(a, Clock::now());
         // llvmpipe keeps compiling state variants over the first frames; time the steady state.
-        for (int i = 0; i < 2; ++i) renderer.Render(scene, v.camera, options);
+        for (int i = 0; i < 2; ++i) renderer.Render(full, v.camera, options);
         std::vector<double> ms;
         for (int i = 0; i < repeat; ++i) {
             const auto b = Clock::now();
-            renderer.Render(scene, v.camera, options);
+            renderer.Render(full, v.camera, options);
             ms.push_back(Ms(b, Clock::now()));
         }
         std::sort(ms.begin(), ms.end());
@@ -160,8 +167,9 @@ int RunBenchRender(int argc, char** argv) {
         } else {
             std::printf(
                 "  %-6s %7.1f ms per snapshot (mean of %d; median %.1f, min %.1f; "
-                "first %.1f)\n",
-                v.name, mean, repeat, ms[ms.size() / 2], ms.front(), first_ms);
+                "first %.1f; terrain stride %d)\n",
+                v.name, mean, repeat, ms[ms.size() / 2], ms.front(), first_ms,
+                style.terrain_stride);
         }
     }
     if (args.Has("json")) std::printf("%s}\n", json.c_str());

@@ -76,7 +76,7 @@ struct Estimate {
 
 struct Inputs {
     worlds::World world;
-    render::Scene world_scene;  ///< AddWorld once; every frame of a video starts from a copy
+    render::Scene world_scene;  ///< built once (BuildWorldScene); video frames start from a copy
     std::unique_ptr<sim::FlightReader> flight;
     std::vector<Estimate> estimates;
 };
@@ -140,7 +140,6 @@ Inputs LoadInputs(const Args& args) {
         throw InputError(world_dir + ": no such world directory");
     }
     in.world = worlds::LoadWorld(world_dir);
-    render::AddWorld(in.world, render::WorldStyle{}, in.world_scene);
     if (args.Has("flight")) {
         const std::string dir = args.Get("flight", "");
         if (!std::filesystem::is_directory(dir)) throw InputError(dir + ": no such directory");
@@ -214,6 +213,14 @@ render::Camera MakeCamera(const Args& args, const Inputs& in, const std::string&
     return cam;
 }
 
+// The world's batches, once, with the terrain as fine as the first camera can show.
+void BuildWorldScene(Inputs& in, const render::Camera& camera, int height_px) {
+    if (!in.world_scene.batches.empty()) return;
+    render::WorldStyle style;
+    style.terrain_stride = render::TerrainStride(camera, height_px, in.world.terrain.cell_m);
+    render::AddWorld(in.world, style, in.world_scene);
+}
+
 render::Scene MakeScene(const Args& args, const Inputs& in, const std::string& view,
                         const WorldScan* scan, const render::Camera& camera, double aspect) {
     render::Scene scene = in.world_scene;
@@ -260,7 +267,7 @@ render::Scene MakeScene(const Args& args, const Inputs& in, const std::string& v
 }
 
 // Frames A..B-1 of the flight, one picture each, into an MJPEG AVI.
-int RenderVideo(const Args& args, const Inputs& in, render::Renderer& renderer,
+int RenderVideo(const Args& args, Inputs& in, render::Renderer& renderer,
                 const render::RenderOptions& options) {
     if (!in.flight) throw UsageError("--video needs --flight");
     const std::string range = args.Require("frames");
@@ -280,6 +287,7 @@ int RenderVideo(const Args& args, const Inputs& in, render::Renderer& renderer,
     for (int f = a; f < b; ++f) {
         const WorldScan scan = LoadWorldScan(*in.flight, f);
         const render::Camera camera = MakeCamera(args, in, view, &scan, aspect);
+        BuildWorldScene(in, camera, options.height_px);
         render::Scene scene = MakeScene(args, in, view, &scan, camera, aspect);
         char title[160];
         std::snprintf(title, sizeof(title), "%s - %s view - frame %d (t = %.1f s)",
@@ -321,7 +329,7 @@ int Render(const Args& args) {
     }
 
     const auto t0 = std::chrono::steady_clock::now();
-    const Inputs in = LoadInputs(args);
+    Inputs in = LoadInputs(args);
     const double aspect = static_cast<double>(options.width_px) / options.height_px;
     if (view == "chase") options.fog_start_m = 400.0, options.fog_end_m = 3000.0;
     render::Renderer renderer(context);
@@ -342,6 +350,7 @@ int Render(const Args& args) {
         scan = std::make_unique<WorldScan>(LoadWorldScan(*in.flight, frame));
     }
     const render::Camera camera = MakeCamera(args, in, view, scan.get(), aspect);
+    BuildWorldScene(in, camera, options.height_px);
     const render::Scene scene = MakeScene(args, in, view, scan.get(), camera, aspect);
     const auto t1 = std::chrono::steady_clock::now();
     render::Image image = renderer.Render(scene, camera, options);

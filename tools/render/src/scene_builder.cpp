@@ -12,7 +12,7 @@ namespace {
 
 // Two triangles per heightfield cell. Hill shading from central-difference normals with the
 // relief exaggerated (z-factor), tinted by height so gentle terrain still reads as relief.
-void AddTerrainGrid(const worlds::Terrain& t, const Lighting& lighting, Batch& batch) {
+void AddTerrainGrid(const worlds::Terrain& t, const Lighting& lighting, int stride, Batch& batch) {
     constexpr double kZFactor = 3.0;
     const Rgb low{150, 172, 120}, high{200, 192, 150};
     auto node = [&](int ix, int iy) {
@@ -41,10 +41,19 @@ void AddTerrainGrid(const worlds::Terrain& t, const Lighting& lighting, Batch& b
     auto add = [&](int ix, int iy) {
         batch.Add(position(ix, iy), shade[static_cast<std::size_t>(iy) * t.nx + ix]);
     };
-    for (int iy = 0; iy + 1 < t.ny; ++iy) {
-        for (int ix = 0; ix + 1 < t.nx; ++ix) {
-            add(ix, iy), add(ix + 1, iy), add(ix + 1, iy + 1);
-            add(ix, iy), add(ix + 1, iy + 1), add(ix, iy + 1);
+    // Every stride-th node, and always the last one, so the strided grid covers the same area.
+    auto nodes = [stride](int n) {
+        std::vector<int> out;
+        for (int i = 0; i < n - 1; i += std::max(1, stride)) out.push_back(i);
+        out.push_back(n - 1);
+        return out;
+    };
+    const std::vector<int> xs = nodes(t.nx), ys = nodes(t.ny);
+    for (std::size_t j = 0; j + 1 < ys.size(); ++j) {
+        for (std::size_t i = 0; i + 1 < xs.size(); ++i) {
+            const int x0 = xs[i], x1 = xs[i + 1], y0 = ys[j], y1 = ys[j + 1];
+            add(x0, y0), add(x1, y0), add(x1, y1);
+            add(x0, y0), add(x1, y1), add(x0, y1);
         }
     }
 }
@@ -78,7 +87,7 @@ void AddWorld(const worlds::World& world, const WorldStyle& style, Scene& scene)
     Batch surfaces;
     surfaces.kind = Batch::Kind::kTriangles;
     const bool grid = HasGrid(world.terrain);
-    if (grid) AddTerrainGrid(world.terrain, style.lighting, surfaces);
+    if (grid) AddTerrainGrid(world.terrain, style.lighting, style.terrain_stride, surfaces);
     AddMeshFaces(world.mesh, !grid, style.lighting, surfaces);
     scene.batches.push_back(std::move(surfaces));
 

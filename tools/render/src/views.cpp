@@ -121,4 +121,10 @@ Camera SideCamera(const worlds::World& world, int span, double aspect, double cl
     return c;
 }
 
+int TerrainStride(const Camera& camera, int height_px, double cell_m, double max_cell_px) {
+    if (!camera.orthographic || cell_m <= 0.0 || height_px <= 0) return 1;
+    const double cell_px = cell_m * height_px / camera.ortho_height_m;
+    return std::clamp(static_cast<int>(max_cell_px / cell_px), 1, 8);
+}
+
 }  // namespace spanbench::render

@@ -19,6 +19,7 @@ struct WorldStyle {
     float wire_width_px = 1.6f;
     double wire_step_m = 2.0;  ///< sampling step along each catenary
     bool legend = true;        ///< add legend entries for towers, insulators and wires
+    int terrain_stride = 1;    ///< draw every n-th heightfield node (TerrainStride)
 };
 
 /// Terrain smooth-shaded from the heightfield (or the mesh's terrain faces when the heightfield

@@ -31,4 +31,8 @@ Camera TopCamera(const worlds::World& world, const std::vector<Eigen::Vector3d>&
 Camera SideCamera(const worlds::World& world, int span, double aspect, double clip_m = 60.0,
                   double margin = 0.08);
 
+/// Heightfield stride for WorldStyle::terrain_stride: in an orthographic view, the largest (up to
+/// 8) that keeps drawn cells under `max_cell_px` pixels; 1 in perspective (near cells are large).
+int TerrainStride(const Camera& camera, int height_px, double cell_m, double max_cell_px = 8.0);
+
 }  // namespace spanbench::render
