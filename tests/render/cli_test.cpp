@@ -171,6 +171,18 @@ TEST_F(CliTest, ErrorPlotOfAnEstimate) {
     EXPECT_EQ(img.rows, 800);
 }
 
+TEST_F(CliTest, SeriesPlotFromCsv) {
+    std::ofstream(P("sweep.csv")) << "speed_kmh,ate_secant,ate_csm\n5,0.2,0.5\n10,0.3,0.9\n";
+    const CliRun ok = Cli("plot --csv " + P("sweep.csv") +
+                          " --x speed_kmh --y ate_secant,ate_csm --out " + P("sweep.png"));
+    ASSERT_EQ(ok.code, 0) << ok.err;
+    EXPECT_EQ(cv::imread(P("sweep.png")).cols, 1000);
+    const CliRun bad =
+        Cli("plot --csv " + P("sweep.csv") + " --x speed --y ate_csm --out " + P("bad.png"));
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_NE(bad.err.find("sweep.csv:1: speed: no such column"), std::string::npos) << bad.err;
+}
+
 TEST_F(CliTest, MissingPlotInputExitsTwoNamingTheFile) {
     const CliRun r = Cli("plot --flight " + P("flight") + " --estimate " + P("estimate_gone.tum") +
                          " --out " + P("x.png"));

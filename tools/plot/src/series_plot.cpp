@@ -105,6 +105,8 @@ void SeriesPlot(const std::string& csv_path, const std::string& x_col,
        << "set key top left Left reverse opaque box linecolor rgb \"#a0a0a0\"\n"
        << "set xlabel " << Quote(options.x_label.empty() ? x_col : options.x_label) << "\n";
     if (!options.y_label.empty()) gp << "set ylabel " << Quote(options.y_label) << "\n";
+    // A little room around the data so end points are not cut by the border.
+    gp << "set offsets graph 0.03, graph 0.03, graph 0.05, graph 0.02\n";
     if (options.log_x) gp << "set logscale x\n";
     if (options.log_y) gp << "set logscale y\n";
     gp << "plot ";
