@@ -12,6 +12,7 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "render_flight.hpp"
+#include "render_scan.hpp"
 #include "spanbench/render/renderer.hpp"
 #include "spanbench/render/scene_builder.hpp"
 #include "spanbench/render/video.hpp"
@@ -49,16 +50,6 @@ class InputError : public std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-enum class ColorMode { kLabel, kIntensity, kRing, kError };
-
-ColorMode ParseColor(const std::string& s) {
-    if (s == "label") return ColorMode::kLabel;
-    if (s == "intensity") return ColorMode::kIntensity;
-    if (s == "ring") return ColorMode::kRing;
-    if (s == "error") return ColorMode::kError;
-    throw UsageError("--color must be label, intensity, ring or error, got '" + s + "'");
-}
-
 Eigen::Vector3d ParseVector(const std::string& name, const std::string& v) {
     Eigen::Vector3d out;
     char c1 = 0, c2 = 0;
@@ -68,11 +59,6 @@ Eigen::Vector3d ParseVector(const std::string& name, const std::string& v) {
     }
     return out;
 }
-
-struct Estimate {
-    std::string name;
-    std::vector<io::StampedPose> poses;
-};
 
 struct Inputs {
     worlds::World world;
@@ -85,52 +71,6 @@ std::vector<Eigen::Vector3d> Positions(const std::vector<io::StampedPose>& poses
     std::vector<Eigen::Vector3d> out;
     for (const auto& p : poses) out.push_back(p.T.translation());
     return out;
-}
-
-// Robust range of a scalar for the colour bar: 1st to 99th percentile (from 0 when
-// `from_zero`), never narrower than 1e-3 of its magnitude.
-std::pair<double, double> Range(std::vector<double> v, bool from_zero) {
-    if (v.empty()) return {0.0, 1.0};
-    std::sort(v.begin(), v.end());
-    const double lo = from_zero ? 0.0 : v[v.size() / 100];
-    double hi = v[v.size() - 1 - v.size() / 100];
-    const double min_width = 1e-3 * std::max({1.0, std::abs(lo), std::abs(hi)});
-    if (hi - lo < min_width) hi = lo + min_width;
-    return {lo, hi};
-}
-
-// The scan's points, coloured as asked; `error` draws them where the first estimate puts them.
-void AddScan(const WorldScan& scan, ColorMode mode, const std::vector<Estimate>& estimates,
-             float size_px, render::Scene& scene) {
-    std::vector<Eigen::Vector3d> points = scan.points;
-    std::vector<render::Rgb> colors;
-    if (mode == ColorMode::kLabel) {
-        for (auto l : scan.labels) colors.push_back(render::PointColor(l));
-        render::AddLabelLegend(scan.labels, scene);
-    } else if (mode == ColorMode::kRing) {
-        for (int r : scan.ring) colors.push_back(render::RingColor(r));
-        scene.legend.push_back({render::LegendEntry::Kind::kPoint, render::RingColor(0),
-                                "scan points (colour = ring)"});
-    } else {
-        std::vector<double> value;
-        std::string title;
-        if (mode == ColorMode::kIntensity) {
-            value.assign(scan.intensity.begin(), scan.intensity.end());
-            title = "intensity";
-        } else {
-            if (estimates.empty()) throw UsageError("--color error needs an --estimate");
-            const Eigen::Isometry3d T_est = InterpolatePose(estimates[0].poses, scan.t_start);
-            for (std::size_t i = 0; i < points.size(); ++i) {
-                points[i] = T_est * scan.points_lidar[i];
-                value.push_back((points[i] - scan.points[i]).norm());
-            }
-            title = "point error [m], " + estimates[0].name;
-        }
-        const auto [lo, hi] = Range(value, mode == ColorMode::kError);
-        for (double x : value) colors.push_back(render::ScalarColor((x - lo) / (hi - lo)));
-        scene.color_bar = {true, title, lo, hi};
-    }
-    render::AddPoints(points, colors, size_px, scene);
 }
 
 Inputs LoadInputs(const Args& args) {
