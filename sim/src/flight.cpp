@@ -8,6 +8,12 @@
 
 namespace spanbench::sim {
 
+namespace {
+constexpr double kPeak = 1.875;  // peak of d/du (10u³ − 15u⁴ + 6u⁵)
+constexpr double kGravity = 9.80665;
+constexpr double kTiltHalfWindow = 0.25;  // [s] attitude follows the 0.5 s mean acceleration
+}  // namespace
+
 SpeedProfile::SpeedProfile(double length_m, double cruise_mps, double max_accel_mps2,
                            const std::vector<double>& stops_m, double hover_s) {
     std::vector<double> stops = {0.0};
@@ -20,9 +26,10 @@ SpeedProfile::SpeedProfile(double length_m, double cruise_mps, double max_accel_
     for (std::size_t i = 0; i + 1 < stops.size(); ++i) {
         const double a = stops[i], d = stops[i + 1] - stops[i];
         if (d <= 0.0) continue;
-        // A cosine ramp 0 → v takes T = πv/(2·a_max) over v·T/2; shorten v when d is too short.
-        const double v = std::min(cruise_mps, std::sqrt(2.0 * max_accel_mps2 * d / M_PI));
-        const double T_ramp = M_PI * v / (2.0 * max_accel_mps2);
+        // A quintic ramp 0 → v peaks at 1.875·v/T, takes T = 1.875·v/a_max and covers v·T/2;
+        // shorten v when the segment is too short for two ramps.
+        const double v = std::min(cruise_mps, std::sqrt(max_accel_mps2 * d / kPeak));
+        const double T_ramp = kPeak * v / max_accel_mps2;
         const double d_ramp = 0.5 * v * T_ramp;
         const double T_cruise = std::max(0.0, (d - 2.0 * d_ramp) / v);
         pieces_.push_back({t, T_ramp, a, 0.0, v});
@@ -41,23 +48,27 @@ SpeedProfile::SpeedProfile(double length_m, double cruise_mps, double max_accel_
 
 double SpeedProfile::duration_s() const { return pieces_.back().t0 + pieces_.back().T; }
 
-void SpeedProfile::At(double t, double* s, double* v, double* a) const {
+void SpeedProfile::At(double t, double* s, double* v, double* a, double* j) const {
     t = std::clamp(t, 0.0, duration_s());
     auto it = std::upper_bound(pieces_.begin(), pieces_.end(), t,
                                [](double x, const Piece& p) { return x < p.t0; });
     const Piece& p = *(it == pieces_.begin() ? it : it - 1);
     const double tau = std::clamp(t - p.t0, 0.0, p.T);
     const double dv = p.v1 - p.v0;
+    double jerk = 0.0;
     if (p.T <= 0.0 || dv == 0.0) {
         *s = p.s0 + p.v0 * tau;
         *v = p.v0;
         *a = 0.0;
-        return;
+    } else {
+        // Minimum-jerk blend 10u³ − 15u⁴ + 6u⁵: acceleration and jerk vanish at both ends.
+        const double u = tau / p.T, u2 = u * u, u3 = u2 * u;
+        *s = p.s0 + p.v0 * tau + dv * p.T * (2.5 * u2 * u2 - 3.0 * u2 * u3 + u3 * u3);
+        *v = p.v0 + dv * (10.0 * u3 - 15.0 * u2 * u2 + 6.0 * u2 * u3);
+        *a = dv / p.T * (30.0 * u2 - 60.0 * u3 + 30.0 * u2 * u2);
+        jerk = dv / (p.T * p.T) * (60.0 * u - 180.0 * u2 + 120.0 * u3);
     }
-    const double w = M_PI / p.T;
-    *s = p.s0 + p.v0 * tau + 0.5 * dv * (tau - std::sin(w * tau) / w);
-    *v = p.v0 + 0.5 * dv * (1.0 - std::cos(w * tau));
-    *a = 0.5 * dv * w * std::sin(w * tau);
+    if (j) *j = jerk;
 }
 
 namespace {
@@ -171,33 +182,91 @@ SpeedProfile BuildPath(const worlds::World& world, const FlightConfig& c, CubicS
 }  // namespace
 
 FlightTrajectory::FlightTrajectory(const worlds::World& world, const FlightConfig& config)
-    : speed_(BuildPath(world, config, &x_, &y_, &z_)) {
+    : speed_(BuildPath(world, config, &x_, &y_, &z_)), tilt_(config.tilt_with_acceleration) {
     duration_ = config.duration_s > 0.0 ? std::min(config.duration_s, speed_.duration_s())
                                         : speed_.duration_s();
 }
 
 double FlightTrajectory::duration_s() const { return duration_; }
 
-BodyState FlightTrajectory::At(double t) const {
-    double s = 0, v = 0, a = 0;
-    speed_.At(t, &s, &v, &a);
+FlightTrajectory::Kinematics FlightTrajectory::Evaluate(double t) const {
+    double s = 0, v = 0, a = 0, j = 0;
+    speed_.At(t, &s, &v, &a, &j);
     double p[3], d1[3], d2[3], d3[3];
     x_.Evaluate(s, &p[0], &d1[0], &d2[0], &d3[0]);
     y_.Evaluate(s, &p[1], &d1[1], &d2[1], &d3[1]);
     z_.Evaluate(s, &p[2], &d1[2], &d2[2], &d3[2]);
-    const Eigen::Vector3d P(p[0], p[1], p[2]), P1(d1[0], d1[1], d1[2]), P2(d2[0], d2[1], d2[2]);
-    BodyState st;
+    const Eigen::Vector3d P1(d1[0], d1[1], d1[2]), P2(d2[0], d2[1], d2[2]), P3(d3[0], d3[1], d3[2]);
+    Kinematics k;
+    k.p = Eigen::Vector3d(p[0], p[1], p[2]);
+    k.v = P1 * v;
+    k.a = P2 * (v * v) + P1 * a;
+    k.j = P3 * (v * v * v) + 3.0 * P2 * (v * a) + P1 * j;
     // Yaw follows the horizontal tangent: ψ = atan2(y', x'), dψ/ds = (x'y'' − y'x'')/(x'² + y'²).
     const double N = d1[0] * d2[1] - d1[1] * d2[0], D = d1[0] * d1[0] + d1[1] * d1[1];
     const double dN = d1[0] * d3[1] - d1[1] * d3[0], dD = 2.0 * (d1[0] * d2[0] + d1[1] * d2[1]);
     const double psi_s = N / D, psi_ss = (dN * D - N * dD) / (D * D);
-    const double yaw = std::atan2(d1[1], d1[0]);
-    st.T_world_body.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    st.T_world_body.translation() = P;
-    st.velocity_world = P1 * v;
-    st.acceleration_world = P2 * (v * v) + P1 * a;
-    st.angular_velocity_body = Eigen::Vector3d(0, 0, psi_s * v);
-    st.angular_acceleration_body = Eigen::Vector3d(0, 0, psi_ss * v * v + psi_s * a);
+    k.yaw = std::atan2(d1[1], d1[0]);
+    k.yaw_rate = psi_s * v;
+    k.yaw_accel = psi_ss * v * v + psi_s * a;
+    return k;
+}
+
+void FlightTrajectory::Attitude(double t, const Kinematics& k, Eigen::Matrix3d* R,
+                                Eigen::Vector3d* w) const {
+    const Eigen::Vector3d xc(std::cos(k.yaw), std::sin(k.yaw), 0.0);
+    const Eigen::Vector3d dxc =
+        k.yaw_rate * Eigen::Vector3d(-std::sin(k.yaw), std::cos(k.yaw), 0.0);
+    // Thrust axis z_b ∥ ā − g, with ā the acceleration averaged over ±kTiltHalfWindow:
+    // ā = (v(t+Δ) − v(t−Δ))/2Δ and dā/dt = (a(t+Δ) − a(t−Δ))/2Δ are continuous, so ω is too.
+    const Kinematics kp = Evaluate(t + kTiltHalfWindow), km = Evaluate(t - kTiltHalfWindow);
+    const Eigen::Vector3d f =
+        (kp.v - km.v) / (2.0 * kTiltHalfWindow) + Eigen::Vector3d(0.0, 0.0, kGravity);
+    const Eigen::Vector3d df = (kp.a - km.a) / (2.0 * kTiltHalfWindow);
+    const double nf = f.norm();
+    const Eigen::Vector3d z = f / nf, dz = (df - z * z.dot(df)) / nf;
+    // x_b keeps the yaw heading: y_b ⟂ (z_b, heading), x_b = y_b × z_b.
+    const Eigen::Vector3d u = z.cross(xc), du = dz.cross(xc) + z.cross(dxc);
+    const double nu = u.norm();
+    const Eigen::Vector3d y = u / nu, dy = (du - y * y.dot(du)) / nu;
+    const Eigen::Vector3d x = y.cross(z), dx = dy.cross(z) + y.cross(dz);
+    R->col(0) = x, R->col(1) = y, R->col(2) = z;
+    Eigen::Matrix3d dR;
+    dR.col(0) = dx, dR.col(1) = dy, dR.col(2) = dz;
+    const Eigen::Matrix3d W = R->transpose() * dR;  // [ω]× in the body frame
+    *w = 0.5 * Eigen::Vector3d(W(2, 1) - W(1, 2), W(0, 2) - W(2, 0), W(1, 0) - W(0, 1));
+}
+
+BodyState FlightTrajectory::Motion(double t) const {
+    const Kinematics k = Evaluate(t);
+    BodyState st;
+    st.T_world_body.translation() = k.p;
+    st.velocity_world = k.v;
+    st.acceleration_world = k.a;
+    if (tilt_) {
+        Eigen::Matrix3d R;
+        Attitude(t, k, &R, &st.angular_velocity_body);
+        st.T_world_body.linear() = R;
+    } else {
+        st.T_world_body.linear() =
+            Eigen::AngleAxisd(k.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        st.angular_velocity_body = Eigen::Vector3d(0, 0, k.yaw_rate);
+        st.angular_acceleration_body = Eigen::Vector3d(0, 0, k.yaw_accel);
+    }
+    return st;
+}
+
+BodyState FlightTrajectory::At(double t) const {
+    BodyState st = Motion(t);
+    if (tilt_) {
+        // α from the analytic ω at t ± h (it would need the snap, which is piecewise).
+        const double h = 1e-4;
+        Eigen::Matrix3d R;
+        Eigen::Vector3d wp, wm;
+        Attitude(t + h, Evaluate(t + h), &R, &wp);
+        Attitude(t - h, Evaluate(t - h), &R, &wm);
+        st.angular_acceleration_body = (wp - wm) / (2.0 * h);
+    }
     return st;
 }
 

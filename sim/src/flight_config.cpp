@@ -46,6 +46,7 @@ FlightConfig LoadFlightConfig(config::Reader& r) {
     r.Check(c.smoothing_m >= 0.0 && c.smoothing_m <= 200.0, "smoothing_m", "in [0, 200]");
     r.Optional("duration_s", &c.duration_s);
     r.Check(c.duration_s >= 0.0, "duration_s", ">= 0");
+    r.Optional("tilt_with_acceleration", &c.tilt_with_acceleration);
     r.Optional("seed", &c.seed);
     if (r.Has("faults")) {
         config::Reader f = r.Child("faults");
@@ -75,6 +76,7 @@ YAML::Node FlightConfigToYaml(const FlightConfig& c) {
     n["lead_m"] = c.lead_m;
     n["smoothing_m"] = c.smoothing_m;
     n["duration_s"] = c.duration_s;
+    n["tilt_with_acceleration"] = c.tilt_with_acceleration;
     n["seed"] = c.seed;
     n["faults"] = FaultConfigToYaml(c.faults);
     return n;

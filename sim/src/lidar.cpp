@@ -15,6 +15,7 @@ namespace spanbench::sim {
 
 namespace {
 constexpr int kSequencesPerChunk = 16;
+constexpr std::int64_t kPoseStride = 4;
 constexpr std::uint64_t kFrameLossStream = 0x6c6f737300000000ull;  // "loss"
 }  // namespace
 
@@ -44,7 +45,7 @@ LidarSimulator::LidarSimulator(const WorldScene& scene, const LidarConfig& lidar
 }
 
 LidarSimulator::SequencePose LidarSimulator::PoseAt(const Trajectory& trajectory, double t) const {
-    const BodyState s = trajectory.At(t);
+    const BodyState s = trajectory.Motion(t);
     const Eigen::Matrix3d R_wb = s.T_world_body.linear();
     SequencePose P;
     const Eigen::Isometry3d T = s.T_world_body * lidar_.T_body_lidar;
@@ -98,31 +99,48 @@ std::vector<Scan> LidarSimulator::Simulate(const Trajectory& trajectory, int fir
     }
     std::vector<std::vector<ScanPoint>> parts(tasks.size());
     // Each task fills its own point list; lists are joined in task order (thread-independent).
-    tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, tasks.size()),
-        [&](const tbb::blocked_range<std::size_t>& r) {
-            RTCIntersectContext context;
-            rtcInitIntersectContext(&context);
-            if (n_sub > 1) context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-            std::vector<SubHit> hits;
-            hits.reserve(16);
-            for (std::size_t t = r.begin(); t != r.end(); ++t) {
-                const Task& job = tasks[t];
-                const Scan& scan = scans[job.scan];
-                for (std::int64_t j = job.jb; j < job.je; ++j) {
-                    const double t_seq = j * lidar_.sequence_period_s();
-                    const double az = 2.0 * M_PI * std::fmod(lidar_.rotation_hz * t_seq, 1.0);
-                    SimulateSequence(PoseAt(trajectory, t_seq), az, j - job.j0, scan.frame,
-                                     t_seq - scan.t_start, &context, hits, parts[t]);
-                }
-            }
-        });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tasks.size()),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                          RTCIntersectContext context;
+                          rtcInitIntersectContext(&context);
+                          if (n_sub > 1) context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+                          std::vector<SubHit> hits;
+                          hits.reserve(16);
+                          for (std::size_t t = r.begin(); t != r.end(); ++t) {
+                              const Task& job = tasks[t];
+                              const Scan& scan = scans[job.scan];
+                              SimulateChunk(trajectory, job.j0, job.jb, job.je, scan.frame,
+                                            scan.t_start, &context, hits, parts[t]);
+                          }
+                      });
     for (std::size_t t = 0; t < tasks.size(); ++t) {
         std::vector<ScanPoint>& pts = scans[tasks[t].scan].points;
         pts.insert(pts.end(), parts[t].begin(), parts[t].end());
     }
     for (Scan& scan : scans) scan.stats.points = static_cast<std::int64_t>(scan.points.size());
     return scans;
+}
+
+void LidarSimulator::SimulateChunk(const Trajectory& trajectory, std::int64_t j0, std::int64_t jb,
+                                   std::int64_t je, int frame, double t_start,
+                                   RTCIntersectContext* context, std::vector<SubHit>& hits,
+                                   std::vector<ScanPoint>& out) const {
+    const double period = lidar_.sequence_period_s();
+    std::int64_t anchor = -1;
+    SequencePose P;
+    for (std::int64_t j = jb; j < je; ++j) {
+        // The exact pose every kPoseStride sequences (aligned in absolute time, so independent
+        // of chunking), propagated to each firing: < 1e-7 m and < 1e-9 rad over 221 µs.
+        const std::int64_t a = j - j % kPoseStride;
+        if (a != anchor) {
+            anchor = a;
+            P = PoseAt(trajectory, a * period);
+        }
+        const double t_seq = j * period;
+        const double az = 2.0 * M_PI * std::fmod(lidar_.rotation_hz * t_seq, 1.0);
+        SimulateSequence(P, (j - a) * period, az, j - j0, frame, t_seq - t_start, context, hits,
+                         out);
+    }
 }
 
 std::vector<WorldRay> LidarSimulator::CollectRays(const Trajectory& trajectory, int frame) const {
@@ -133,12 +151,14 @@ std::vector<WorldRay> LidarSimulator::CollectRays(const Trajectory& trajectory, 
     rays.reserve(static_cast<std::size_t>(j1 - j0) * n_lasers);
     for (std::int64_t j = j0; j < j1; ++j) {
         const double t_seq = j * lidar_.sequence_period_s();
-        const SequencePose P = PoseAt(trajectory, t_seq);
+        const std::int64_t anchor = j - j % kPoseStride;  // as SimulateChunk
+        const SequencePose P = PoseAt(trajectory, anchor * lidar_.sequence_period_s());
+        const double age = t_seq - anchor * lidar_.sequence_period_s();
         const double az = 2.0 * M_PI * std::fmod(lidar_.rotation_hz * t_seq, 1.0);
         const double ca = std::cos(az), sa = std::sin(az);
         for (int l = 0; l < n_lasers; ++l) {
             const Laser& L = lasers_[l];
-            const double dt = l * lidar_.laser_period_s();
+            const double dt = age + l * lidar_.laser_period_s();
             const double c = ca * L.cos_daz - sa * L.sin_daz;
             const double s = sa * L.cos_daz + ca * L.sin_daz;
             const Eigen::Vector3d o = P.Origin(Eigen::Vector3d(0.0, 0.0, L.offset_z), dt);

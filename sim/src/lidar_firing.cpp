@@ -64,9 +64,9 @@ void CastPacket(const WorldScene& scene, RTCIntersectContext* context, const Eig
 
 }  // namespace
 
-void LidarSimulator::SimulateSequence(const SequencePose& P, double azimuth, std::int64_t sequence,
-                                      int frame, double t_offset, RTCIntersectContext* context,
-                                      std::vector<SubHit>& hits,
+void LidarSimulator::SimulateSequence(const SequencePose& P, double age, double azimuth,
+                                      std::int64_t sequence, int frame, double t_offset,
+                                      RTCIntersectContext* context, std::vector<SubHit>& hits,
                                       std::vector<ScanPoint>& out) const {
     const int n = lidar_.lasers();
     const float tfar = static_cast<float>(lidar_.max_range_m);
@@ -80,7 +80,7 @@ void LidarSimulator::SimulateSequence(const SequencePose& P, double azimuth, std
         for (int i = 0; i < m; ++i) {
             // Laser l fires l·2.304 µs after the sequence; azimuth grows clockwise from above.
             const Laser& L = lasers_[l0 + i];
-            const double dt = (l0 + i) * lidar_.laser_period_s();
+            const double dt = age + (l0 + i) * lidar_.laser_period_s();
             cos_az[i] = ca * L.cos_daz - sa * L.sin_daz;
             sin_az[i] = sa * L.cos_daz + ca * L.sin_daz;
             d_s[i] = Eigen::Vector3d(L.cos_el * cos_az[i], -L.cos_el * sin_az[i], L.sin_el);
@@ -97,7 +97,8 @@ void LidarSimulator::SimulateSequence(const SequencePose& P, double azimuth, std
             if (single) {
                 if (got[i]) hits.push_back(res[i]);
             } else {
-                CastFootprint(P, l, cos_az[i], sin_az[i], orgs[i], dirs[i], context, hits);
+                CastFootprint(P, l, age + l * lidar_.laser_period_s(), cos_az[i], sin_az[i],
+                              orgs[i], dirs[i], context, hits);
             }
             // Firings without a hit still pass: outliers may appear there.
             const std::uint64_t ray = static_cast<std::uint64_t>(sequence) * n + l;
@@ -107,12 +108,12 @@ void LidarSimulator::SimulateSequence(const SequencePose& P, double azimuth, std
     }
 }
 
-void LidarSimulator::CastFootprint(const SequencePose& P, int laser, double cos_az, double sin_az,
-                                   const Eigen::Vector3d& org, const Eigen::Vector3d& dir,
-                                   RTCIntersectContext* context, std::vector<SubHit>& hits) const {
+void LidarSimulator::CastFootprint(const SequencePose& P, int laser, double dt, double cos_az,
+                                   double sin_az, const Eigen::Vector3d& org,
+                                   const Eigen::Vector3d& dir, RTCIntersectContext* context,
+                                   std::vector<SubHit>& hits) const {
     // Sub-ray offsets along the azimuth and elevation directions of the beam.
     const Laser& L = lasers_[laser];
-    const double dt = laser * lidar_.laser_period_s();
     const Eigen::Vector3d e_az = P.Rotate(Eigen::Vector3d(-sin_az, -cos_az, 0.0), dt);
     const Eigen::Vector3d e_el =
         P.Rotate(Eigen::Vector3d(-L.sin_el * cos_az, L.sin_el * sin_az, L.cos_el), dt);

@@ -86,8 +86,8 @@ RecordResult RecordFlight(const worlds::World& world, const RecordOptions& o) {
             r.points += scan.stats.points;
             if (scan.lost) r.lost_frames.push_back(scan.frame);
             WritePcd(ScanPath(o.out_dir, scan.frame), scan.points);
-            groundtruth.push_back(
-                {scan.t_start, trajectory.At(scan.t_start).T_world_body * o.lidar.T_body_lidar});
+            groundtruth.push_back({scan.t_start, trajectory.Motion(scan.t_start).T_world_body *
+                                                     o.lidar.T_body_lidar});
             if (o.progress) o.progress(scan.frame + 1, frames);
         }
     }
@@ -96,7 +96,7 @@ RecordResult RecordFlight(const worlds::World& world, const RecordOptions& o) {
     std::vector<io::StampedPose> dense;
     dense.reserve(imu.size());
     for (const ImuRecord& s : imu) {
-        dense.push_back({s.t, trajectory.At(s.t).T_world_body * o.lidar.T_body_lidar});
+        dense.push_back({s.t, trajectory.Motion(s.t).T_world_body * o.lidar.T_body_lidar});
     }
     io::WriteTum((fs::path(o.out_dir) / "groundtruth.tum").string(), groundtruth);
     io::WriteTum((fs::path(o.out_dir) / "trajectory.tum").string(), dense);

@@ -89,14 +89,39 @@ TEST(Flight, HoversAtInnerTowers) {
     const FlightTrajectory with(world, c);
     const FlightTrajectory without(world, Inspection());
     EXPECT_GT(with.duration_s(), without.duration_s() + 4.0);
-    double still = 0.0;  // time spent at < 1 mm/s near the middle tower
+    double still = 0.0;  // time spent at rest near the middle tower
     for (double t = 0; t < with.duration_s(); t += 0.01) {
         const BodyState s = with.At(t);
         const double d =
             (s.T_world_body.translation().head<2>() - world.towers[1].base.head<2>()).norm();
-        if (s.velocity_world.norm() < 1e-3 && d < 25.0) still += 0.01;
+        if (s.velocity_world.norm() == 0.0 && d < 25.0) still += 0.01;
     }
-    EXPECT_NEAR(still, 4.0, 0.3);
+    EXPECT_NEAR(still, 4.0, 0.02);
+}
+
+TEST(Flight, BodyTiltsWithTheAccelerationAndRatesMatchTheRotation) {
+    const worlds::World world = test::MiniCorridor();
+    const FlightTrajectory traj(world, Inspection(40.0));
+    // Mid take-off ramp: pitched forward by ≈ atan(a/g); at cruise: level.
+    double t_peak = 0.0, a_peak = 0.0;
+    for (double t = 0.0; t < 20.0; t += 0.01) {
+        const double a = traj.At(t).acceleration_world.norm();
+        if (a > a_peak) a_peak = a, t_peak = t;
+    }
+    const BodyState ramp = traj.At(t_peak);
+    const Eigen::Vector3d z_b = ramp.T_world_body.linear().col(2);
+    EXPECT_NEAR(std::acos(z_b.z()), std::atan(a_peak / 9.80665), 2e-3);
+    EXPECT_GT(z_b.dot(ramp.velocity_world.normalized()), 0.0);  // thrust leans into the motion
+    const Eigen::Vector3d z_cruise = traj.At(0.35 * traj.duration_s()).T_world_body.linear().col(2);
+    EXPECT_NEAR(z_cruise.z(), 1.0, 1e-6);
+    // ω_body = vee(Rᵀ Ṙ), checked against the rotation itself over ±1 ms.
+    for (double t = 1.0; t < traj.duration_s() - 1.0; t += 1.3) {
+        const Eigen::Matrix3d Rm = traj.At(t - 1e-3).T_world_body.linear();
+        const Eigen::Matrix3d Rp = traj.At(t + 1e-3).T_world_body.linear();
+        const Eigen::AngleAxisd d(Rm.transpose() * Rp);
+        const Eigen::Vector3d w_fd = d.angle() * d.axis() / 2e-3;
+        ASSERT_LT((w_fd - traj.At(t).angular_velocity_body).norm(), 1e-5) << t;
+    }
 }
 
 TEST(Flight, BadConfigNamesFileLineAndKey) {

@@ -1,6 +1,6 @@
 // Flights along the corridor (configs/flights/*.yaml): an inspection pass beside the outer phase
-// or a corridor pass over the line, smooth in position (C² path, C¹ speed profile), yaw
-// following the line, optional hover at towers.
+// or a corridor pass over the line, smooth in position (C² path, minimum-jerk speed ramps), yaw
+// following the line, body tilted with the acceleration, optional hover at towers.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -39,6 +39,9 @@ struct FlightConfig {
     double lead_m = 20.0;       ///< straight extension before the first / after the last tower
     double smoothing_m = 40.0;  ///< moving-average window that rounds corners and tower cusps
     double duration_s = 0.0;    ///< 0: the whole path
+    /// Tilt the body with the acceleration (thrust axis ∥ ā − g, ā = mean acceleration over
+    /// 0.5 s) as a multirotor does; false keeps it level (yaw only).
+    bool tilt_with_acceleration = true;
     std::uint64_t seed = 1;
     FaultConfig faults;
 };
@@ -47,15 +50,15 @@ FlightConfig LoadFlightConfig(config::Reader& reader);
 FlightConfig LoadFlightConfigFile(const std::string& path);
 YAML::Node FlightConfigToYaml(const FlightConfig& config);
 
-/// Cosine-blend speed profile over path length: v(τ) = v0 + (v1 − v0)(1 − cos(πτ/T))/2 in each
-/// ramp, so the acceleration is continuous and zero at the ends of every ramp.
+/// Speed profile over path length with minimum-jerk ramps v(τ) = v0 + (v1 − v0)(10u³ − 15u⁴ +
+/// 6u⁵), u = τ/T: acceleration and jerk are continuous and zero at the ends of every ramp.
 class SpeedProfile {
   public:
     /// Stops (v = 0, with their hover time) at 0, at each of `stops_m`, and at `length_m`.
     SpeedProfile(double length_m, double cruise_mps, double max_accel_mps2,
                  const std::vector<double>& stops_m, double hover_s);
-    /// Path position, speed and acceleration along the path at time t.
-    void At(double t, double* s, double* v, double* a) const;
+    /// Path position, speed, acceleration and jerk along the path at time t.
+    void At(double t, double* s, double* v, double* a, double* j = nullptr) const;
     double duration_s() const;
 
   private:
@@ -72,12 +75,22 @@ class FlightTrajectory : public Trajectory {
     FlightTrajectory(const worlds::World& world, const FlightConfig& config);
 
     BodyState At(double t) const override;
+    BodyState Motion(double t) const override;
     double duration_s() const override;
     double path_length_m() const { return x_.back(); }
 
   private:
+    struct Kinematics {
+        Eigen::Vector3d p, v, a, j;  ///< position and its first three time derivatives
+        double yaw, yaw_rate, yaw_accel;
+    };
+    Kinematics Evaluate(double t) const;
+    /// Tilted body rotation and its body-frame angular velocity (analytic) at t.
+    void Attitude(double t, const Kinematics& k, Eigen::Matrix3d* R, Eigen::Vector3d* w) const;
+
     CubicSpline x_, y_, z_;
     SpeedProfile speed_;
+    bool tilt_ = true;
     double duration_ = 0.0;
 };
 

@@ -75,14 +75,19 @@ class LidarSimulator {
         }
     };
     SequencePose PoseAt(const Trajectory& trajectory, double t) const;
+    /// Sequences [jb, je) of the frame whose first sequence is j0.
+    void SimulateChunk(const Trajectory& trajectory, std::int64_t j0, std::int64_t jb,
+                       std::int64_t je, int frame, double t_start, RTCIntersectContext* context,
+                       std::vector<SubHit>& hits, std::vector<ScanPoint>& out) const;
     void SequenceRange(int frame, std::int64_t* first, std::int64_t* end) const;
     /// All firings of one sequence (16 lasers, 55.296 µs): single-ray mode casts them as 16-wide
     /// packets, divergence mode casts each footprint as one packet.
-    void SimulateSequence(const SequencePose& P, double azimuth, std::int64_t sequence, int frame,
-                          double t_offset, RTCIntersectContext* context, std::vector<SubHit>& hits,
-                          std::vector<ScanPoint>& out) const;
+    /// `age`: time since P was evaluated; firings are propagated from P to their own time.
+    void SimulateSequence(const SequencePose& P, double age, double azimuth, std::int64_t sequence,
+                          int frame, double t_offset, RTCIntersectContext* context,
+                          std::vector<SubHit>& hits, std::vector<ScanPoint>& out) const;
     /// Divergence mode: the sub-rays of one firing as one 8- or 16-wide packet.
-    void CastFootprint(const SequencePose& P, int laser, double cos_az, double sin_az,
+    void CastFootprint(const SequencePose& P, int laser, double dt, double cos_az, double sin_az,
                        const Eigen::Vector3d& org, const Eigen::Vector3d& dir,
                        RTCIntersectContext* context, std::vector<SubHit>& hits) const;
     /// Returns of one firing → noisy, quantised, fault-filtered points in the sensor frame.

@@ -17,6 +17,9 @@ class Trajectory {
   public:
     virtual ~Trajectory() = default;
     virtual BodyState At(double t) const = 0;
+    /// Like At, but angular_acceleration_body may be left zero: the cheaper call the lidar
+    /// makes once per firing sequence.
+    virtual BodyState Motion(double t) const { return At(t); }
     virtual double duration_s() const = 0;
 };
 
