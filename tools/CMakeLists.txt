@@ -15,5 +15,5 @@ target_include_directories(spanbench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(spanbench PRIVATE spanbench_worlds spanbench_sim)
 spanbench_configure_target(spanbench)
 target_sources(spanbench PRIVATE cli/render_cmd.cpp cli/render_flight.cpp cli/plot_cmd.cpp
-                                 cli/bench_render_cmd.cpp cli/render_scan.cpp)
+                                 cli/bench_render_cmd.cpp cli/render_scan.cpp cli/snapshot.cpp)
 target_link_libraries(spanbench PRIVATE spanbench_render spanbench_plot)

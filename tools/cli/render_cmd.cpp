@@ -13,10 +13,9 @@
 #include "commands.hpp"
 #include "render_flight.hpp"
 #include "render_scan.hpp"
+#include "snapshot.hpp"
 #include "spanbench/render/renderer.hpp"
-#include "spanbench/render/scene_builder.hpp"
 #include "spanbench/render/video.hpp"
-#include "spanbench/render/views.hpp"
 #include "spanbench/worlds/generator.hpp"
 
 namespace spanbench::cli {
@@ -62,16 +61,9 @@ Eigen::Vector3d ParseVector(const std::string& name, const std::string& v) {
 
 struct Inputs {
     worlds::World world;
-    render::Scene world_scene;  ///< built once (BuildWorldScene); video frames start from a copy
     std::unique_ptr<sim::FlightReader> flight;
     std::vector<Estimate> estimates;
 };
-
-std::vector<Eigen::Vector3d> Positions(const std::vector<io::StampedPose>& poses) {
-    std::vector<Eigen::Vector3d> out;
-    for (const auto& p : poses) out.push_back(p.T.translation());
-    return out;
-}
 
 Inputs LoadInputs(const Args& args) {
     Inputs in;
@@ -101,114 +93,27 @@ Inputs LoadInputs(const Args& args) {
     return in;
 }
 
-render::Camera MakeCamera(const Args& args, const Inputs& in, const std::string& view,
-                          const WorldScan* scan, double aspect) {
-    render::Camera cam;
-    if (view == "chase") {
-        if (scan == nullptr) throw UsageError("--view chase needs --flight");
-        // Heading from the ground-truth motion around the frame (the LiDAR may be tilted).
-        const auto& gt = in.flight->groundtruth();
-        const Eigen::Vector3d p = scan->T_world_lidar.translation();
-        Eigen::Vector3d heading = scan->T_world_lidar.linear().col(0);
-        if (gt.size() >= 2) {
-            const Eigen::Vector3d a = InterpolatePose(gt, scan->t_start - 0.5).translation();
-            const Eigen::Vector3d b = InterpolatePose(gt, scan->t_start + 0.5).translation();
-            if ((b - a).head<2>().norm() > 0.2) heading = b - a;
-        }
-        cam = render::ChaseCamera(p, heading);
-    } else if (view == "top") {
-        std::vector<Eigen::Vector3d> extra;
-        if (in.flight) extra = Positions(in.flight->groundtruth());
-        cam = render::TopCamera(in.world, extra, aspect);
-        if (args.Has("extent-m")) {
-            // A close-up: `extent-m` wide, centred on the UAV (or the corridor's centre).
-            const double extent = args.GetDouble("extent-m", 0.0);
-            if (!(extent > 1.0)) throw UsageError("--extent-m must be > 1");
-            const Eigen::Vector3d shift =
-                scan != nullptr
-                    ? Eigen::Vector3d(scan->T_world_lidar.translation().x() - cam.target.x(),
-                                      scan->T_world_lidar.translation().y() - cam.target.y(), 0.0)
-                    : Eigen::Vector3d::Zero();
-            cam.eye += shift, cam.target += shift;
-            cam.ortho_height_m = extent / aspect;
-        }
-    } else if (view == "side") {
-        const int span = args.GetInt("span", 0);
-        try {
-            cam = render::SideCamera(in.world, span, aspect);
-        } catch (const std::out_of_range& e) {
-            throw UsageError(std::string("--span: ") + e.what());
-        }
-    } else {
-        throw UsageError("--view must be chase, top or side, got '" + view + "'");
+SnapshotSpec SpecFromArgs(const Args& args) {
+    SnapshotSpec spec;
+    spec.view = args.Get("view", "chase");
+    spec.frame = args.GetInt("frame", 0);
+    spec.span = args.GetInt("span", 0);
+    spec.color = ParseColor(args.Get("color", "label"));
+    spec.point_size_px = static_cast<float>(args.GetDouble("point-size", 3.0));
+    spec.extent_m = args.GetDouble("extent-m", 0.0);
+    if (args.Has("extent-m") && !(spec.extent_m > 1.0)) {
+        throw UsageError("--extent-m must be > 1");
     }
-    if (args.Has("eye") || args.Has("target")) {
-        cam.orthographic = false;
-        if (args.Has("eye")) cam.eye = ParseVector("eye", args.Get("eye", ""));
-        if (args.Has("target")) cam.target = ParseVector("target", args.Get("target", ""));
-        cam.near_m = 0.5;
-        cam.far_m = 6000.0;
-    }
-    cam.fov_y_deg = args.GetDouble("fov-deg", cam.fov_y_deg);
-    return cam;
-}
-
-// The world's batches, once, with the terrain as fine as the first camera can show.
-void BuildWorldScene(Inputs& in, const render::Camera& camera, int height_px) {
-    if (!in.world_scene.batches.empty()) return;
-    render::WorldStyle style;
-    style.terrain_stride = render::TerrainStride(camera, height_px, in.world.terrain.cell_m);
-    render::AddWorld(in.world, style, in.world_scene);
-}
-
-render::Scene MakeScene(const Args& args, const Inputs& in, const std::string& view,
-                        const WorldScan* scan, const render::Camera& camera, double aspect) {
-    render::Scene scene = in.world_scene;
-    if (view == "side") render::AddSection(in.world, camera, aspect, scene);
-    if (view != "chase") render::AddTowerLabels(in.world, scene);
-    if (in.flight) {
-        render::AddPolyline(Positions(in.flight->groundtruth()), render::TrajectoryColor(0), 2.0f,
-                            "ground truth", scene);
-    }
-    for (std::size_t i = 0; i < in.estimates.size(); ++i) {
-        render::AddPolyline(Positions(in.estimates[i].poses),
-                            render::TrajectoryColor(static_cast<int>(i) + 1), 2.0f,
-                            in.estimates[i].name, scene);
-    }
-    if (scan != nullptr) {
-        // Where each estimate puts the UAV at this scan: a dot in its trajectory's colour.
-        for (std::size_t i = 0; i < in.estimates.size(); ++i) {
-            const Eigen::Vector3d p =
-                InterpolatePose(in.estimates[i].poses, scan->t_start).translation();
-            render::AddPoints({p}, {render::TrajectoryColor(static_cast<int>(i) + 1)}, 7.0f, scene);
-        }
-        AddScan(*scan, ParseColor(args.Get("color", "label")), in.estimates,
-                static_cast<float>(args.GetDouble("point-size", 3.0)), scene);
-        // About 2 % of the image width in the orthographic views.
-        const double marker_m =
-            camera.orthographic ? std::max(1.0, 0.02 * camera.ortho_height_m * aspect) : 3.0;
-        render::AddUavMarker(scan->T_world_lidar, marker_m, scene);
-    }
-    std::string title = args.Get("title", "");
-    if (title.empty()) {
-        char buf[160];
-        if (scan != nullptr) {
-            std::snprintf(buf, sizeof(buf), "%s - %s view - frame %d (t = %.1f s)",
-                          in.world.recipe.name.c_str(), view.c_str(), args.GetInt("frame", 0),
-                          scan->t_start);
-        } else {
-            std::snprintf(buf, sizeof(buf), "%s - %s view", in.world.recipe.name.c_str(),
-                          view.c_str());
-        }
-        title = buf;
-    }
-    scene.title = title == "none" ? "" : title;
-    return scene;
+    if (args.Has("eye")) spec.eye = ParseVector("eye", args.Get("eye", ""));
+    if (args.Has("target")) spec.target = ParseVector("target", args.Get("target", ""));
+    spec.fov_y_deg = args.GetDouble("fov-deg", 0.0);
+    spec.title = args.Get("title", "");
+    return spec;
 }
 
 // Frames A..B-1 of the flight, one picture each, into an MJPEG AVI.
-int RenderVideo(const Args& args, Inputs& in, render::Renderer& renderer,
-                const render::RenderOptions& options) {
+int RenderVideo(const Args& args, const Inputs& in, Snapshots& snapshots, SnapshotSpec spec,
+                render::Renderer& renderer, const render::RenderOptions& options) {
     if (!in.flight) throw UsageError("--video needs --flight");
     const std::string range = args.Require("frames");
     int a = 0, b = 0;
@@ -219,21 +124,13 @@ int RenderVideo(const Args& args, Inputs& in, render::Renderer& renderer,
         throw UsageError("--frames expects A:B with 0 <= A < B <= " +
                          std::to_string(in.flight->frame_count()) + ", got '" + range + "'");
     }
-    const std::string view = args.Get("view", "chase");
-    const double aspect = static_cast<double>(options.width_px) / options.height_px;
     const std::string path = args.Get("video", "");
     render::VideoFile video(path, args.GetDouble("fps", 1.0 / in.flight->scan_period_s()),
                             options.width_px, options.height_px);
     for (int f = a; f < b; ++f) {
-        const WorldScan scan = LoadWorldScan(*in.flight, f);
-        const render::Camera camera = MakeCamera(args, in, view, &scan, aspect);
-        BuildWorldScene(in, camera, options.height_px);
-        render::Scene scene = MakeScene(args, in, view, &scan, camera, aspect);
-        char title[160];
-        std::snprintf(title, sizeof(title), "%s - %s view - frame %d (t = %.1f s)",
-                      in.world.recipe.name.c_str(), view.c_str(), f, scan.t_start);
-        if (args.Get("title", "").empty()) scene.title = title;
-        video.Write(renderer.Render(scene, camera, options));
+        spec.frame = f;
+        const Snapshots::Picture pic = snapshots.Build(spec, options);
+        video.Write(renderer.Render(pic.scene, pic.camera, pic.options));
         if (::isatty(2)) std::fprintf(stderr, "\rrendering frame %d of %d", f - a + 1, b - a);
     }
     video.Close();
@@ -247,7 +144,6 @@ double Ms(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::ti
 }
 
 int Render(const Args& args) {
-    const std::string view = args.Get("view", "chase");
     const std::string out = args.Has("video") ? args.Get("out", "") : args.Require("out");
     render::RenderOptions options;
     options.width_px = args.GetInt("width", 1280);
@@ -260,7 +156,6 @@ int Render(const Args& args) {
     if (options.supersample < 1 || options.supersample > 4) {
         throw UsageError("--supersample must be 1..4");
     }
-    ParseColor(args.Get("color", "label"));
     render::ContextOptions context;
     try {
         context.backend = render::ParseBackend(args.Get("backend", "auto"));
@@ -269,38 +164,29 @@ int Render(const Args& args) {
     }
 
     const auto t0 = std::chrono::steady_clock::now();
-    Inputs in = LoadInputs(args);
-    const double aspect = static_cast<double>(options.width_px) / options.height_px;
-    if (view == "chase") options.fog_start_m = 400.0, options.fog_end_m = 3000.0;
+    const SnapshotSpec spec = SpecFromArgs(args);
+    const Inputs in = LoadInputs(args);
+    Snapshots snapshots(in.world, in.flight.get(), in.estimates);
     render::Renderer renderer(context);
     if (!renderer.context().fallback_reason().empty()) {
         std::fprintf(stderr, "spanbench render: fell back to %s (%s)\n",
                      render::BackendName(renderer.context().backend()),
                      renderer.context().fallback_reason().c_str());
     }
-    if (args.Has("video")) return RenderVideo(args, in, renderer, options);
+    if (args.Has("video")) return RenderVideo(args, in, snapshots, spec, renderer, options);
 
-    std::unique_ptr<WorldScan> scan;
-    if (in.flight) {
-        const int frame = args.GetInt("frame", 0);
-        if (frame < 0 || frame >= in.flight->frame_count()) {
-            throw UsageError("--frame " + std::to_string(frame) + ": the flight has " +
-                             std::to_string(in.flight->frame_count()) + " frames");
-        }
-        scan = std::make_unique<WorldScan>(LoadWorldScan(*in.flight, frame));
-    }
-    const render::Camera camera = MakeCamera(args, in, view, scan.get(), aspect);
-    BuildWorldScene(in, camera, options.height_px);
-    const render::Scene scene = MakeScene(args, in, view, scan.get(), camera, aspect);
+    const Snapshots::Picture pic = snapshots.Build(spec, options);
+    const render::Scene& scene = pic.scene;
+    const render::Camera& camera = pic.camera;
     const auto t1 = std::chrono::steady_clock::now();
-    render::Image image = renderer.Render(scene, camera, options);
+    render::Image image = renderer.Render(scene, camera, pic.options);
     const auto t2 = std::chrono::steady_clock::now();
     const int repeat = args.GetInt("repeat", 0);
     if (repeat > 0) {
         double total = 0.0, best = 1e300;
         for (int i = 0; i < repeat; ++i) {
             const auto a = std::chrono::steady_clock::now();
-            image = renderer.Render(scene, camera, options);
+            image = renderer.Render(scene, camera, pic.options);
             const double ms = Ms(a, std::chrono::steady_clock::now());
             total += ms, best = std::min(best, ms);
         }
