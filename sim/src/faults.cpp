@@ -6,6 +6,7 @@
 
 #include "spanbench/common/config_reader.hpp"
 #include "spanbench/common/random.hpp"
+#include "yaml_number.hpp"
 
 namespace spanbench::sim {
 
@@ -52,25 +53,25 @@ FaultConfig LoadFaultConfigFile(const std::string& path) {
 
 YAML::Node FaultConfigToYaml(const FaultConfig& c) {
     YAML::Node n;
-    n["dropout_rate"] = c.dropout_rate;
-    n["attenuation_per_m"] = c.attenuation_per_m;
-    n["intensity_drop_limit"] = c.intensity_drop_limit;
-    n["zero_intensity_drop"] = c.zero_intensity_drop;
-    n["outlier_rate"] = c.outlier_rate;
-    n["outlier_max_range_m"] = c.outlier_max_range_m;
-    n["frame_loss_rate"] = c.frame_loss_rate;
+    n["dropout_rate"] = Num(c.dropout_rate);
+    n["attenuation_per_m"] = Num(c.attenuation_per_m);
+    n["intensity_drop_limit"] = Num(c.intensity_drop_limit);
+    n["zero_intensity_drop"] = Num(c.zero_intensity_drop);
+    n["outlier_rate"] = Num(c.outlier_rate);
+    n["outlier_max_range_m"] = Num(c.outlier_max_range_m);
+    n["frame_loss_rate"] = Num(c.frame_loss_rate);
     YAML::Node list(YAML::NodeType::Sequence);
     for (const MissingSection& m : c.missing_sections) {
         YAML::Node s;
         s["wire"] = m.wire;
-        s["start_m"] = m.start_m;
-        s["length_m"] = m.length_m;
+        s["start_m"] = Num(m.start_m);
+        s["length_m"] = Num(m.length_m);
         s.SetStyle(YAML::EmitterStyle::Flow);
         list.push_back(s);
     }
     n["missing_sections"] = list;
-    n["missing_fraction"] = c.missing_fraction;
-    n["missing_section_length_m"] = c.missing_section_length_m;
+    n["missing_fraction"] = Num(c.missing_fraction);
+    n["missing_section_length_m"] = Num(c.missing_section_length_m);
     return n;
 }
 

@@ -1,6 +1,7 @@
 // Loading and emitting flight configurations.
 #include "spanbench/common/config_reader.hpp"
 #include "spanbench/sim/flight.hpp"
+#include "yaml_number.hpp"
 
 namespace spanbench::sim {
 
@@ -66,16 +67,16 @@ YAML::Node FlightConfigToYaml(const FlightConfig& c) {
     n["name"] = c.name;
     n["pattern"] = c.pattern == FlightPattern::kInspection ? "inspection" : "corridor";
     n["side"] = c.left_side ? "left" : "right";
-    n["lateral_offset_m"] = c.lateral_offset_m;
-    n["height_offset_m"] = c.height_offset_m;
-    n["speed_kmh"] = c.speed_kmh;
-    n["max_accel_mps2"] = c.max_accel_mps2;
-    n["hover_at_towers_s"] = c.hover_at_towers_s;
+    n["lateral_offset_m"] = Num(c.lateral_offset_m);
+    n["height_offset_m"] = Num(c.height_offset_m);
+    n["speed_kmh"] = Num(c.speed_kmh);
+    n["max_accel_mps2"] = Num(c.max_accel_mps2);
+    n["hover_at_towers_s"] = Num(c.hover_at_towers_s);
     n["first_tower"] = c.first_tower;
     n["last_tower"] = c.last_tower;
-    n["lead_m"] = c.lead_m;
-    n["smoothing_m"] = c.smoothing_m;
-    n["duration_s"] = c.duration_s;
+    n["lead_m"] = Num(c.lead_m);
+    n["smoothing_m"] = Num(c.smoothing_m);
+    n["duration_s"] = Num(c.duration_s);
     n["tilt_with_acceleration"] = c.tilt_with_acceleration;
     n["seed"] = c.seed;
     n["faults"] = FaultConfigToYaml(c.faults);

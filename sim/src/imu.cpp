@@ -6,6 +6,7 @@
 #include "spanbench/common/config_reader.hpp"
 #include "spanbench/common/random.hpp"
 #include "spanbench/sim/lidar_config.hpp"
+#include "yaml_number.hpp"
 
 namespace spanbench::sim {
 
@@ -44,13 +45,13 @@ ImuConfig LoadImuConfigFile(const std::string& path) {
 YAML::Node ImuConfigToYaml(const ImuConfig& c) {
     YAML::Node n;
     n["name"] = c.name;
-    n["rate_hz"] = c.rate_hz;
-    n["gyroscope_noise_density"] = c.gyroscope_noise_density;
-    n["gyroscope_random_walk"] = c.gyroscope_random_walk;
-    n["accelerometer_noise_density"] = c.accelerometer_noise_density;
-    n["accelerometer_random_walk"] = c.accelerometer_random_walk;
-    n["vibration_multiplier"] = c.vibration_multiplier;
-    n["gravity_mps2"] = c.gravity_mps2;
+    n["rate_hz"] = Num(c.rate_hz);
+    n["gyroscope_noise_density"] = Num(c.gyroscope_noise_density);
+    n["gyroscope_random_walk"] = Num(c.gyroscope_random_walk);
+    n["accelerometer_noise_density"] = Num(c.accelerometer_noise_density);
+    n["accelerometer_random_walk"] = Num(c.accelerometer_random_walk);
+    n["vibration_multiplier"] = Num(c.vibration_multiplier);
+    n["gravity_mps2"] = Num(c.gravity_mps2);
     n["T_body_imu"] = PoseToYaml(c.T_body_imu);
     return n;
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "spanbench/common/config_reader.hpp"
+#include "yaml_number.hpp"
 
 namespace spanbench::sim {
 
@@ -64,11 +65,9 @@ YAML::Node PoseToYaml(const Eigen::Isometry3d& T) {
     const double roll = std::atan2(R(2, 1), R(2, 2));
     const double yaw = std::atan2(R(1, 0), R(0, 0));
     YAML::Node n;
-    n["translation_m"] =
-        std::vector<double>{T.translation().x(), T.translation().y(), T.translation().z()};
-    n["rpy_deg"] = std::vector<double>{roll / kDeg, pitch / kDeg, yaw / kDeg};
-    n["translation_m"].SetStyle(YAML::EmitterStyle::Flow);
-    n["rpy_deg"].SetStyle(YAML::EmitterStyle::Flow);
+    n["translation_m"] = NumList({T.translation().x(), T.translation().y(), T.translation().z()});
+    // + 0.0 turns −0 into 0.
+    n["rpy_deg"] = NumList({roll / kDeg + 0.0, pitch / kDeg + 0.0, yaw / kDeg + 0.0});
     return n;
 }
 
@@ -128,25 +127,23 @@ LidarConfig LoadLidarConfigFile(const std::string& path) {
 YAML::Node LidarConfigToYaml(const LidarConfig& c) {
     YAML::Node n;
     n["name"] = c.name;
-    n["elevation_deg"] = c.elevation_deg;
-    n["elevation_deg"].SetStyle(YAML::EmitterStyle::Flow);
-    n["vertical_offset_mm"] = c.vertical_offset_mm;
-    n["vertical_offset_mm"].SetStyle(YAML::EmitterStyle::Flow);
-    n["laser_period_us"] = c.laser_period_us;
-    n["sequence_period_us"] = c.sequence_period_us;
-    n["rotation_hz"] = c.rotation_hz;
-    n["min_range_m"] = c.min_range_m;
-    n["max_range_m"] = c.max_range_m;
-    n["range_noise_sigma_m"] = c.range_noise_sigma_m;
-    n["range_quantum_m"] = c.range_quantum_m;
+    n["elevation_deg"] = NumList(c.elevation_deg);
+    n["vertical_offset_mm"] = NumList(c.vertical_offset_mm);
+    n["laser_period_us"] = Num(c.laser_period_us);
+    n["sequence_period_us"] = Num(c.sequence_period_us);
+    n["rotation_hz"] = Num(c.rotation_hz);
+    n["min_range_m"] = Num(c.min_range_m);
+    n["max_range_m"] = Num(c.max_range_m);
+    n["range_noise_sigma_m"] = Num(c.range_noise_sigma_m);
+    n["range_quantum_m"] = Num(c.range_quantum_m);
     n["beam_mode"] = EnumName(c.beam_mode, kBeamModes);
-    n["divergence_h_mrad"] = c.divergence_h_mrad;
-    n["divergence_v_mrad"] = c.divergence_v_mrad;
+    n["divergence_h_mrad"] = Num(c.divergence_h_mrad);
+    n["divergence_v_mrad"] = Num(c.divergence_v_mrad);
     n["subrays"] = c.subrays;
     n["return_mode"] = EnumName(c.return_mode, kReturnModes);
-    n["return_separation_m"] = c.return_separation_m;
-    n["min_return_energy"] = c.min_return_energy;
-    n["energy_reference_range_m"] = c.energy_reference_range_m;
+    n["return_separation_m"] = Num(c.return_separation_m);
+    n["min_return_energy"] = Num(c.min_return_energy);
+    n["energy_reference_range_m"] = Num(c.energy_reference_range_m);
     n["T_body_lidar"] = PoseToYaml(c.T_body_lidar);
     return n;
 }

@@ -9,6 +9,7 @@
 #include "spanbench/common/tum.hpp"
 #include "spanbench/sim/lidar.hpp"
 #include "spanbench/sim/recording.hpp"
+#include "yaml_number.hpp"
 
 namespace spanbench::sim {
 
@@ -29,7 +30,7 @@ YAML::Node MetaYaml(const worlds::World& world, const RecordOptions& o, const Re
     m["world"]["seed"] = world.recipe.seed;
     m["seed"] = o.flight.seed;
     m["frames"] = r.frames;
-    m["scan_period_s"] = scan_period;
+    m["scan_period_s"] = Num(scan_period);
     YAML::Node lost(YAML::NodeType::Sequence);
     for (int f : r.lost_frames) lost.push_back(f);
     lost.SetStyle(YAML::EmitterStyle::Flow);
@@ -40,12 +41,12 @@ YAML::Node MetaYaml(const worlds::World& world, const RecordOptions& o, const Re
     sim["firings"] = r.firings;
     sim["rays"] = r.rays;
     sim["points"] = r.points;
-    sim["raycast_s"] = r.raycast_s;
-    sim["rays_per_s"] = r.rays_per_s();
-    sim["firings_per_s"] = r.firings_per_s();
-    sim["realtime_factor"] = r.firings_per_s() / o.lidar.firings_per_s();
+    sim["raycast_s"] = Num(r.raycast_s);
+    sim["rays_per_s"] = Num(r.rays_per_s());
+    sim["firings_per_s"] = Num(r.firings_per_s());
+    sim["realtime_factor"] = Num(r.firings_per_s() / o.lidar.firings_per_s());
     sim["threads"] = o.threads;
-    sim["wall_s"] = r.wall_s;
+    sim["wall_s"] = Num(r.wall_s);
     m["sim"] = sim;
     m["sensor"] = LidarConfigToYaml(o.lidar);
     m["imu"] = ImuConfigToYaml(o.imu);
@@ -103,7 +104,6 @@ RecordResult RecordFlight(const worlds::World& world, const RecordOptions& o) {
     WriteImuCsv((fs::path(o.out_dir) / "imu.csv").string(), imu);
     r.wall_s = Seconds(t0, Clock::now());
     YAML::Emitter out;
-    out.SetDoublePrecision(12);
     out << MetaYaml(world, o, r, T);
     io::WriteTextAtomically((fs::path(o.out_dir) / "meta.yaml").string(),
                             std::string(out.c_str()) + "\n");
