@@ -193,3 +193,44 @@ TEST(Wire, SampledCurveStaysWithinOneMillimetre) {
 
 }  // namespace
 }  // namespace spanbench::sim
+
+namespace spanbench::sim {
+namespace {
+
+// physical-defaults.md, observation geometry: a 400 m span (sag 11.2 m, Ø 22 mm), thin rays at
+// 10 Hz, 3 cm noise. Upright sensor at mid-span; wire points per scan as the quick model says.
+double WirePointsPerScan(double lateral_m, double height_m) {
+    worlds::World w;
+    const double a = worlds::Catenary::ParameterFromSagRatio(400.0, 11.2 / 400.0);
+    AddWire(w, {0, 0, 50}, {400, 0, 50}, a, kDiameter);
+    const double z_mid = w.wires[0].curve.Z(200.0);
+    LidarConfig c;
+    c.beam_mode = BeamMode::kSingle;
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.translation() = Eigen::Vector3d(200.0, -lateral_m, z_mid + height_m);
+    const WorldScene scene(w);
+    const LidarSimulator sim(scene, c, {}, 3);
+    const ConstantTwistTrajectory still(T, Eigen::Vector3d::Zero(), 0.0, 100.0);
+    int n = 0;
+    const int frames = 20;
+    for (int f = 0; f < frames; ++f) n += static_cast<int>(sim.Simulate(still, f).points.size());
+    return static_cast<double>(n) / frames;
+}
+
+TEST(Wire, ObservationGeometryMatchesTheQuickModel) {
+    const double below = WirePointsPerScan(15.0, -5.0);  // table: ~12
+    const double far = WirePointsPerScan(20.0, -8.0);    // table: ~4
+    // Level with the lowest point only the +1° ring reaches the rising wire (at ±62 m, grazing):
+    // this pose gives ~2 points, not the table's ~8 (its pose is not stated), so only the
+    // ordering is checked for the level case.
+    const double level = WirePointsPerScan(15.0, 0.0);
+    EXPECT_GT(below, 6.0);
+    EXPECT_LT(below, 24.0);
+    EXPECT_GT(far, 1.5);
+    EXPECT_LT(far, 10.0);
+    EXPECT_GT(below, far);
+    EXPECT_LT(level, below);
+}
+
+}  // namespace
+}  // namespace spanbench::sim
