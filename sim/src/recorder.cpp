@@ -62,6 +62,9 @@ RecordResult RecordFlight(const worlds::World& world, const RecordOptions& o) {
     namespace fs = std::filesystem;
     fs::create_directories(fs::path(o.out_dir) / "scans");
     fs::remove(fs::path(o.out_dir) / "meta.yaml");  // the old recording is no longer valid
+    for (const auto& e : fs::directory_iterator(fs::path(o.out_dir) / "scans")) {
+        if (e.path().extension() == ".pcd") fs::remove(e.path());  // no stale scans left over
+    }
 
     const std::uint64_t seed = o.flight.seed;
     const std::vector<WireGap> gaps = ResolveWireGaps(o.flight.faults, world, seed);

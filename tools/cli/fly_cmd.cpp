@@ -69,7 +69,8 @@ int RunFly(int argc, char** argv) {
     try {
         r = sim::RecordFlight(world, o);
     } catch (const std::invalid_argument& e) {  // the flight or faults do not fit this world
-        throw UsageError(flight_path + ": " + e.what());
+        throw UsageError((args.Has("faults") ? args.Get("faults", "") : flight_path) + ": " +
+                         e.what());
     }
     std::printf("recorded %d frames (%zu lost) to %s: %lld points, %.3g rays/s, %.1fx real time\n",
                 r.frames, r.lost_frames.size(), o.out_dir.c_str(), static_cast<long long>(r.points),
