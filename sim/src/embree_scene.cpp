@@ -177,7 +177,8 @@ void WorldScene::AddWires(const worlds::World& world, const std::vector<WireGap>
         float x, y, z, r;
     };
     std::vector<Vertex> vertices;
-    std::vector<unsigned> segments;  // index of each segment's first vertex
+    std::vector<unsigned> segments;    // index of each segment's first vertex
+    std::vector<unsigned char> flags;  // which neighbours a segment joins (RTCCurveFlags)
     for (std::size_t w = 0; w < world.wires.size(); ++w) {
         const worlds::Wire& wire = world.wires[w];
         wire_labels_.push_back(wire.label);
@@ -190,6 +191,9 @@ void WorldScene::AddWires(const worlds::World& world, const std::vector<WireGap>
                 if (i + 1 < s.size()) {
                     segments.push_back(static_cast<unsigned>(vertices.size()));
                     segment_wire_.push_back(static_cast<int>(w));
+                    flags.push_back(static_cast<unsigned char>(
+                        (i > 0 ? RTC_CURVE_FLAG_NEIGHBOR_LEFT : 0) |
+                        (i + 2 < s.size() ? RTC_CURVE_FLAG_NEIGHBOR_RIGHT : 0)));
                 }
                 vertices.push_back({static_cast<float>(p.x()), static_cast<float>(p.y()),
                                     static_cast<float>(p.z()), radius});
@@ -203,9 +207,12 @@ void WorldScene::AddWires(const worlds::World& world, const std::vector<WireGap>
         geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, sizeof(Vertex), vertices.size()));
     auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
         geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(unsigned), segments.size()));
+    auto* fl = static_cast<unsigned char*>(rtcSetNewGeometryBuffer(
+        geom, RTC_BUFFER_TYPE_FLAGS, 0, RTC_FORMAT_UCHAR, sizeof(unsigned char), flags.size()));
     device_.Check("curve buffers");
     std::copy(vertices.begin(), vertices.end(), v);
     std::copy(segments.begin(), segments.end(), idx);
+    std::copy(flags.begin(), flags.end(), fl);
     rtcCommitGeometry(geom);
     curve_geom_ = rtcAttachGeometry(scene_.get(), geom);
     rtcReleaseGeometry(geom);
