@@ -131,7 +131,7 @@ Score ScoreTrajectory(const std::vector<io::StampedPose>& groundtruth,
     return score;
 }
 
-std::string ScoreJson(const Score& s) {
+std::string ScoreJson(const Score& s, const std::string& extra_fields) {
     std::string out = "{\"ate_m\": {";
     AppendStats(out, "all", s.ate_all);
     out += ", ";
@@ -149,10 +149,10 @@ std::string ScoreJson(const Score& s) {
     char buf[200];
     std::snprintf(buf, sizeof(buf),
                   ", \"trans_err_pct\": %.6g, \"rot_err_deg_per_100m\": %.6g, \"frames\": %d, "
-                  "\"unmatched\": %d}",
+                  "\"unmatched\": %d",
                   s.trans_err_pct, s.rot_err_deg_per_100m, static_cast<int>(s.frames.size()),
                   s.unmatched);
-    return out + buf;
+    return out + buf + (extra_fields.empty() ? "" : ", " + extra_fields) + "}";
 }
 
 }  // namespace spanbench::sim
