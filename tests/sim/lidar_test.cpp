@@ -148,6 +148,27 @@ TEST(Lidar, ByteIdenticalOnOneAndTwoThreads) {
     }
 }
 
+TEST(Lidar, BatchedFramesEqualSingleFrames) {
+    worlds::World world;
+    AddBox(world, 25.0);
+    const WorldScene scene(world);
+    FaultConfig faults;
+    faults.dropout_rate = 0.1;
+    const LidarSimulator sim(scene, LidarConfig{}, faults, 4);
+    const ConstantTwistTrajectory moving(Identity(), Eigen::Vector3d(2, 0, 0.5), 0.2, 2.0);
+    const std::vector<Scan> batch = sim.Simulate(moving, 3, 3);
+    ASSERT_EQ(batch.size(), 3u);
+    for (int i = 0; i < 3; ++i) {
+        const Scan one = sim.Simulate(moving, 3 + i);
+        EXPECT_EQ(batch[i].frame, 3 + i);
+        ASSERT_EQ(batch[i].points.size(), one.points.size());
+        for (std::size_t k = 0; k < one.points.size(); ++k) {
+            ASSERT_EQ(batch[i].points[k].x, one.points[k].x);
+            ASSERT_EQ(batch[i].points[k].time, one.points[k].time);
+        }
+    }
+}
+
 TEST(Lidar, DropoutRateWithinStatisticalBounds) {
     worlds::World world;
     AddBox(world, 20.0);
