@@ -17,3 +17,6 @@ spanbench_configure_target(spanbench)
 target_sources(spanbench PRIVATE cli/render_cmd.cpp cli/render_flight.cpp cli/plot_cmd.cpp
                                  cli/bench_render_cmd.cpp cli/render_scan.cpp cli/snapshot.cpp)
 target_link_libraries(spanbench PRIVATE spanbench_render spanbench_plot)
+target_sources(spanbench PRIVATE cli/map_cmd.cpp cli/map_truth.cpp cli/localize_cmd.cpp
+                                 cli/flight_adapter.cpp cli/bench_localizer_cmd.cpp)
+target_link_libraries(spanbench PRIVATE spanbench_localizer)

@@ -8,6 +8,7 @@ csm:
   window_yaw_deg: 6.0
   yaw_step_deg: 0.0       # 0: the step that moves the farthest point by one cell
   branch_depth: 3         # max grids up to 2^3 cells
+  search_voxel_m: 0.8     # scan voxel for the lattice search (refinement uses all points)
   branch_and_bound: true  # false: exhaustive search (same result)
   refine: true            # sub-cell Gauss-Newton refinement
 motion:

@@ -10,6 +10,7 @@
 
 #include "likelihood_grid.hpp"
 #include "spanbench/localizer/csm.hpp"
+#include "spanbench/localizer/motion.hpp"
 #include "spatial_hash.hpp"
 
 namespace spanbench::localizer {
@@ -158,6 +159,8 @@ CsmConfig LoadCsmConfig(config::Reader& r) {
     r.Check(c.yaw_step_deg >= 0.0 && c.yaw_step_deg <= 10.0, "yaw_step_deg", "in [0, 10]");
     r.Optional("branch_depth", &c.branch_depth);
     r.Check(c.branch_depth >= 0 && c.branch_depth <= 6, "branch_depth", "in [0, 6]");
+    r.Optional("search_voxel_m", &c.search_voxel_m);
+    r.Check(c.search_voxel_m >= 0.0 && c.search_voxel_m <= 10.0, "search_voxel_m", "in [0, 10]");
     r.Optional("branch_and_bound", &c.branch_and_bound);
     r.Optional("refine", &c.refine);
     r.Finish();
@@ -176,11 +179,13 @@ void CorrelativeMatcher::SetReference(const std::vector<Eigen::Vector3f>& points
     ref_hash_ = std::make_unique<SpatialHash>(points_map, 3.0 * config_.blur_sigma_m);
 }
 
-CsmMatch CorrelativeMatcher::Match(const std::vector<Eigen::Vector3f>& scan,
+CsmMatch CorrelativeMatcher::Match(const std::vector<Eigen::Vector3f>& full_scan,
                                    const Eigen::Isometry3d& T_guess, bool branch_and_bound) const {
     CsmMatch out;
     out.T_map_scan = T_guess;
-    if (!grid_ || scan.empty()) return out;
+    // The lattice search runs on a coarser voxel subset; the refinement on every point.
+    const std::vector<Eigen::Vector3f> scan = VoxelDownsample(full_scan, config_.search_voxel_m);
+    if (!grid_ || scan.empty() || scan.size() > 60000) return out;
     const LikelihoodGrid& g = *grid_;
     const double res = g.resolution();
     Lattice L;
@@ -195,7 +200,12 @@ CsmMatch CorrelativeMatcher::Match(const std::vector<Eigen::Vector3f>& scan,
     L.n_yaw = static_cast<int>(std::ceil(yaw_window / L.yaw_step - 1e-9));
     const int depth = g.depth();
     const int step = 1 << depth;
-    std::atomic<std::uint64_t> best{0};
+    // Seed the incumbent with the guess itself (a lattice candidate): a good prediction prunes
+    // most of the tree, and the exhaustive search visits it anyway.
+    std::atomic<std::uint64_t> best{
+        branch_and_bound
+            ? Key(Score(g, CellsAtYaw(g, scan, T_guess, 0.0), 0, 0, 0, 0), L.Index(0, 0, 0, 0))
+            : 0};
     std::atomic<std::int64_t> nodes{0};
     // One task per yaw: the scan is rotated once, translations are integer cell shifts.
     tbb::parallel_for(tbb::blocked_range<int>(-L.n_yaw, L.n_yaw + 1), [&](const auto& range) {

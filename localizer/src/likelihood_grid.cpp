@@ -53,20 +53,29 @@ LikelihoodGrid::LikelihoodGrid(const std::vector<Eigen::Vector3f>& points, doubl
     std::vector<std::uint8_t>& l0 = levels_[0];
     l0.assign(cells, 0);
     const double inv2s2 = 1.0 / (2.0 * blur_sigma_m * blur_sigma_m);
+    // Separable Gaussian: exp(-|c - p|^2 / 2s^2) = ex(dx) ey(dy) ez(dz), 3 (2k+1) exp() per point.
+    const int n = 2 * kernel + 1;
+    std::vector<double> e(3 * n);
     for (const auto& pf : points) {
         const Eigen::Vector3d p = pf.cast<double>();
         const Eigen::Vector3i c = CellOf(p);
-        for (int dz = -kernel; dz <= kernel; ++dz) {
-            for (int dy = -kernel; dy <= kernel; ++dy) {
-                for (int dx = -kernel; dx <= kernel; ++dx) {
-                    const Eigen::Vector3i q = c + Eigen::Vector3i(dx, dy, dz);
-                    const Eigen::Vector3d center =
-                        origin_ +
-                        (q.cast<double>() + Eigen::Vector3d::Constant(0.5)) * resolution_m;
-                    const double v = 255.0 * std::exp(-(center - p).squaredNorm() * inv2s2);
-                    std::uint8_t& cell =
-                        l0[(std::size_t(q.z()) * size_.y() + q.y()) * size_.x() + q.x()];
-                    cell = std::max(cell, static_cast<std::uint8_t>(std::lround(v)));
+        for (int axis = 0; axis < 3; ++axis) {
+            for (int k = -kernel; k <= kernel; ++k) {
+                const double center = origin_[axis] + (c[axis] + k + 0.5) * resolution_m;
+                e[axis * n + k + kernel] =
+                    std::exp(-(center - p[axis]) * (center - p[axis]) * inv2s2);
+            }
+        }
+        for (int dz = 0; dz < n; ++dz) {
+            for (int dy = 0; dy < n; ++dy) {
+                const double wyz = 255.0 * e[2 * n + dz] * e[n + dy];
+                std::uint8_t* row =
+                    &l0[(std::size_t(c.z() + dz - kernel) * size_.y() + (c.y() + dy - kernel)) *
+                            size_.x() +
+                        (c.x() - kernel)];
+                for (int dx = 0; dx < n; ++dx) {
+                    const auto v = static_cast<std::uint8_t>(std::lround(wyz * e[dx]));
+                    row[dx] = std::max(row[dx], v);
                 }
             }
         }

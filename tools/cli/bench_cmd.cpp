@@ -15,6 +15,7 @@ int RunBench(int argc, char** argv) {
     static const Target kTargets[] = {
         {"sim", RunBenchSim},
         {"render", RunBenchRender},
+        {"localizer", RunBenchLocalizer},
     };
     if (argc < 1 || !std::strcmp(argv[0], "--help") || !std::strcmp(argv[0], "-h")) {
         std::cout << "usage: spanbench bench <target> [options]   targets:";

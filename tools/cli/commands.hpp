@@ -13,5 +13,8 @@ int RunScore(int argc, char** argv);
 int RunRender(int argc, char** argv);
 int RunPlot(int argc, char** argv);
 int RunBenchRender(int argc, char** argv);
+int RunMap(int argc, char** argv);
+int RunLocalize(int argc, char** argv);
+int RunBenchLocalizer(int argc, char** argv);
 
 }  // namespace spanbench::cli

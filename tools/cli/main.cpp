@@ -21,6 +21,8 @@ const Command kCommands[] = {
     {"world", spanbench::cli::RunWorld, "generate a procedural world (towers, spans, terrain)"},
     {"demo", spanbench::cli::RunDemo, "run the default experiment"},
     {"fly", spanbench::cli::RunFly, "record a simulated flight (VLP-16 scans, IMU, ground truth)"},
+    {"map", spanbench::cli::RunMap, "build the prior map (tower cloud + parametric wires)"},
+    {"localize", spanbench::cli::RunLocalize, "run a localizer over a recorded flight"},
     {"bench", spanbench::cli::RunBench, "throughput figures side by side (bench sim|localizer)"},
     {"score", spanbench::cli::RunScore, "score estimates against a flight's ground truth"},
     {"render", spanbench::cli::RunRender, "headless snapshot of a world, scan and trajectories (PNG)"},

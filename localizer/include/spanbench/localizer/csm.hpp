@@ -20,6 +20,7 @@ struct CsmConfig {
     double window_yaw_deg = 6.0;   ///< search half-width in yaw
     double yaw_step_deg = 0.0;     ///< 0: the step moving the farthest point by one cell
     int branch_depth = 3;          ///< coarsest max grid covers 2^depth cells per axis
+    double search_voxel_m = 0.8;   ///< scan voxel for the lattice search (0: every point)
     bool branch_and_bound = true;  ///< false: exhaustive search (same result, slower)
     bool refine = true;  ///< sub-cell Gauss-Newton refinement around the optimum around the optimum
 };

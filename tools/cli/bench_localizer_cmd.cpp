@@ -1,0 +1,187 @@
+// spanbench bench localizer [--flight DIR --map DIR] [--frames N] [--pairs N] [--threads N]
+//                           [--json]
+// Per-method frame time (mean/p95) on the same frames; branch-and-bound vs exhaustive CSM on
+// identical searches (same reference, scan, guess and window: the same optimum, timed).
+// Without --flight it uses a synthetic flight made in code (tools/cli/synthetic_flight.hpp).
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "flight_adapter.hpp"
+#include "spanbench/localizer/csm.hpp"
+#include "spanbench/localizer/localizer.hpp"
+#include "spanbench/localizer/motion.hpp"
+#include "synthetic_flight.hpp"
+
+namespace spanbench::cli {
+namespace {
+
+struct Frames {
+    std::vector<localizer::LidarFrame> frames;
+    std::vector<std::vector<localizer::ImuSample>> imu;  // since the previous frame
+    std::vector<Eigen::Isometry3d> gt;
+    localizer::LocalizerInit init;
+    localizer::PriorMap map;
+    std::string source;
+};
+
+Frames Load(const Args& args, int n) {
+    Frames f;
+    if (args.Has("flight")) {
+        const FlightAdapter a(args.Require("flight"));
+        f.map = localizer::LoadMap(args.Require("map"));
+        n = std::min(n, a.frames());
+        for (int k = 0; k < n; ++k) {
+            f.frames.push_back(a.Frame(k));
+            f.imu.push_back(a.ImuSince(k));
+            f.gt.push_back(a.reader().groundtruth()[k].T);
+        }
+        f.init = a.Init();
+        f.source = args.Get("flight", "");
+        return f;
+    }
+    synthetic::FlightConfig c;
+    c.frames = n;
+    const synthetic::Flight s = synthetic::MakeFlight(c);
+    for (int k = 0; k < n; ++k) {
+        f.frames.push_back(s.frames[k]);
+        f.imu.push_back(
+            s.ImuBetween(k ? s.frames[k - 1].t_start + 0.1 : -1.0, s.frames[k].t_start + 0.1));
+        f.gt.push_back(s.groundtruth[k]);
+    }
+    f.map.towers = localizer::VoxelDownsample(s.world_points, 0.3);
+    f.map.voxel_m = 0.3;
+    f.init.T_map_lidar0 = s.groundtruth[0];
+    f.init.v_map0 = (s.groundtruth[1].translation() - s.groundtruth[0].translation()) / 0.1;
+    f.source = "synthetic";
+    return f;
+}
+
+double Ms(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+struct Timing {
+    double mean = 0.0, p95 = 0.0;
+};
+
+Timing Summarize(std::vector<double> ms) {
+    Timing t;
+    if (ms.empty()) return t;
+    for (double m : ms) t.mean += m / ms.size();
+    std::sort(ms.begin(), ms.end());
+    t.p95 = ms[std::min(ms.size() - 1, std::size_t(std::ceil(0.95 * ms.size())) - 1)];
+    return t;
+}
+
+std::vector<Eigen::Vector3f> Cloud(const localizer::LidarFrame& f) {
+    return localizer::VoxelDownsample(localizer::CropRange(localizer::Positions(f), 1.0, 60.0),
+                                      0.4);
+}
+
+}  // namespace
+
+int RunBenchLocalizer(int argc, char** argv) {
+    const Args args(
+        argc, argv,
+        {"flight", "map", "frames", "pairs", "threads", "window-xy-m", "window-yaw-deg"}, {"json"});
+    if (args.help()) {
+        std::cout
+            << "usage: spanbench bench localizer [--flight DIR --map DIR] [--frames 30]\n"
+               "         [--pairs 5] [--threads N] [--window-xy-m 3] [--window-yaw-deg 6] "
+               "[--json]\n"
+               "The B&B-vs-exhaustive searches use csm's defaults unless the window is given.\n";
+        return 0;
+    }
+    const int threads = args.GetInt("threads", tbb::info::default_concurrency());
+    if (threads < 1) throw UsageError("--threads must be >= 1");
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    const int n = args.GetInt("frames", 30);
+    if (n < 3) throw UsageError("--frames must be >= 3");
+    const Frames f = Load(args, n);
+
+    std::vector<std::pair<std::string, Timing>> methods;
+    for (const std::string& name : localizer::LocalizerNames()) {
+        auto loc = localizer::MakeLocalizer(name, YAML::Node(), "<defaults>", f.map, f.init);
+        std::vector<double> ms;
+        for (std::size_t k = 0; k < f.frames.size(); ++k)
+            ms.push_back(loc->process(f.frames[k], f.imu[k]).wall_ms);
+        methods.emplace_back(name, Summarize(ms));
+    }
+
+    // Identical searches: reference = previous scan at its true pose, guess = truth + offset.
+    localizer::CsmConfig cc;
+    cc.refine = false;  // time the search itself
+    cc.window_xy_m = args.GetDouble("window-xy-m", cc.window_xy_m);
+    cc.window_yaw_deg = args.GetDouble("window-yaw-deg", cc.window_yaw_deg);
+    if (cc.window_xy_m <= 0 || cc.window_yaw_deg < 0) throw UsageError("bad search window");
+    const int pairs = std::min<int>(args.GetInt("pairs", 5), int(f.frames.size()) - 1);
+    double bnb_ms = 0.0, brute_ms = 0.0, grid_ms = 0.0;
+    long long bnb_nodes = 0, brute_nodes = 0;
+    bool equal = true;
+    for (int p = 0; p < pairs; ++p) {
+        const int k = 1 + p * (int(f.frames.size()) - 1) / std::max(1, pairs);
+        std::vector<Eigen::Vector3f> ref = Cloud(f.frames[k - 1]);
+        for (auto& q : ref) q = (f.gt[k - 1] * q.cast<double>()).cast<float>();
+        const std::vector<Eigen::Vector3f> scan = Cloud(f.frames[k]);
+        Eigen::Isometry3d guess = f.gt[k];
+        guess.translation() += Eigen::Vector3d(0.9, -0.7, 0.3);
+        guess.linear() = Eigen::AngleAxisd(0.03, Eigen::Vector3d::UnitZ()) * guess.linear();
+        localizer::CorrelativeMatcher m(cc);
+        auto t0 = std::chrono::steady_clock::now();
+        m.SetReference(ref);
+        grid_ms += Ms(t0);
+        t0 = std::chrono::steady_clock::now();
+        const localizer::CsmMatch a = m.Match(scan, guess, true);
+        bnb_ms += Ms(t0);
+        t0 = std::chrono::steady_clock::now();
+        const localizer::CsmMatch b = m.Match(scan, guess, false);
+        brute_ms += Ms(t0);
+        equal = equal && a.candidate == b.candidate && a.score == b.score;
+        bnb_nodes += a.nodes, brute_nodes += b.nodes;
+    }
+    const double speedup = bnb_ms > 0 ? brute_ms / bnb_ms : 0.0;
+    double csm_ms = 0, ndt_ms = 0;
+    for (const auto& [name, t] : methods) {
+        if (name == "csm") csm_ms = t.mean;
+        if (name == "ndt") ndt_ms = t.mean;
+    }
+    if (args.Has("json")) {
+        std::printf("{\"methods\": {");
+        for (std::size_t i = 0; i < methods.size(); ++i) {
+            std::printf("%s\"%s\": {\"frame_ms_mean\": %.3f, \"frame_ms_p95\": %.3f}",
+                        i ? ", " : "", methods[i].first.c_str(), methods[i].second.mean,
+                        methods[i].second.p95);
+        }
+        std::printf(
+            "},\n \"csm_bnb_speedup\": %.2f, \"csm_search_ms\": {\"bnb\": %.3f, "
+            "\"brute_force\": %.3f, \"grid_build\": %.3f},\n \"bnb_equals_brute_force\": %s, "
+            "\"csm_vs_ndt_frame_time\": %.3f, \"frames\": %zu, \"pairs\": %d, \"threads\": %d, "
+            "\"source\": \"%s\"}\n",
+            speedup, bnb_ms / std::max(1, pairs), brute_ms / std::max(1, pairs),
+            grid_ms / std::max(1, pairs), equal ? "true" : "false",
+            ndt_ms > 0 ? csm_ms / ndt_ms : 0.0, f.frames.size(), pairs, threads, f.source.c_str());
+        return equal ? 0 : 1;
+    }
+    std::printf("localizer bench: %zu frames (%s), %d threads\n", f.frames.size(), f.source.c_str(),
+                threads);
+    std::printf("  %-8s %14s %14s\n", "method", "frame ms mean", "frame ms p95");
+    for (const auto& [name, t] : methods)
+        std::printf("  %-8s %14.2f %14.2f\n", name.c_str(), t.mean, t.p95);
+    std::printf(
+        "  CSM search, %d identical searches: branch-and-bound %.2f ms, exhaustive %.2f ms "
+        "-> %.1fx (grid build %.2f ms; %lld vs %lld grid sums; same optimum: %s)\n",
+        pairs, bnb_ms / std::max(1, pairs), brute_ms / std::max(1, pairs), speedup,
+        grid_ms / std::max(1, pairs), bnb_nodes, brute_nodes, equal ? "yes" : "NO");
+    std::printf("  csm / ndt frame time: %.2f\n", ndt_ms > 0 ? csm_ms / ndt_ms : 0.0);
+    return equal ? 0 : 1;
+}
+
+}  // namespace spanbench::cli

@@ -1,0 +1,46 @@
+// sim recording -> localizer types.
+#include "flight_adapter.hpp"
+
+namespace spanbench::cli {
+
+localizer::LidarFrame FlightAdapter::Frame(int k) const {
+    const sim::RecordedFrame f = reader_.Frame(k);
+    localizer::LidarFrame out;
+    out.t_start = f.t_start;
+    out.points.reserve(f.points.size());
+    for (const sim::ScanPoint& p : f.points) {
+        localizer::LidarPoint q;
+        q.p = Eigen::Vector3f(p.x, p.y, p.z);
+        q.intensity = p.intensity;
+        q.ring = p.ring;
+        q.time_s = p.time;
+        out.points.push_back(q);
+    }
+    return out;
+}
+
+std::vector<localizer::ImuSample> FlightAdapter::ImuSince(int k) const {
+    const double period = reader_.scan_period_s();
+    const auto& gt = reader_.groundtruth();
+    const double t1 = gt[k].t + period;
+    const double t0 = k > 0 ? gt[k - 1].t + period : -1e300;
+    std::vector<localizer::ImuSample> out;
+    for (const sim::ImuRecord& r : reader_.imu()) {
+        if (r.t > t0 && r.t <= t1) out.push_back({r.t, r.gyro, r.accel});
+    }
+    return out;
+}
+
+localizer::LocalizerInit FlightAdapter::Init() const {
+    const auto& gt = reader_.groundtruth();
+    localizer::LocalizerInit init;
+    init.T_map_lidar0 = gt.front().T;
+    init.t0 = gt.front().t;
+    if (gt.size() > 1 && gt[1].t > gt[0].t) {
+        init.v_map0 = (gt[1].T.translation() - gt[0].T.translation()) / (gt[1].t - gt[0].t);
+    }
+    init.T_imu_lidar = reader_.T_body_imu().inverse() * reader_.T_body_lidar();
+    return init;
+}
+
+}  // namespace spanbench::cli
