@@ -82,7 +82,16 @@ int Errors(const Args& args) {
             throw plot::InputError(dir + ": no such directory");
         const sim::FlightReader flight(dir);
         in.groundtruth = flight.groundtruth();
-        if (world_dir.empty()) world_dir = flight.world_dir();
+        // The flight's own world gives the zones when it is still where the flight was made.
+        if (world_dir.empty()) {
+            if (std::filesystem::is_directory(flight.world_dir())) {
+                world_dir = flight.world_dir();
+            } else {
+                std::fprintf(stderr,
+                             "spanbench plot: %s not found, no tower zones (give --world)\n",
+                             flight.world_dir().c_str());
+            }
+        }
     } else if (args.Has("groundtruth")) {
         in.groundtruth = ReadTumInput(args.Get("groundtruth", ""));
     } else {
