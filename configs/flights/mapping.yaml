@@ -12,4 +12,5 @@ first_tower: 0
 last_tower: -1
 lead_m: 30
 smoothing_m: 40
+tilt_with_acceleration: true
 seed: 1
