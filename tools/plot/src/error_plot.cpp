@@ -81,7 +81,7 @@ ErrorPlotResult ErrorPlot(const PlotInput& input, const std::string& png_path) {
        << "set multiplot layout 2,1" << (input.title.empty() ? "" : " title " + Quote(input.title))
        << "\n"
        << "set grid back linetype 1 linewidth 1 linecolor rgb \"#d4d4d4\"\n"
-       << "set key top left Left reverse opaque box linecolor rgb \"#a0a0a0\"\n"
+       << "set key tmargin center horizontal Left reverse samplen 3 width 2\n"
        << "set border linewidth 1.2\n"
        << "set xrange [0:" << (length > 0 ? length : 1.0)
        << "]\n"
