@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "spanbench/sim/recording.hpp"
+#include "spanbench/worlds/world.hpp"
 
 namespace spanbench::sim {
 namespace {
@@ -86,7 +87,14 @@ TEST_F(FlyCli, ShortFlightIsCompleteAndReadable) {
     const FlightReader reader((dir_ / "flight").string());
     EXPECT_EQ(reader.frame_count(), 3);
     EXPECT_EQ(fs::path(reader.world_dir()).filename(), "world");
-    EXPECT_NO_THROW(reader.Frame(2));
+    // At the first tower, beside and below the conductors: tower and conductor returns.
+    int tower = 0, conductor = 0;
+    for (const ScanPoint& p : reader.Frame(2).points) {
+        tower += p.label == static_cast<std::uint16_t>(worlds::Label::kTower);
+        conductor += p.label == static_cast<std::uint16_t>(worlds::Label::kConductor);
+    }
+    EXPECT_GT(tower, 20);
+    EXPECT_GT(conductor, 5);
 }
 
 }  // namespace
