@@ -24,6 +24,8 @@ MapBuildConfig LoadMapBuildConfig(config::Reader& r) {
     positive("neighbour_radius_m", &c.neighbour_radius_m);
     r.Optional("min_neighbours", &c.min_neighbours);
     r.Check(c.min_neighbours >= 2, "min_neighbours", ">= 2");
+    r.Optional("max_neighbours", &c.max_neighbours);
+    r.Check(c.max_neighbours >= c.min_neighbours, "max_neighbours", ">= min_neighbours");
     r.Optional("min_linearity", &c.min_linearity);
     r.Check(c.min_linearity >= 0.0 && c.min_linearity <= 1.0, "min_linearity", "in [0, 1]");
     r.Optional("max_inclination_deg", &c.max_inclination_deg);

@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 
 #include "map_builder_steps.hpp"
@@ -27,15 +28,21 @@ std::vector<std::uint8_t> WireCandidates(const std::vector<Eigen::Vector3f>& poi
     // Each task grades its own points; writes go to distinct entries.
     tbb::parallel_for(std::size_t(0), high.size(), [&](std::size_t k) {
         const Eigen::Vector3f& p = high_pts[k];
+        // The k nearest within the radius: in dense data they stay on one sub-conductor of a
+        // bundle (0.4 m apart), in sparse data they reach out to the radius.
+        std::vector<std::pair<float, int>> near;
+        hash.ForEachNear(p, c.neighbour_radius_m,
+                         [&](int j) { near.emplace_back((high_pts[j] - p).squaredNorm(), j); });
+        const std::size_t keep = std::min<std::size_t>(near.size(), c.max_neighbours + 1);
+        std::partial_sort(near.begin(), near.begin() + keep, near.end());
         Eigen::Vector3d mean = Eigen::Vector3d::Zero();
         Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
-        int n = 0;
-        hash.ForEachNear(p, c.neighbour_radius_m, [&](int j) {
-            const Eigen::Vector3d q = (high_pts[j] - p).cast<double>();
+        const int n = int(keep);
+        for (std::size_t m = 0; m < keep; ++m) {
+            const Eigen::Vector3d q = (high_pts[near[m].second] - p).cast<double>();
             mean += q;
             sum += q * q.transpose();
-            ++n;
-        });
+        }
         if (n < c.min_neighbours + 1) return;
         mean /= n;
         const Eigen::Matrix3d cov = sum / n - mean * mean.transpose();

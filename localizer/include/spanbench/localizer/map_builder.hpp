@@ -23,8 +23,9 @@ struct MapBuildConfig {
     double column_min_extent_m = 6.0;
     double tower_margin_m = 1.0;  ///< around each tower's footprint box
     // Wire points: locally linear, near-horizontal neighbourhoods.
-    double neighbour_radius_m = 1.0;
+    double neighbour_radius_m = 2.0;  ///< spans a bundle (0.4 m) by far more along the wire
     int min_neighbours = 2;
+    int max_neighbours = 1000;   ///< at most this many nearest within the radius enter the PCA
     double min_linearity = 0.8;  ///< (l1 - l2) / l1 of the neighbourhood covariance
     double max_inclination_deg = 40.0;
     // Clustering per conductor, then merging fragments that lie on one curve.
