@@ -160,7 +160,7 @@ TEST(Wire, MissingSectionProducesNoPoints) {
     for (int f = 0; f < 20; ++f) {
         for (const ScanPoint& p : sim.Simulate(still, f).points) {
             const Eigen::Vector3d q = c.T_body_lidar * Eigen::Vector3d(p.x, p.y, p.z);
-            (std::abs(q.y()) < 3.0 ? inside : outside)++;
+            (std::abs(q.y()) < 3.0 - 0.5 * kDiameter ? inside : outside)++;  // end caps
         }
     }
     EXPECT_EQ(inside, 0);
