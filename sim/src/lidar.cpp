@@ -130,7 +130,7 @@ void LidarSimulator::SimulateChunk(const Trajectory& trajectory, std::int64_t j0
     SequencePose P;
     for (std::int64_t j = jb; j < je; ++j) {
         // The exact pose every kPoseStride sequences (aligned in absolute time, so independent
-        // of chunking), propagated to each firing: < 1e-7 m and < 1e-9 rad over 221 µs.
+        // of chunking), propagated to each firing: < 1e-7 m and < 1e-8 rad over 221 µs.
         const std::int64_t a = j - j % kPoseStride;
         if (a != anchor) {
             anchor = a;

@@ -65,7 +65,7 @@ class LidarSimulator {
         Eigen::Vector3d v;  ///< velocity of the lidar origin, world
         Eigen::Vector3d w;  ///< angular velocity, world
         /// World direction of a sensor-frame vector at dt after the sequence start (first order in
-        /// dt: within 55 µs the second-order term is below 1e-9 rad).
+        /// dt: the second-order term ½·ω²·dt² stays below 1e-8 rad for dt < 221 µs, ω < 0.3 rad/s).
         Eigen::Vector3d Rotate(const Eigen::Vector3d& x, double dt) const {
             const Eigen::Vector3d Rx = R * x;
             return Rx + dt * w.cross(Rx);
