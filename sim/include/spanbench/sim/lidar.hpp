@@ -64,7 +64,7 @@ class LidarSimulator {
         Eigen::Vector3d p;  ///< lidar origin, world
         Eigen::Vector3d v;  ///< velocity of the lidar origin, world
         Eigen::Vector3d w;  ///< angular velocity, world
-        /// World direction of a sensor-frame vector at dt after the sequence start (first order in
+        /// World direction of a sensor-frame vector dt after the pose was evaluated (first order in
         /// dt: the second-order term ½·ω²·dt² stays below 1e-8 rad for dt < 221 µs, ω < 0.3 rad/s).
         Eigen::Vector3d Rotate(const Eigen::Vector3d& x, double dt) const {
             const Eigen::Vector3d Rx = R * x;
