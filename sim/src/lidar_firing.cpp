@@ -77,6 +77,8 @@ void LidarSimulator::SimulateSequence(const SequencePose& P, double age, double 
         const int m = std::min(16, n - l0);
         Eigen::Vector3d d_s[16], o_s[16], orgs[16], dirs[16];
         double cos_az[16], sin_az[16];
+        // Origins: o_s = (0, 0, offset), so R·o_s = offset·R.col(2) (propagated like Rotate).
+        const Eigen::Vector3d up = P.R.col(2), w_up = P.w.cross(up);
         for (int i = 0; i < m; ++i) {
             // Laser l fires l·2.304 µs after the sequence; azimuth grows clockwise from above.
             const Laser& L = lasers_[l0 + i];
@@ -85,7 +87,7 @@ void LidarSimulator::SimulateSequence(const SequencePose& P, double age, double 
             sin_az[i] = sa * L.cos_daz + ca * L.sin_daz;
             d_s[i] = Eigen::Vector3d(L.cos_el * cos_az[i], -L.cos_el * sin_az[i], L.sin_el);
             o_s[i] = Eigen::Vector3d(0.0, 0.0, L.offset_z);
-            orgs[i] = P.Origin(o_s[i], dt);
+            orgs[i] = P.p + dt * P.v + L.offset_z * (up + dt * w_up);
             dirs[i] = P.Rotate(d_s[i], dt);
         }
         SubHit res[16];
@@ -100,7 +102,8 @@ void LidarSimulator::SimulateSequence(const SequencePose& P, double age, double 
                 CastFootprint(P, l, age + l * lidar_.laser_period_s(), cos_az[i], sin_az[i],
                               orgs[i], dirs[i], context, hits);
             }
-            // Firings without a hit still pass: outliers may appear there.
+            // Firings without a hit still pass when outliers may appear there.
+            if (hits.empty() && faults_.outlier_rate <= 0.0) continue;
             const std::uint64_t ray = static_cast<std::uint64_t>(sequence) * n + l;
             EmitPoints(hits, d_s[i], o_s[i], lasers_[l], frame, ray,
                        static_cast<float>(t_offset + l * lidar_.laser_period_s()), out);
