@@ -13,7 +13,7 @@ csm:
   refine: true            # sub-cell Gauss-Newton refinement
 motion:
   use_imu: true           # gyro prediction + deskewing, accel tilt correction
-  tilt_gain: 0.01
+  tilt_gain: 0.0002      # small: forward acceleration tilts the apparent vertical
   tilt_accel_tolerance_mps2: 0.5
   deskew: true
   velocity_smoothing: 0.5

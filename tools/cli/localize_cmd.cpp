@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -50,7 +51,16 @@ int RunLocalize(int argc, char** argv) {
 
     std::vector<io::StampedPose> poses;
     std::ostringstream timing;
-    timing << "frame,t,wall_ms,status,score,iterations\n";
+    // timing.csv holds every method run into this directory: keep the other methods' rows.
+    timing << "method,frame,t,wall_ms,status,score,iterations\n";
+    {
+        std::ifstream old(out + "/timing.csv");
+        std::string row;
+        std::getline(old, row);  // header
+        while (std::getline(old, row)) {
+            if (row.rfind(method + ",", 0) != 0 && !row.empty()) timing << row << "\n";
+        }
+    }
     int lost = 0;
     double total_ms = 0.0;
     for (int k = 0; k < frames; ++k) {
@@ -60,8 +70,9 @@ int RunLocalize(int argc, char** argv) {
         lost += r.status == localizer::Status::kLost;
         total_ms += r.wall_ms;
         char line[160];
-        std::snprintf(line, sizeof(line), "%d,%.6f,%.3f,%s,%.4f,%d\n", k, frame.t_start, r.wall_ms,
-                      localizer::StatusName(r.status), r.score, r.iterations);
+        std::snprintf(line, sizeof(line), "%s,%d,%.6f,%.3f,%s,%.4f,%d\n", method.c_str(), k,
+                      frame.t_start, r.wall_ms, localizer::StatusName(r.status), r.score,
+                      r.iterations);
         timing << line;
         if (isatty(STDERR_FILENO))
             std::fprintf(stderr, "\r  %s %d/%d", method.c_str(), k + 1, frames);
