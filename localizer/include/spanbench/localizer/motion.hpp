@@ -15,8 +15,8 @@ struct MotionConfig {
     bool use_imu = true;              ///< rotation from the gyro; else constant angular velocity
     bool deskew = true;               ///< undo the motion within a revolution
     double velocity_smoothing = 0.5;  ///< weight of the newest finite-difference velocity
-    double tilt_gain = 0.0002;  ///< complementary-filter gain per IMU sample (25 s at 200 Hz): forward
-                                ///< acceleration tilts the apparent vertical
+    double tilt_gain = 0.0002;  ///< complementary-filter gain per IMU sample (25 s at 200 Hz):
+                                ///< forward acceleration tilts the apparent vertical
     double tilt_accel_tolerance_mps2 = 0.5;  ///< use accel only when |f| is this close to g
     double gravity_mps2 = 9.80665;
 };
