@@ -11,6 +11,7 @@ csm:
   search_voxel_m: 0.8     # scan voxel for the lattice search (refinement uses all points)
   branch_and_bound: true  # false: exhaustive search (same result)
   refine: true            # sub-cell Gauss-Newton refinement
+  refine_yaw: true        # false: the refinement keeps the lattice yaw
 motion:
   use_imu: false          # constant-velocity prediction and deskewing
   deskew: true

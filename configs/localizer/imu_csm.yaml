@@ -5,12 +5,13 @@ csm:
   blur_sigma_m: 0.4       # Gaussian blur of the occupancy likelihood
   window_xy_m: 3.0        # search half-width
   window_z_m: 1.0
-  window_yaw_deg: 6.0
+  window_yaw_deg: 1.0     # around the gyro-predicted yaw
   yaw_step_deg: 0.0       # 0: the step that moves the farthest point by one cell
   branch_depth: 3         # max grids up to 2^3 cells
   search_voxel_m: 0.8     # scan voxel for the lattice search (refinement uses all points)
   branch_and_bound: true  # false: exhaustive search (same result)
   refine: true            # sub-cell Gauss-Newton refinement
+  refine_yaw: false       # trust the gyro yaw (ring data bias the refinement to zero motion)
 motion:
   use_imu: true           # gyro prediction + deskewing, accel tilt correction
   tilt_gain: 0.0002      # small: forward acceleration tilts the apparent vertical

@@ -1,15 +1,24 @@
 // CSM and IMU-aided CSM localizers: scan-to-scan correlative matching (Olson 2009).
 #include "csm_localizer.hpp"
+#include <cstdio>
+#include <cstdlib>
 
 namespace spanbench::localizer {
 namespace {
 
 class CsmLocalizer : public Localizer {
   public:
-    CsmLocalizer(const CsmLocalizerConfig& config, const LocalizerInit& init)
-        : config_(config), init_(init), motion_(config.motion, init), matcher_(config.csm) {}
+    CsmLocalizer(const CsmLocalizerConfig& config, const LocalizerInit& init, const PriorMap* map)
+        : config_(config),
+          init_(init),
+          map_(map),
+          motion_(config.motion, init),
+          matcher_(config.csm),
+          last_keyframe_(init.T_map_lidar0.translation()) {}
 
-    std::string name() const override { return config_.imu_aided ? "imu_csm" : "csm"; }
+    std::string name() const override {
+        return config_.secant ? "secant" : config_.imu_aided ? "imu_csm" : "csm";
+    }
 
     FrameResult process(const LidarFrame& frame, const std::vector<ImuSample>& imu) override {
         const Stopwatch watch;
@@ -33,6 +42,7 @@ class CsmLocalizer : public Localizer {
             r.status =
                 m.score > 0 && r.score >= config_.degraded_score ? Status::kOk : Status::kDegraded;
         }
+        if (config_.secant && !first_ && r.status != Status::kLost) ApplyKeyframe(frame, r);
         first_ = false;
         motion_.Correct(t, r.T_map_lidar);
         if (r.status != Status::kLost) UpdateReference(scan, r.T_map_lidar);
@@ -52,6 +62,29 @@ class CsmLocalizer : public Localizer {
         return T;
     }
 
+    // Sec. V: once keyframe_distance_m has been travelled since the last correction, the wires'
+    // secants in this scan correct the CSM pose (Sec. IV), and scan-to-scan matching restarts
+    // from the corrected pose. Frames without a usable wire wait for the next one.
+    void ApplyKeyframe(const LidarFrame& frame, FrameResult& r) {
+        if ((r.T_map_lidar.translation() - last_keyframe_).norm() < config_.keyframe_distance_m) {
+            return;
+        }
+        std::vector<Eigen::Vector3d> in_map;
+        for (const auto& p : PrepareScan(frame, motion_, config_.secant_scan)) {
+            in_map.push_back(r.T_map_lidar * p.cast<double>());
+        }
+        const SecantCorrection c = EstimateSecantCorrection(
+            *map_, in_map, r.T_map_lidar.translation(), config_.secant_config);
+        if (std::getenv("SPANBENCH_DEBUG_SECANT")) std::fprintf(stderr, "KF %.2f ok=%d wires=%d dt=%.2f %.2f %.2f yaw=%.3f pos=%.2f %.2f %.2f\n", frame.t_start, c.ok, c.wires_matched, c.translation.x(), c.translation.y(), c.translation.z(), c.yaw_rad*57.3, r.T_map_lidar.translation().x(), r.T_map_lidar.translation().y(), r.T_map_lidar.translation().z());
+        if (!c.ok) return;
+        r.T_map_lidar.linear() =
+            Eigen::AngleAxisd(c.yaw_rad, Eigen::Vector3d::UnitZ()) * r.T_map_lidar.linear();
+        r.T_map_lidar.translation() += c.translation;
+        r.iterations += 1;
+        last_keyframe_ = r.T_map_lidar.translation();
+        refs_.clear();
+    }
+
     void UpdateReference(const std::vector<Eigen::Vector3f>& scan, const Eigen::Isometry3d& T) {
         std::vector<Eigen::Vector3f> in_map;
         in_map.reserve(scan.size());
@@ -66,10 +99,12 @@ class CsmLocalizer : public Localizer {
 
     CsmLocalizerConfig config_;
     LocalizerInit init_;
+    const PriorMap* map_;
     MotionModel motion_;
     CorrelativeMatcher matcher_;
     std::deque<std::vector<Eigen::Vector3f>> refs_;
     bool first_ = true;
+    Eigen::Vector3d last_keyframe_;
 };
 
 }  // namespace
@@ -78,8 +113,12 @@ CsmLocalizerConfig LoadCsmLocalizerConfig(config::Reader& r, bool imu_aided) {
     CsmLocalizerConfig c;
     c.imu_aided = imu_aided;
     c.motion.use_imu = imu_aided;
+    // imu_csm trusts the gyro's yaw: a narrow yaw window, no yaw in the refinement (scan-to-scan
+    // refinement on VLP-16 rings is biased towards zero motion).
+    CsmConfig csm_defaults;
+    if (imu_aided) csm_defaults.window_yaw_deg = 1.0, csm_defaults.refine_yaw = false;
     config::Reader csm = r.Child("csm");
-    c.csm = LoadCsmConfig(csm);
+    c.csm = LoadCsmConfig(csm, csm_defaults);
     config::Reader motion = r.Child("motion");
     c.motion.use_imu = imu_aided;
     {
@@ -99,9 +138,31 @@ CsmLocalizerConfig LoadCsmLocalizerConfig(config::Reader& r, bool imu_aided) {
     return c;
 }
 
+CsmLocalizerConfig LoadSecantLocalizerConfig(config::Reader& r) {
+    config::Reader secant = r.Child("secant");
+    const SecantConfig secant_config = LoadSecantConfig(secant);
+    double keyframe_distance_m = 10.0;
+    r.Optional("keyframe_distance_m", &keyframe_distance_m);
+    r.Check(keyframe_distance_m >= 0.0, "keyframe_distance_m", ">= 0");
+    ScanConfig scan_defaults;
+    scan_defaults.max_range_m = 100.0;
+    scan_defaults.voxel_m = 0.0;
+    scan_defaults.max_points = 60000;
+    scan_defaults.min_points = 1;
+    config::Reader scan = r.Child("secant_scan");
+    const ScanConfig secant_scan = LoadScanConfig(scan, scan_defaults);
+    CsmLocalizerConfig c = LoadCsmLocalizerConfig(r, true);  // the rest: imu_csm's keys
+    c.secant = true;
+    c.secant_config = secant_config;
+    c.keyframe_distance_m = keyframe_distance_m;
+    c.secant_scan = secant_scan;
+    return c;
+}
+
 std::unique_ptr<Localizer> MakeCsmLocalizer(const CsmLocalizerConfig& config,
-                                            const LocalizerInit& init) {
-    return std::make_unique<CsmLocalizer>(config, init);
+                                            const LocalizerInit& init, const PriorMap* map) {
+    if (config.secant && !map) throw std::invalid_argument("secant needs a prior map");
+    return std::make_unique<CsmLocalizer>(config, init, map);
 }
 
 }  // namespace spanbench::localizer

@@ -101,7 +101,7 @@ void Branch(const LikelihoodGrid& g, const std::vector<Eigen::Vector3i>& cells, 
 // phase of planar structure such as the ground). Kept within one lattice step of the optimum.
 Eigen::Isometry3d Refine(const SpatialHash& ref, const std::vector<Eigen::Vector3f>& ref_pts,
                          const std::vector<Eigen::Vector3f>& scan, const Eigen::Isometry3d& T0,
-                         double sigma, double max_shift_m, double max_yaw) {
+                         double sigma, double max_shift_m, double max_yaw, bool refine_yaw) {
     const std::size_t stride = std::max<std::size_t>(1, scan.size() / 2000);
     const double radius = 3.0 * sigma, inv2s2 = 1.0 / (2.0 * sigma * sigma);
     Eigen::Isometry3d T = T0;
@@ -127,6 +127,7 @@ Eigen::Isometry3d Refine(const SpatialHash& ref, const std::vector<Eigen::Vector
             b -= w * J.transpose() * e;
         }
         if (H(0, 0) <= 0.0) break;
+        if (!refine_yaw) H.row(3).setZero(), H.col(3).setZero(), H(3, 3) = 1.0, b[3] = 0.0;
         const Eigen::Vector4d d = H.ldlt().solve(b);
         if (!d.allFinite()) break;
         const Eigen::Matrix3d Rz =
@@ -143,8 +144,8 @@ Eigen::Isometry3d Refine(const SpatialHash& ref, const std::vector<Eigen::Vector
 
 }  // namespace
 
-CsmConfig LoadCsmConfig(config::Reader& r) {
-    CsmConfig c;
+CsmConfig LoadCsmConfig(config::Reader& r, const CsmConfig& defaults) {
+    CsmConfig c = defaults;
     r.Optional("resolution_m", &c.resolution_m);
     r.Check(c.resolution_m >= 0.02 && c.resolution_m <= 5.0, "resolution_m", "in [0.02, 5]");
     r.Optional("blur_sigma_m", &c.blur_sigma_m);
@@ -163,6 +164,7 @@ CsmConfig LoadCsmConfig(config::Reader& r) {
     r.Check(c.search_voxel_m >= 0.0 && c.search_voxel_m <= 10.0, "search_voxel_m", "in [0, 10]");
     r.Optional("branch_and_bound", &c.branch_and_bound);
     r.Optional("refine", &c.refine);
+    r.Optional("refine_yaw", &c.refine_yaw);
     r.Finish();
     return c;
 }
@@ -255,8 +257,8 @@ CsmMatch CorrelativeMatcher::Match(const std::vector<Eigen::Vector3f>& full_scan
         Eigen::AngleAxisd(off.w() * L.yaw_step, Eigen::Vector3d::UnitZ()) * T_guess.linear();
     out.T_map_scan.translation() = T_guess.translation() + res * off.head<3>();
     if (config_.refine) {
-        out.T_map_scan = Refine(*ref_hash_, ref_hash_->points(), scan, out.T_map_scan,
-                                config_.blur_sigma_m, res, L.yaw_step);
+        out.T_map_scan = Refine(*ref_hash_, ref_hash_->points(), full_scan, out.T_map_scan,
+                                config_.blur_sigma_m, res, L.yaw_step, config_.refine_yaw);
     }
     return out;
 }

@@ -22,10 +22,12 @@ struct CsmConfig {
     int branch_depth = 3;          ///< coarsest max grid covers 2^depth cells per axis
     double search_voxel_m = 0.8;   ///< scan voxel for the lattice search (0: every point)
     bool branch_and_bound = true;  ///< false: exhaustive search (same result, slower)
-    bool refine = true;  ///< sub-cell Gauss-Newton refinement around the optimum around the optimum
+    bool refine = true;            ///< sub-cell Gauss-Newton refinement around the optimum
+    bool refine_yaw = true;        ///< false: the refinement keeps the lattice yaw
 };
 
-CsmConfig LoadCsmConfig(config::Reader& reader);
+/// Reads over `defaults` (csm and imu_csm differ in yaw handling).
+CsmConfig LoadCsmConfig(config::Reader& reader, const CsmConfig& defaults = CsmConfig{});
 
 struct CsmMatch {
     bool found = false;

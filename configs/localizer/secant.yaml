@@ -1,0 +1,44 @@
+# The paper's combined method (Sec. V): IMU-aided CSM every frame; at key frames (every
+# keyframe_distance_m travelled) the secant-slope match of the scan's wires against the map's
+# reconstructed wires (Sec. IV) corrects position and yaw. Keys below secant: and secant_scan:
+# are this method's; the rest are imu_csm's (see imu_csm.yaml). Every key is optional.
+keyframe_distance_m: 10.0
+secant:
+  gate_m: 3.0                  # scan points this close to a map wire belong to it
+  propagation_distance_m: 60.0 # T_distance (Sec. IV-A): largest gap within one line
+  endpoint_radius_m: 2.0       # neighbours averaged into a secant end point
+  min_points: 4
+  min_length_m: 30.0           # shortest usable secant (horizontal)
+  error_threshold_rad: 1.0e-6  # E_T of the bisection on Eq. (11)
+  max_iterations: 64
+  min_yaw_extent_m: 30.0       # lines this long also correct the yaw
+  max_translation_m: 3.0       # a larger correction counts as a failed match
+  max_yaw_deg: 2.0
+secant_scan:
+  max_range_m: 100.0
+  voxel_m: 0.0
+csm:
+  resolution_m: 0.4       # grid cell and translation step
+  blur_sigma_m: 0.4       # Gaussian blur of the occupancy likelihood
+  window_xy_m: 3.0        # search half-width
+  window_z_m: 1.0
+  window_yaw_deg: 6.0
+  yaw_step_deg: 0.0       # 0: the step that moves the farthest point by one cell
+  branch_depth: 3         # max grids up to 2^3 cells
+  search_voxel_m: 0.8     # scan voxel for the lattice search (refinement uses all points)
+  branch_and_bound: true  # false: exhaustive search (same result)
+  refine: true            # sub-cell Gauss-Newton refinement
+motion:
+  use_imu: true           # gyro prediction + deskewing, accel tilt correction
+  tilt_gain: 0.01
+  tilt_accel_tolerance_mps2: 0.5
+  deskew: true
+  velocity_smoothing: 0.5
+scan:
+  min_range_m: 1.0
+  max_range_m: 60.0
+  voxel_m: 0.4
+  max_points: 20000
+  min_points: 20
+reference_scans: 1        # previous scans in the likelihood grid
+degraded_score: 0.2
