@@ -90,8 +90,9 @@ int RunMap(int argc, char** argv) {
     if (threads < 1) throw UsageError("--threads must be >= 1");
     const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     localizer::MapBuildConfig config;
-    if (args.Has("config")) {
-        config::Reader r = config::Reader::FromFile(args.Get("config", ""));
+    const std::string config_file = args.Get("config", "configs/localizer/map.yaml");
+    if (args.Has("config") || std::filesystem::exists(config_file)) {
+        config::Reader r = config::Reader::FromFile(config_file);
         config = localizer::LoadMapBuildConfig(r);
     }
     const double noise_m = args.GetDouble("map-noise-m", 0.02);

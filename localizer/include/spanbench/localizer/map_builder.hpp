@@ -14,7 +14,7 @@ namespace spanbench::localizer {
 
 struct MapBuildConfig {
     // Ground: the lowest point of each cell (3x3 cells around a point).
-    double ground_cell_m = 5.0;
+    double ground_cell_m = 10.0;
     double min_wire_height_m = 4.0;  ///< wire points sit at least this high above ground
     // Towers (and trees): columns filled with points from low to high.
     double column_cell_m = 1.0;
