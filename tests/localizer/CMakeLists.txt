@@ -10,3 +10,9 @@ add_test(NAME localizer_install_outside_project
           -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/outside_project
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
           -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+
+# Closed loop on simulated flights (links sim and worlds; the library itself does not).
+spanbench_add_test(localizer_sim_test
+  SOURCES sim_loop_test.cpp ${PROJECT_SOURCE_DIR}/tools/cli/flight_adapter.cpp
+  LIBS spanbench_localizer spanbench_sim spanbench_worlds)
+target_include_directories(localizer_sim_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/cli)
