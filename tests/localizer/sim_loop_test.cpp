@@ -2,6 +2,7 @@
 // the prior map (ground-truth poses, as `spanbench map`), then every method tracks the start of
 // an inspection flight through the first tower zone.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -37,7 +38,9 @@ class LocalizerOnSimulatedFlight : public ::testing::Test {
     static void SetUpTestSuite() {
         const worlds::World world =
             worlds::GenerateWorld(worlds::LoadWorldRecipeFile(Src("worlds/presets/default.yaml")));
-        dir_ = (std::filesystem::temp_directory_path() / "spanbench_localizer_loop").string();
+        dir_ = (std::filesystem::temp_directory_path() /
+                ("spanbench_localizer_loop_" + std::to_string(::getpid())))
+                   .string();
         std::filesystem::remove_all(dir_);
         worlds::SaveWorld(world, dir_ + "/world");
         sim::RecordOptions o;
@@ -78,7 +81,14 @@ std::string LocalizerOnSimulatedFlight::dir_;
 std::vector<std::uint8_t> LocalizerOnSimulatedFlight::truth_;
 localizer::MapBuildResult* LocalizerOnSimulatedFlight::build_ = nullptr;
 
-TEST_F(LocalizerOnSimulatedFlight, MapSeparatesWiresAndStoresThemCompactly) {
+struct Bound {
+    const char* method;
+    double trans_m, rot_deg;  // largest error over the 40 frames (4 s) at the first tower
+};
+
+// One test case for all methods: the recorded flights are made once per process (ctest runs
+// every test case in its own process).
+TEST_F(LocalizerOnSimulatedFlight, MapAndEveryMethodInTheTowerZone) {
     const localizer::SeparationScore s = localizer::ScoreSeparation(build_->is_wire, truth_);
     std::printf("separation on %zu points: precision %.3f recall %.3f; %zu wires\n", truth_.size(),
                 s.precision, s.recall, build_->map.wires.size());
@@ -86,38 +96,30 @@ TEST_F(LocalizerOnSimulatedFlight, MapSeparatesWiresAndStoresThemCompactly) {
     EXPECT_GE(s.recall, 0.95);  // single-beam rays; with beam divergence 0.92 (README)
     ASSERT_FALSE(build_->map.wires.empty());
     for (const auto& w : build_->map.wires) EXPECT_LE(w.bytes(), 120);
-}
 
-struct Bound {
-    const char* method;
-    double trans_m, rot_deg;  // largest error over the 40 frames (4 s) at the first tower
-};
-class Methods : public LocalizerOnSimulatedFlight, public ::testing::WithParamInterface<Bound> {};
-
-TEST_P(Methods, TracksTheTowerZone) {
+    // Measured 2.4 m / 6.5 deg, 0.9 / 0.33, 0.18 / 0.37, 0.5 / 0.87.
+    const Bound bounds[] = {
+        {"csm", 4.0, 10.0}, {"imu_csm", 1.5, 0.6}, {"ndt", 0.4, 0.7}, {"gicp", 0.8, 1.5}};
     const cli::FlightAdapter flight(dir_ + "/inspect");
-    auto loc = localizer::MakeLocalizer(GetParam().method, YAML::Node(), "<defaults>", build_->map,
-                                        flight.Init());
-    double max_t = 0.0, max_r = 0.0;
-    for (int k = 0; k < flight.frames(); ++k) {
-        const localizer::FrameResult r = loc->process(flight.Frame(k), flight.ImuSince(k));
-        const Eigen::Isometry3d& gt = flight.reader().groundtruth()[k].T;
-        max_t = std::max(max_t, (r.T_map_lidar.translation() - gt.translation()).norm());
-        max_r = std::max(
-            max_r, Eigen::AngleAxisd(r.T_map_lidar.rotation().transpose() * gt.rotation()).angle() *
-                       180.0 / M_PI);
+    for (const Bound& b : bounds) {
+        auto loc = localizer::MakeLocalizer(b.method, YAML::Node(), "<defaults>", build_->map,
+                                            flight.Init());
+        double max_t = 0.0, max_r = 0.0;
+        for (int k = 0; k < flight.frames(); ++k) {
+            const localizer::FrameResult r = loc->process(flight.Frame(k), flight.ImuSince(k));
+            const Eigen::Isometry3d& gt = flight.reader().groundtruth()[k].T;
+            max_t = std::max(max_t, (r.T_map_lidar.translation() - gt.translation()).norm());
+            max_r = std::max(
+                max_r,
+                Eigen::AngleAxisd(r.T_map_lidar.rotation().transpose() * gt.rotation()).angle() *
+                    180.0 / M_PI);
+        }
+        std::printf("%s: max translation error %.3f m, max rotation error %.3f deg\n", b.method,
+                    max_t, max_r);
+        EXPECT_LT(max_t, b.trans_m) << b.method;
+        EXPECT_LT(max_r, b.rot_deg) << b.method;
     }
-    std::printf("%s: max translation error %.3f m, max rotation error %.3f deg\n",
-                GetParam().method, max_t, max_r);
-    EXPECT_LT(max_t, GetParam().trans_m);
-    EXPECT_LT(max_r, GetParam().rot_deg);
 }
-
-INSTANTIATE_TEST_SUITE_P(All, Methods,
-                         // Measured 2.4 m / 6.5, 0.9 / 0.33, 0.18 / 0.37, 0.5 / 0.87.
-                         testing::Values(Bound{"csm", 4.0, 10.0}, Bound{"imu_csm", 1.5, 0.6},
-                                         Bound{"ndt", 0.4, 0.7}, Bound{"gicp", 0.8, 1.5}),
-                         [](const auto& p) { return std::string(p.param.method); });
 
 }  // namespace
 }  // namespace spanbench
