@@ -1,7 +1,24 @@
 // sim recording -> localizer types.
 #include "flight_adapter.hpp"
 
+#include <stdexcept>
+
+#include "args.hpp"
+
 namespace spanbench::cli {
+namespace {
+
+sim::FlightReader Open(const std::string& dir) {
+    try {
+        return sim::FlightReader(dir);
+    } catch (const std::runtime_error& e) {
+        throw UsageError(dir + ": not a complete recorded flight (" + e.what() + ")");
+    }
+}
+
+}  // namespace
+
+FlightAdapter::FlightAdapter(const std::string& dir) : reader_(Open(dir)) {}
 
 localizer::LidarFrame FlightAdapter::Frame(int k) const {
     const sim::RecordedFrame f = reader_.Frame(k);

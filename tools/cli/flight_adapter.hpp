@@ -12,7 +12,8 @@ namespace spanbench::cli {
 
 class FlightAdapter {
   public:
-    explicit FlightAdapter(const std::string& dir) : reader_(dir) {}
+    /// Throws cli::UsageError (exit 2) when `dir` is not a complete recording.
+    explicit FlightAdapter(const std::string& dir);
 
     int frames() const { return reader_.frame_count(); }
     /// Frame k without its labels.

@@ -12,6 +12,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "flight_adapter.hpp"
 #include "map_truth.hpp"
 #include "spanbench/common/atomic_file.hpp"
 #include "spanbench/common/random.hpp"
@@ -102,7 +103,8 @@ int RunMap(int argc, char** argv) {
     std::filesystem::create_directories(out);
     const std::string flight_dir =
         args.Has("world") ? RecordMappingFlight(args, out) : args.Get("flight", "");
-    const sim::FlightReader flight(flight_dir);
+    const FlightAdapter adapter(flight_dir);  // exit 2 unless a complete recording
+    const sim::FlightReader& flight = adapter.reader();
     int frames = flight.frame_count();
     if (args.Has("frames")) frames = std::min(frames, args.GetInt("frames", frames));
 
