@@ -5,7 +5,10 @@ add_executable(spanbench
   cli/main.cpp
   cli/args.cpp
   cli/world_cmd.cpp
-  cli/demo_cmd.cpp
+  cli/experiment_config.cpp
+  cli/experiment_report.cpp
+  cli/experiment_run.cpp
+  cli/run_cmd.cpp
   cli/fly_cmd.cpp
   cli/bench_cmd.cpp
   cli/bench_sim_cmd.cpp

@@ -1,7 +1,5 @@
 // CSM and IMU-aided CSM localizers: scan-to-scan correlative matching (Olson 2009).
 #include "csm_localizer.hpp"
-#include <cstdio>
-#include <cstdlib>
 
 namespace spanbench::localizer {
 namespace {
@@ -75,7 +73,6 @@ class CsmLocalizer : public Localizer {
         }
         const SecantCorrection c = EstimateSecantCorrection(
             *map_, in_map, r.T_map_lidar.translation(), config_.secant_config);
-        if (std::getenv("SPANBENCH_DEBUG_SECANT")) std::fprintf(stderr, "KF %.2f ok=%d wires=%d dt=%.2f %.2f %.2f yaw=%.3f pos=%.2f %.2f %.2f\n", frame.t_start, c.ok, c.wires_matched, c.translation.x(), c.translation.y(), c.translation.z(), c.yaw_rad*57.3, r.T_map_lidar.translation().x(), r.T_map_lidar.translation().y(), r.T_map_lidar.translation().z());
         if (!c.ok) return;
         r.T_map_lidar.linear() =
             Eigen::AngleAxisd(c.yaw_rad, Eigen::Vector3d::UnitZ()) * r.T_map_lidar.linear();

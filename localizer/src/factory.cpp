@@ -16,7 +16,7 @@ const char* StatusName(Status status) {
     return "?";
 }
 
-std::vector<std::string> LocalizerNames() { return {"csm", "imu_csm", "ndt", "gicp"}; }
+std::vector<std::string> LocalizerNames() { return {"csm", "imu_csm", "ndt", "gicp", "secant"}; }
 
 std::unique_ptr<Localizer> MakeLocalizer(const std::string& name, const YAML::Node& config,
                                          const std::string& config_file, const PriorMap& map,
@@ -25,6 +25,7 @@ std::unique_ptr<Localizer> MakeLocalizer(const std::string& name, const YAML::No
     if (name == "csm" || name == "imu_csm") {
         return MakeCsmLocalizer(LoadCsmLocalizerConfig(r, name == "imu_csm"), init);
     }
+    if (name == "secant") return MakeCsmLocalizer(LoadSecantLocalizerConfig(r), init, &map);
     if (name == "ndt" || name == "gicp") {
         return MakeScanToMapLocalizer(LoadScanToMapConfig(r, name), map, init);
     }

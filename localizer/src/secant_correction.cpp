@@ -80,6 +80,7 @@ SecantCorrection EstimateSecantCorrection(const PriorMap& map,
             yaws.push_back(std::atan(LateralSlope(q)));
     }
     out.yaw_rad = yaws.empty() ? 0.0 : Median(yaws);
+    if (std::abs(out.yaw_rad) > config.max_yaw_deg * M_PI / 180.0) return out;
     const Eigen::Matrix3d R = Eigen::AngleAxisd(out.yaw_rad, Eigen::Vector3d::UnitZ()).matrix();
 
     // Then translation: along the wire from the secant match, across and up from its plane.
@@ -107,7 +108,7 @@ SecantCorrection EstimateSecantCorrection(const PriorMap& map,
     }
     if (out.wires_matched == 0) return out;
     out.translation = Eigen::Vector3d(Median(dx), Median(dy), Median(dz));
-    out.ok = true;
+    out.ok = out.translation.norm() <= config.max_translation_m;
     return out;
 }
 

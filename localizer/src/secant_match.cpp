@@ -24,6 +24,10 @@ SecantConfig LoadSecantConfig(config::Reader& r) {
     r.Check(c.max_iterations >= 1, "max_iterations", ">= 1");
     r.Optional("min_yaw_extent_m", &c.min_yaw_extent_m);
     r.Check(c.min_yaw_extent_m > 0.0, "min_yaw_extent_m", "> 0");
+    r.Optional("max_translation_m", &c.max_translation_m);
+    r.Check(c.max_translation_m > 0.0, "max_translation_m", "> 0");
+    r.Optional("max_yaw_deg", &c.max_yaw_deg);
+    r.Check(c.max_yaw_deg > 0.0, "max_yaw_deg", "> 0");
     r.Finish();
     return c;
 }

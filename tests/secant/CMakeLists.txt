@@ -1,1 +1,3 @@
 spanbench_add_test(secant_test SOURCES secant_test.cpp LIBS spanbench_localizer)
+spanbench_add_test(secant_sim_test SOURCES secant_sim_test.cpp
+  LIBS spanbench_localizer spanbench_sim spanbench_worlds)

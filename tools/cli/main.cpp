@@ -19,7 +19,8 @@ struct Command {
 
 const Command kCommands[] = {
     {"world", spanbench::cli::RunWorld, "generate a procedural world (towers, spans, terrain)"},
-    {"demo", spanbench::cli::RunDemo, "run the default experiment"},
+    {"demo", spanbench::cli::RunDemo, "run the default closed-loop experiment"},
+    {"run", spanbench::cli::RunRun, "run a closed-loop experiment (configs/experiments/*.yaml)"},
     {"fly", spanbench::cli::RunFly, "record a simulated flight (VLP-16 scans, IMU, ground truth)"},
     {"map", spanbench::cli::RunMap, "build the prior map (tower cloud + parametric wires)"},
     {"localize", spanbench::cli::RunLocalize, "run a localizer over a recorded flight"},

@@ -17,10 +17,12 @@ struct SecantConfig {
     double propagation_distance_m = 60.0;  ///< T_distance of Sec. IV-A: largest gap in a line
     double endpoint_radius_m = 2.0;        ///< neighbours of an extreme point averaged, IV-A (5)
     int min_points = 4;                    ///< fewest points of a usable line
-    double min_length_m = 15.0;            ///< shortest usable secant (horizontal)
+    double min_length_m = 30.0;            ///< shortest usable secant (horizontal)
     double error_threshold_rad = 1e-6;     ///< E_T of the bisection on Eq. (11)
     int max_iterations = 64;
     double min_yaw_extent_m = 30.0;  ///< a line this long also corrects the yaw
+    double max_translation_m = 3.0;  ///< larger corrections are taken as a failed match
+    double max_yaw_deg = 2.0;        ///< larger yaw corrections likewise
 };
 
 SecantConfig LoadSecantConfig(config::Reader& reader);

@@ -1,0 +1,82 @@
+// The closed loop (spanbench run / spanbench demo): world → mapping flight → prior map →
+// inspection flights → every method → scores against ground truth → report.json/report.md,
+// estimates, error plots and a snapshot.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "spanbench/sim/scoring.hpp"
+
+namespace spanbench::cli {
+
+/// One inspection flight of the experiment; unset fields keep the flight file's values.
+struct RunSpec {
+    std::string name;
+    double speed_kmh = 0.0;          ///< 0: as in the flight file
+    double missing_fraction = -1.0;  ///< < 0: as in the flight file
+    int frames = -1;                 ///< -1: the experiment's default
+};
+
+struct ExperimentConfig {
+    std::string name = "default";
+    std::string world = "worlds/presets/default.yaml";
+    std::string sensor = "configs/sensors/vlp16.yaml";
+    std::string imu = "configs/imus/adis16448.yaml";
+    std::string mapping_flight = "configs/flights/mapping.yaml";
+    std::string flight = "configs/flights/inspect.yaml";
+    std::string localizer_configs = "configs/localizer";  ///< <dir>/<method>.yaml
+    std::vector<std::string> methods = {"csm", "imu_csm", "ndt", "gicp", "secant"};
+    std::vector<RunSpec> runs;
+    int frames = -1;              ///< frames per inspection run (-1: the whole flight)
+    int mapping_frames = -1;      ///< frames of the mapping flight (-1: all)
+    double map_noise_m = 0.02;    ///< σ of the mapping poses' translation noise
+    double map_noise_deg = 0.05;  ///< σ of their rotation noise
+    int snapshot_frame = 60;      ///< frame of the first run drawn in snapshot.png (-1: none)
+};
+
+/// Throws config::ConfigError (file:line: key) on bad input.
+ExperimentConfig LoadExperimentConfigFile(const std::string& path);
+
+struct MethodResult {
+    std::string name;
+    sim::Score score;
+    std::vector<double> frame_ms;
+    int lost_frames = 0;
+    int degraded_frames = 0;
+};
+
+struct RunResult {
+    RunSpec spec;
+    double speed_kmh = 0.0;  ///< as flown
+    std::vector<MethodResult> methods;
+};
+
+struct SimSummary {
+    long long frames = 0, rays = 0;
+    double raycast_s = 0.0, firings_per_s = 0.0, realtime_factor = 0.0;
+};
+
+struct MapSummary {
+    int wires = 0;
+    int bytes_per_wire_max = 0;
+    long long raw_wire_cloud_bytes = 0;
+    double separation_precision = 0.0, separation_recall = 0.0;
+};
+
+struct ExperimentResult {
+    std::string name;
+    SimSummary sim;
+    MapSummary map;
+    std::vector<RunResult> runs;
+};
+
+/// report.json, schema spanbench.report/1 (DESIGN.md).
+std::string ReportJson(const ExperimentResult& result);
+/// report.md: the same figures as tables, with the figures' file names.
+std::string ReportMarkdown(const ExperimentResult& result, const std::vector<std::string>& figures);
+
+/// Runs the whole experiment into `out_dir`; progress lines go to stderr.
+ExperimentResult RunExperiment(const ExperimentConfig& config, const std::string& out_dir);
+
+}  // namespace spanbench::cli
