@@ -76,6 +76,14 @@ void AppendStats(std::string& out, const char* name, const ErrorStats& s) {
 
 }  // namespace
 
+std::vector<double> DistanceTravelled(const std::vector<io::StampedPose>& poses) {
+    std::vector<double> d(poses.size(), 0.0);
+    for (std::size_t i = 1; i < poses.size(); ++i) {
+        d[i] = d[i - 1] + (poses[i].T.translation() - poses[i - 1].T.translation()).norm();
+    }
+    return d;
+}
+
 Score ScoreTrajectory(const std::vector<io::StampedPose>& groundtruth,
                       const std::vector<io::StampedPose>& estimate, const worlds::World* world,
                       const ScoreOptions& options) {
@@ -83,8 +91,7 @@ Score ScoreTrajectory(const std::vector<io::StampedPose>& groundtruth,
     std::vector<double> trans[3], rot[3], along;  // all, tower, span
     std::vector<Eigen::Isometry3d> gt_poses, est_poses;
     std::vector<double> dist;
-    Eigen::Vector3d last_p = Eigen::Vector3d::Zero();
-    double travelled = 0.0;
+    const std::vector<double> travelled_to = DistanceTravelled(groundtruth);
     for (const io::StampedPose& e : estimate) {
         const int i = Match(groundtruth, e.t, options.max_dt_s);
         if (i < 0) {
@@ -92,8 +99,7 @@ Score ScoreTrajectory(const std::vector<io::StampedPose>& groundtruth,
             continue;
         }
         const Eigen::Isometry3d& g = groundtruth[i].T;
-        if (!gt_poses.empty()) travelled += (g.translation() - last_p).norm();
-        last_p = g.translation();
+        const double travelled = travelled_to[i];
         FrameError f;
         f.t = e.t;
         f.distance_m = travelled;

@@ -20,7 +20,7 @@ struct ErrorStats {
 
 struct FrameError {
     double t = 0.0;
-    double distance_m = 0.0;  ///< travelled along the ground truth up to this frame
+    double distance_m = 0.0;  ///< travelled along the whole ground truth up to this frame
     double trans_m = 0.0;     ///< ‖p_est − p_gt‖
     double along_m = 0.0;     ///< |error · span direction| (the secant method's weak axis)
     double rot_deg = 0.0;     ///< angle of R_estᵀ R_gt
@@ -41,6 +41,9 @@ struct Score {
     double rot_err_deg_per_100m = 0.0;        ///< KITTI drift, rotation
     int unmatched = 0;                        ///< estimates with no ground truth within max_dt_s
 };
+
+/// Cumulative path length at each pose [m].
+std::vector<double> DistanceTravelled(const std::vector<io::StampedPose>& poses);
 
 /// Matches each estimate to the ground-truth pose with the nearest stamp (within max_dt_s).
 /// `world` supplies the zones; without it every frame counts as a span frame.
