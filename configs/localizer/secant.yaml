@@ -5,6 +5,7 @@
 keyframe_distance_m: 10.0
 secant:
   gate_m: 3.0                  # scan points this close to a map wire belong to it
+  end_margin_m: 10.0           # ... unless within this of the curve's ends (tower steel)
   propagation_distance_m: 60.0 # T_distance (Sec. IV-A): largest gap within one line
   endpoint_radius_m: 2.0       # neighbours averaged into a secant end point
   min_points: 4
@@ -22,15 +23,16 @@ csm:
   blur_sigma_m: 0.4       # Gaussian blur of the occupancy likelihood
   window_xy_m: 3.0        # search half-width
   window_z_m: 1.0
-  window_yaw_deg: 6.0
+  window_yaw_deg: 1.0     # around the gyro-predicted yaw
   yaw_step_deg: 0.0       # 0: the step that moves the farthest point by one cell
   branch_depth: 3         # max grids up to 2^3 cells
   search_voxel_m: 0.8     # scan voxel for the lattice search (refinement uses all points)
   branch_and_bound: true  # false: exhaustive search (same result)
   refine: true            # sub-cell Gauss-Newton refinement
+  refine_yaw: false       # trust the gyro yaw (ring data bias the refinement to zero motion)
 motion:
   use_imu: true           # gyro prediction + deskewing, accel tilt correction
-  tilt_gain: 0.01
+  tilt_gain: 0.0002      # small: forward acceleration tilts the apparent vertical
   tilt_accel_tolerance_mps2: 0.5
   deskew: true
   velocity_smoothing: 0.5

@@ -22,13 +22,14 @@ Eigen::Vector3d ToPlane(const WireModel& w, const Eigen::Vector3d& p) {
 }
 
 // Index of the map wire whose curve is nearest to p within the gate, or -1.
-int NearestWire(const PriorMap& map, const Eigen::Vector3d& p, double gate) {
+int NearestWire(const PriorMap& map, const Eigen::Vector3d& p, double gate, double end_margin) {
     int best = -1;
     double best_d = gate;
     for (std::size_t i = 0; i < map.wires.size(); ++i) {
         const WireModel& w = map.wires[i];
         const Eigen::Vector3d q = ToPlane(w, p);
-        if (q.y() < w.curve_a.x() || q.y() > w.curve_b.x()) continue;
+        // Away from the curve's ends: near a tower, insulators and steel sit within the gate.
+        if (q.y() < w.curve_a.x() + end_margin || q.y() > w.curve_b.x() - end_margin) continue;
         const double d = std::hypot(q.x() - w.Lateral(), q.z() - w.Height(q.y()));
         if (d < best_d) {
             best_d = d;
@@ -64,7 +65,7 @@ SecantCorrection EstimateSecantCorrection(const PriorMap& map,
     SecantCorrection out;
     std::vector<std::vector<Eigen::Vector3d>> assigned(map.wires.size());
     for (const Eigen::Vector3d& p : scan_map) {
-        const int w = NearestWire(map, p, config.gate_m);
+        const int w = NearestWire(map, p, config.gate_m, config.end_margin_m);
         if (w >= 0) assigned[w].push_back(p);
     }
     // Yaw first: a line long enough shows a yaw error as a lateral drift x'(y'), rotating the

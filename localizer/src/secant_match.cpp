@@ -10,6 +10,8 @@ SecantConfig LoadSecantConfig(config::Reader& r) {
     SecantConfig c;
     r.Optional("gate_m", &c.gate_m);
     r.Check(c.gate_m > 0.0, "gate_m", "> 0");
+    r.Optional("end_margin_m", &c.end_margin_m);
+    r.Check(c.end_margin_m >= 0.0, "end_margin_m", ">= 0");
     r.Optional("propagation_distance_m", &c.propagation_distance_m);
     r.Check(c.propagation_distance_m > 0.0, "propagation_distance_m", "> 0");
     r.Optional("endpoint_radius_m", &c.endpoint_radius_m);

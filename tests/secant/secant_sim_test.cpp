@@ -1,11 +1,14 @@
 // Secant-slope correction on simulated VLP-16 scans of the default world: a pose perturbed by a
 // known offset is pulled back by the wires in one scan (the key-frame step of Sec. V).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <filesystem>
 
+#include "flight_adapter.hpp"
+#include "spanbench/localizer/localizer.hpp"
 #include "spanbench/localizer/secant.hpp"
 #include "spanbench/localizer/wire_fit.hpp"
 #include "spanbench/sim/recorder.hpp"
@@ -50,7 +53,9 @@ class SecantOnSimulatedScans : public ::testing::Test {
     static void SetUpTestSuite() {
         world_ = new worlds::World(
             worlds::GenerateWorld(worlds::LoadWorldRecipeFile(Src("worlds/presets/default.yaml"))));
-        dir_ = (std::filesystem::temp_directory_path() / "spanbench_secant_sim").string();
+        dir_ = (std::filesystem::temp_directory_path() /
+                ("spanbench_secant_sim_" + std::to_string(::getpid())))
+                   .string();
         worlds::SaveWorld(*world_, dir_ + "_world");
         sim::RecordOptions o;
         o.out_dir = dir_;
@@ -111,6 +116,37 @@ TEST_F(SecantOnSimulatedScans, KeyFrameCorrectionUndoesAKnownOffset) {
         "secant on %d/%d frames: residual median %.3f m (max %.3f m) from %.3f m; yaw "
         "median %.3f deg from 0.5 deg\n",
         corrected, tried, median, after.back(), t_err.norm(), yaw_after[yaw_after.size() / 2]);
+}
+
+// The whole method (Sec. V) through Localizer::process: imu_csm every frame, secant corrections
+// at key frames. The secant slope is measured in the IMU-levelled frame, so a pitch error δθ
+// reads as an along-span shift of a·δθ (≈ 31 m per degree here); key frames whose correction
+// exceeds max_translation_m are refused. The method must never do worse than imu_csm.
+TEST_F(SecantOnSimulatedScans, SecantMethodTracksNoWorseThanImuCsm) {
+    const localizer::PriorMap map = WiresOf(*world_);
+    const cli::FlightAdapter flight(dir_);
+    double max_err[2] = {0.0, 0.0}, mean_err[2] = {0.0, 0.0};
+    int corrected = 0;
+    const char* methods[2] = {"imu_csm", "secant"};
+    for (int m = 0; m < 2; ++m) {
+        auto loc = localizer::MakeLocalizerFromFile(
+            methods[m], Src("configs/localizer/") + methods[m] + ".yaml", map, flight.Init());
+        for (int k = 0; k < flight.frames(); ++k) {
+            const localizer::FrameResult r = loc->process(flight.Frame(k), flight.ImuSince(k));
+            const double e =
+                (r.T_map_lidar.translation() - flight.reader().groundtruth()[k].T.translation())
+                    .norm();
+            max_err[m] = std::max(max_err[m], e);
+            mean_err[m] += e / flight.frames();
+            if (m == 1 && r.iterations > 1) ++corrected;
+        }
+    }
+    std::printf(
+        "imu_csm max %.3f m mean %.3f m; secant max %.3f m mean %.3f m (%d key frames "
+        "corrected)\n",
+        max_err[0], mean_err[0], max_err[1], mean_err[1], corrected);
+    EXPECT_LT(mean_err[1], mean_err[0] + 0.5);
+    EXPECT_LT(max_err[1], std::max(3.0, max_err[0] + 1.0));
 }
 
 }  // namespace

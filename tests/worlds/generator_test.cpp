@@ -1,6 +1,7 @@
 #include "spanbench/worlds/generator.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -24,7 +25,8 @@ std::string Slurp(const std::string& path) {
 }
 
 std::string TempDir(const std::string& name) {
-    const auto dir = std::filesystem::temp_directory_path() / ("spanbench_test_" + name);
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("spanbench_test_" + name + "_" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir);
     return dir.string();
 }

@@ -2,6 +2,7 @@
 #include "spanbench/worlds/recipe.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -60,7 +61,8 @@ INSTANTIATE_TEST_SUITE_P(Classes, BadRecipe, ::testing::ValuesIn(kBad),
                          });
 
 TEST(BadRecipeCli, ExitsTwoWithLineAndWritesNothing) {
-    const auto tmp = std::filesystem::temp_directory_path() / "spanbench_bad_recipe";
+    const auto tmp = std::filesystem::temp_directory_path() /
+                     ("spanbench_bad_recipe_" + std::to_string(::getpid()));
     std::filesystem::remove_all(tmp);
     std::filesystem::create_directories(tmp);
     const auto recipe = tmp / "bad.yaml";
@@ -79,7 +81,8 @@ TEST(BadRecipeCli, ExitsTwoWithLineAndWritesNothing) {
 }
 
 TEST(RecipeCli, PresetWritesAWorld) {
-    const auto out = std::filesystem::temp_directory_path() / "spanbench_cli_world";
+    const auto out = std::filesystem::temp_directory_path() /
+                     ("spanbench_cli_world_" + std::to_string(::getpid()));
     std::filesystem::remove_all(out);
     const std::string cmd = std::string(SPANBENCH_CLI) + " world --config " + SPANBENCH_SOURCE_DIR +
                             "/worlds/presets/default.yaml --out " + out.string() + " > /dev/null";

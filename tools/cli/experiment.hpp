@@ -53,8 +53,9 @@ struct RunResult {
 };
 
 struct SimSummary {
-    long long frames = 0, rays = 0;
-    double raycast_s = 0.0, firings_per_s = 0.0, realtime_factor = 0.0;
+    long long frames = 0, rays = 0, firings = 0;
+    double raycast_s = 0.0;
+    double realtime_factor = 0.0;  ///< firings/s over all runs / the sensor's firings/s
 };
 
 struct MapSummary {

@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 
 #include "experiment.hpp"
@@ -10,12 +12,20 @@ void RequireFile(config::Reader& r, const std::string& key, const std::string& p
     r.Check(std::filesystem::exists(path), key, "an existing file (not found: " + path + ")");
 }
 
+// Names end up as directory names and JSON strings: keep them plain.
+bool IsPlainName(const std::string& name) {
+    return !name.empty() && name.size() <= 64 && std::all_of(name.begin(), name.end(), [](char ch) {
+        return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
+    });
+}
+
 }  // namespace
 
 ExperimentConfig LoadExperimentConfigFile(const std::string& path) {
     config::Reader r = config::Reader::FromFile(path);
     ExperimentConfig c;
     r.Optional("name", &c.name);
+    r.Check(IsPlainName(c.name), "name", "letters, digits, '_' or '-'");
     for (auto [key, field] :
          {std::pair{"world", &c.world}, std::pair{"sensor", &c.sensor}, std::pair{"imu", &c.imu},
           std::pair{"mapping_flight", &c.mapping_flight}, std::pair{"flight", &c.flight}}) {
@@ -41,6 +51,9 @@ ExperimentConfig LoadExperimentConfigFile(const std::string& path) {
     for (config::Reader run : r.ChildList("runs")) {
         RunSpec s;
         run.Required("name", &s.name);
+        run.Check(IsPlainName(s.name), "name",
+                  "letters, digits, '_' or '-' (it names the run's directory)");
+        for (const RunSpec& other : c.runs) run.Check(other.name != s.name, "name", "unique");
         run.Optional("speed_kmh", &s.speed_kmh);
         run.Check(s.speed_kmh == 0.0 || (s.speed_kmh >= 1.0 && s.speed_kmh <= 100.0), "speed_kmh",
                   "in [1, 100] (or 0: the flight's)");

@@ -1,5 +1,6 @@
 // report.json (DESIGN.md schema spanbench.report/1) and report.md.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -18,7 +19,9 @@ Timing TimingOf(std::vector<double> ms) {
     for (double x : ms) t.mean += x;
     t.mean /= ms.size();
     std::sort(ms.begin(), ms.end());
-    t.p95 = ms[std::min(ms.size() - 1, static_cast<std::size_t>(0.95 * ms.size()))];
+    // Nearest-rank percentile: the smallest value with at least 95 % of the frames at or below.
+    const auto rank = static_cast<std::size_t>(std::ceil(0.95 * ms.size()));
+    t.p95 = ms[std::max<std::size_t>(rank, 1) - 1];
     t.max = ms.back();
     return t;
 }

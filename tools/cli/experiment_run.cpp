@@ -7,9 +7,11 @@
 #include <iostream>
 #include <sstream>
 
+#include "args.hpp"
 #include "commands.hpp"
 #include "experiment.hpp"
 #include "spanbench/common/atomic_file.hpp"
+#include "spanbench/common/config_reader.hpp"
 #include "spanbench/worlds/generator.hpp"
 
 namespace spanbench::cli {
@@ -22,15 +24,20 @@ void Call(int (*command)(int, char**), const char* name, std::vector<std::string
     for (const std::string& a : args) std::cerr << " " << a;
     std::cerr << "\n";
     const int rc = command(static_cast<int>(argv.size()), argv.data());
-    if (rc != 0)
-        throw std::runtime_error(std::string("spanbench ") + name + " exited " +
-                                 std::to_string(rc));
+    const std::string what = std::string("spanbench ") + name + " exited " + std::to_string(rc);
+    if (rc == 2) throw UsageError(what);  // bad input stays bad input (exit 2)
+    if (rc != 0) throw std::runtime_error(what);
 }
 
 // The flight file with the run's overrides, written next to the run's outputs.
 std::string FlightFileFor(const ExperimentConfig& c, const RunSpec& run, const std::string& dir,
                           double* speed_kmh) {
-    YAML::Node flight = YAML::LoadFile(c.flight);
+    YAML::Node flight;
+    try {
+        flight = YAML::LoadFile(c.flight);
+    } catch (const YAML::ParserException& e) {
+        throw config::ConfigError(c.flight, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
+    }
     if (run.speed_kmh > 0.0) flight["speed_kmh"] = run.speed_kmh;
     if (run.missing_fraction >= 0.0) flight["faults"]["missing_fraction"] = run.missing_fraction;
     *speed_kmh = flight["speed_kmh"] ? flight["speed_kmh"].as<double>() : 0.0;
@@ -110,7 +117,12 @@ ExperimentResult RunExperiment(const ExperimentConfig& c, const std::string& out
         result.sim.frames += meta["sim"]["frames"].as<long long>();
         result.sim.rays += meta["sim"]["rays"].as<long long>();
         result.sim.raycast_s += meta["sim"]["raycast_s"].as<double>();
-        result.sim.realtime_factor = meta["sim"]["realtime_factor"].as<double>();
+        result.sim.firings += meta["sim"]["firings"].as<long long>();
+        // The sensor's firing rate from this run's own figures: firings/s over real-time factor.
+        const double sensor_firings_per_s =
+            meta["sim"]["firings_per_s"].as<double>() / meta["sim"]["realtime_factor"].as<double>();
+        result.sim.realtime_factor =
+            result.sim.firings / result.sim.raycast_s / sensor_firings_per_s;
 
         const auto gt = io::ReadTum(dir + "/flight/groundtruth.tum");
         std::vector<std::string> plot = {"--flight",     dir + "/flight", "--world",

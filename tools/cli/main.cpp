@@ -26,8 +26,10 @@ const Command kCommands[] = {
     {"localize", spanbench::cli::RunLocalize, "run a localizer over a recorded flight"},
     {"bench", spanbench::cli::RunBench, "throughput figures side by side (bench sim|localizer)"},
     {"score", spanbench::cli::RunScore, "score estimates against a flight's ground truth"},
-    {"render", spanbench::cli::RunRender, "headless snapshot of a world, scan and trajectories (PNG)"},
-    {"plot", spanbench::cli::RunPlot, "error-vs-distance curves of estimates, or x/y series from CSV"},
+    {"render", spanbench::cli::RunRender,
+     "headless snapshot of a world, scan and trajectories (PNG)"},
+    {"plot", spanbench::cli::RunPlot,
+     "error-vs-distance curves of estimates, or x/y series from CSV"},
 };
 
 void PrintUsage() {

@@ -28,8 +28,8 @@ class Localizer {
 /// Names accepted by MakeLocalizer.
 std::vector<std::string> LocalizerNames();
 
-/// Makes method `name` ("csm", "imu_csm", "ndt", "gicp", "secant") from its YAML config (null node: all
-/// defaults). `config_file` names the source in error messages. Throws config::ConfigError on
+/// Makes method `name` ("csm", "imu_csm", "ndt", "gicp", "secant") from its YAML config (null node:
+/// all defaults). `config_file` names the source in error messages. Throws config::ConfigError on
 /// an unknown method or a bad config. `map` must outlive the localizer.
 std::unique_ptr<Localizer> MakeLocalizer(const std::string& name, const YAML::Node& config,
                                          const std::string& config_file, const PriorMap& map,

@@ -14,6 +14,7 @@ namespace spanbench::localizer {
 
 struct SecantConfig {
     double gate_m = 3.0;                   ///< scan points this close to a map wire belong to it
+    double end_margin_m = 10.0;            ///< ...unless this close to the curve's ends (towers)
     double propagation_distance_m = 60.0;  ///< T_distance of Sec. IV-A: largest gap in a line
     double endpoint_radius_m = 2.0;        ///< neighbours of an extreme point averaged, IV-A (5)
     int min_points = 4;                    ///< fewest points of a usable line
