@@ -28,7 +28,7 @@ int RunLocalize(int argc, char** argv) {
         std::cout
             << "usage: spanbench localize --map DIR --flight DIR --method NAME --out DIR\n"
                "         [--config configs/localizer/NAME.yaml] [--frames N] [--threads N]\n"
-               "methods: csm imu_csm ndt gicp. Starts from the flight's first ground-truth\n"
+               "methods: csm imu_csm ndt gicp secant. Starts from the flight's first ground-truth\n"
                "pose (the paper's known start). Writes OUT/estimate_NAME.tum and timing.csv.\n";
         return 0;
     }
