@@ -91,8 +91,9 @@ SecantCorrection EstimateSecantCorrection(const PriorMap& map,
         std::vector<Eigen::Vector3d> q;
         for (const auto& p : assigned[i])
             q.push_back(ToPlane(w, sensor_map + R * (p - sensor_map)));
-        Secant secant;
-        if (!ExtractSecant(q, config, &secant)) continue;
+        const std::optional<Secant> found = ExtractSecant(q, config);
+        if (!found) continue;
+        const Secant& secant = *found;
         const SecantMatch match = MatchSecant(w, secant, config);
         if (!match.ok) continue;
         double mean_x = 0.0;

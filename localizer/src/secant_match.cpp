@@ -80,9 +80,9 @@ SecantMatch MatchSecant(const WireModel& wire, const Secant& target, const Secan
     return m;
 }
 
-bool ExtractSecant(const std::vector<Eigen::Vector3d>& points, const SecantConfig& config,
-                   Secant* secant) {
-    if (static_cast<int>(points.size()) < config.min_points) return false;
+std::optional<Secant> ExtractSecant(const std::vector<Eigen::Vector3d>& points,
+                                    const SecantConfig& config) {
+    if (static_cast<int>(points.size()) < config.min_points) return std::nullopt;
     // Distance propagation along the line: sorted by y', a gap above T_distance ends a line;
     // the line with the most points is kept (Sec. IV-A steps (1)–(3)).
     std::vector<Eigen::Vector3d> sorted = points;
@@ -100,7 +100,7 @@ bool ExtractSecant(const std::vector<Eigen::Vector3d>& points, const SecantConfi
         first = i;
     }
     const std::size_t best_last = best_first + best_count - 1;
-    if (static_cast<int>(best_count) < config.min_points) return false;
+    if (static_cast<int>(best_count) < config.min_points) return std::nullopt;
     // Steps (4)–(5): extreme points, then the centroid of each one's neighbours.
     auto centroid = [&](const Eigen::Vector3d& extreme) {
         Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -115,8 +115,9 @@ bool ExtractSecant(const std::vector<Eigen::Vector3d>& points, const SecantConfi
     };
     const Eigen::Vector3d a = centroid(sorted[best_first]);
     const Eigen::Vector3d b = centroid(sorted[best_last]);
-    *secant = MakeSecant({a.y(), a.z()}, {b.y(), b.z()});
-    return secant->d >= config.min_length_m;
+    const Secant secant = MakeSecant({a.y(), a.z()}, {b.y(), b.z()});
+    if (secant.d < config.min_length_m) return std::nullopt;
+    return secant;
 }
 
 }  // namespace spanbench::localizer

@@ -84,13 +84,13 @@ TEST(Secant, ExtractionKeepsTheLongestLineAndAveragesEndNeighbours) {
     for (int i = 0; i < 5; ++i) q.emplace_back(0.0, 150.0 + 0.2 * i, 51.0);
     q.emplace_back(0.0, 350.0, 55.0);
     SecantConfig cfg;
-    Secant s;
-    ASSERT_TRUE(ExtractSecant(q, cfg, &s));
-    EXPECT_NEAR(s.t0.x(), 100.4, 1e-9);  // centroid of the first crossing
-    EXPECT_NEAR(s.t1.x(), 150.4, 1e-9);
-    EXPECT_NEAR(s.k, 1.0 / 50.0, 1e-9);
+    const std::optional<Secant> s = ExtractSecant(q, cfg);
+    ASSERT_TRUE(s);
+    EXPECT_NEAR(s->t0.x(), 100.4, 1e-9);  // centroid of the first crossing
+    EXPECT_NEAR(s->t1.x(), 150.4, 1e-9);
+    EXPECT_NEAR(s->k, 1.0 / 50.0, 1e-9);
     cfg.min_length_m = 60.0;
-    EXPECT_FALSE(ExtractSecant(q, cfg, &s));
+    EXPECT_FALSE(ExtractSecant(q, cfg));
 }
 
 // The scan sees the wire at three ring crossings; the predicted pose is off by a known

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,9 +56,9 @@ SecantMatch MatchSecant(const WireModel& wire, const Secant& target, const Secan
 
 /// Sec. IV-A on the points of one wire in its plane coordinates (x', y', z): the line grown by
 /// distance propagation, its extreme points, and the end points as centroids of their
-/// neighbours. Returns false when the line is too short or too sparse.
-bool ExtractSecant(const std::vector<Eigen::Vector3d>& points_plane, const SecantConfig& config,
-                   Secant* secant);
+/// neighbours. Empty when the line is too short or too sparse.
+std::optional<Secant> ExtractSecant(const std::vector<Eigen::Vector3d>& points_plane,
+                                    const SecantConfig& config);
 
 /// The correction a scan's wires ask of a predicted pose.
 struct SecantCorrection {
