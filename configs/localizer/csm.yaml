@@ -12,10 +12,14 @@ csm:
   branch_and_bound: true  # false: exhaustive search (same result)
   refine: true            # sub-cell Gauss-Newton refinement
   refine_yaw: true        # false: the refinement keeps the lattice yaw
+  refine_structure_radius_m: 0.0  # 0: point-to-point refinement, scan points as sampled
+  prior_weight_per_m2: 0.0        # motion prior off: a plain baseline
+  prior_weight_per_deg2: 0.0
 motion:
   use_imu: false          # constant-velocity prediction and deskewing
   deskew: true
   velocity_smoothing: 0.5
+  accel_velocity: false
 scan:
   min_range_m: 1.0
   max_range_m: 60.0

@@ -28,14 +28,21 @@ csm:
   branch_depth: 3         # max grids up to 2^3 cells
   search_voxel_m: 0.8     # scan voxel for the lattice search (refinement uses all points)
   branch_and_bound: true  # false: exhaustive search (same result)
-  refine: true            # sub-cell Gauss-Newton refinement
+  refine: false           # sub-cell Gauss-Newton refinement (pulls sparse wire samples back)
   refine_yaw: false       # trust the gyro yaw (ring data bias the refinement to zero motion)
+  refine_structure_radius_m: 6.0  # wire samples drawn out along their line (and line/plane
+                                  # residuals in the refinement); 0: point-to-point
+  prior_weight_per_m2: 1.0        # motion prior: normalized score lost per m^2 off the prediction
+  prior_weight_per_deg2: 1.0      # same per deg^2 of yaw (lattice search)
 motion:
   use_imu: true           # gyro prediction + deskewing, accel tilt correction
   tilt_gain: 0.0002      # small: forward acceleration tilts the apparent vertical
   tilt_accel_tolerance_mps2: 0.5
   deskew: true
-  velocity_smoothing: 0.5
+  velocity_smoothing: 0.5       # (constant-velocity prediction only)
+  accel_velocity: true          # velocity propagated by the accelerometer, gravity removed with
+                                # the gyro attitude
+  accel_velocity_gain: 0.02     # share of each correction's position residual fed to the velocity
 scan:
   min_range_m: 1.0
   max_range_m: 60.0

@@ -111,9 +111,18 @@ CsmLocalizerConfig LoadCsmLocalizerConfig(config::Reader& r, bool imu_aided) {
     c.imu_aided = imu_aided;
     c.motion.use_imu = imu_aided;
     // imu_csm trusts the gyro's yaw: a narrow yaw window, no yaw in the refinement (scan-to-scan
-    // refinement on VLP-16 rings is biased towards zero motion).
+    // refinement on VLP-16 rings is biased towards zero motion). The IMU prediction (gyro
+    // attitude, accelerometer-integrated velocity) is a motion prior on the lattice search, and
+    // sparse wire samples are drawn out along their lines; the sub-cell refinement, which pulls
+    // the sparse samples back onto the previous scan's, is off.
     CsmConfig csm_defaults;
-    if (imu_aided) csm_defaults.window_yaw_deg = 1.0, csm_defaults.refine_yaw = false;
+    if (imu_aided) {
+        csm_defaults.window_yaw_deg = 1.0, csm_defaults.refine_yaw = false;
+        csm_defaults.refine = false;
+        csm_defaults.refine_structure_radius_m = 6.0;
+        csm_defaults.prior_weight_per_m2 = 1.0;
+        csm_defaults.prior_weight_per_deg2 = 1.0;
+    }
     config::Reader csm = r.Child("csm");
     c.csm = LoadCsmConfig(csm, csm_defaults);
     config::Reader motion = r.Child("motion");
@@ -122,6 +131,7 @@ CsmLocalizerConfig LoadCsmLocalizerConfig(config::Reader& r, bool imu_aided) {
         MotionConfig defaults = c.motion;
         c.motion = LoadMotionConfig(motion);
         if (!motion.Has("use_imu")) c.motion.use_imu = defaults.use_imu;
+        if (!motion.Has("accel_velocity")) c.motion.accel_velocity = imu_aided;
     }
     ScanConfig scan_defaults;
     scan_defaults.voxel_m = c.csm.resolution_m;

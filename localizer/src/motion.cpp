@@ -33,6 +33,10 @@ MotionConfig LoadMotionConfig(config::Reader& r) {
     r.Check(c.tilt_accel_tolerance_mps2 >= 0.0, "tilt_accel_tolerance_mps2", ">= 0");
     r.Optional("gravity_mps2", &c.gravity_mps2);
     r.Check(c.gravity_mps2 > 0.0, "gravity_mps2", "> 0");
+    r.Optional("accel_velocity", &c.accel_velocity);
+    r.Optional("accel_velocity_gain", &c.accel_velocity_gain);
+    r.Check(c.accel_velocity_gain >= 0.0 && c.accel_velocity_gain <= 1.0, "accel_velocity_gain",
+            "in [0, 1]");
     r.Finish();
     return c;
 }
@@ -48,10 +52,11 @@ MotionModel::MotionModel(const MotionConfig& config, const LocalizerInit& init)
 void MotionModel::AddImu(const std::vector<ImuSample>& samples) {
     if (!config_.use_imu) return;
     const Eigen::Matrix3d R_il = T_imu_lidar_.rotation();
+    const Eigen::Vector3d g(0.0, 0.0, config_.gravity_mps2);
     for (const ImuSample& s : samples) {
         if (history_.empty()) {
             const Eigen::Quaterniond q(T_last_.rotation() * R_il.transpose());
-            history_.push_back({s.t, q, q});
+            history_.push_back({s.t, q, q, q * s.accel - g});
             last_sample_ = s;
             continue;
         }
@@ -60,7 +65,8 @@ void MotionModel::AddImu(const std::vector<ImuSample>& samples) {
         if (!(dt > 0.0)) continue;
         // Zero-order hold of the previous rate over the interval.
         const Eigen::Quaterniond dq = ExpQ(last_sample_.gyro * dt);
-        State next{s.t, (prev.q_gyro * dq).normalized(), (prev.q_att * dq).normalized()};
+        State next{s.t, (prev.q_gyro * dq).normalized(), (prev.q_att * dq).normalized(),
+                   Eigen::Vector3d::Zero()};
         // Tilt correction: pull the measured specific force, less the centripetal acceleration
         // w x v of a turn at the current velocity, towards +z when not otherwise accelerating.
         const Eigen::Vector3d centripetal = (next.q_att * s.gyro).cross(v_map_);
@@ -76,6 +82,7 @@ void MotionModel::AddImu(const std::vector<ImuSample>& samples) {
                 next.q_att = (corr * next.q_att).normalized();
             }
         }
+        next.a_map = next.q_gyro * s.accel - g;
         history_.push_back(next);
         last_sample_ = s;
     }
@@ -99,6 +106,29 @@ bool MotionModel::Covers(double t_a, double t_b) const {
            history_.back().t >= t_b - 0.05;
 }
 
+bool MotionModel::UsesAccel(double t) const { return config_.accel_velocity && Covers(t_last_, t); }
+
+bool MotionModel::Integrate(double t, Eigen::Vector3d* dv, Eigen::Vector3d* dp) const {
+    *dv = Eigen::Vector3d::Zero();
+    *dp = Eigen::Vector3d::Zero();
+    if (!UsesAccel(t) || t <= t_last_) return UsesAccel(t);
+    // Zero-order hold of each sample's acceleration until the next sample (or t).
+    auto it = std::upper_bound(history_.begin(), history_.end(), t_last_,
+                               [](double x, const State& s) { return x < s.t; });
+    if (it != history_.begin()) --it;
+    double tau = t_last_;
+    for (; it != history_.end() && tau < t; ++it) {
+        const auto next = std::next(it);
+        const double end = next == history_.end() ? t : std::min(t, next->t);
+        const double h = end - tau;
+        if (h <= 0.0) continue;
+        *dp += (v_map_ + *dv) * h + 0.5 * it->a_map * h * h;
+        *dv += it->a_map * h;
+        tau = end;
+    }
+    return true;
+}
+
 Eigen::Isometry3d MotionModel::Relative(double t_a, double t_b) const {
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     const double dt = t_b - t_a;
@@ -109,7 +139,12 @@ Eigen::Isometry3d MotionModel::Relative(double t_a, double t_b) const {
     } else {
         T.linear() = ExpQ(w_lidar_ * dt).toRotationMatrix();
     }
-    T.translation() = T_last_.rotation().transpose() * v_map_ * dt;
+    Eigen::Vector3d dv_a, dp_a, dv_b, dp_b;
+    if (Integrate(t_a, &dv_a, &dp_a) && Integrate(t_b, &dv_b, &dp_b)) {
+        T.translation() = T_last_.rotation().transpose() * (dp_b - dp_a);
+    } else {
+        T.translation() = T_last_.rotation().transpose() * v_map_ * dt;
+    }
     return T;
 }
 
@@ -125,7 +160,17 @@ Eigen::Matrix3d MotionModel::Attitude(double t) const {
 
 void MotionModel::Correct(double t, const Eigen::Isometry3d& T_map_lidar) {
     const double dt = t - t_last_;
-    if (dt > 1e-6) {
+    Eigen::Vector3d dv, dp;
+    if (dt > 1e-6 && Integrate(t, &dv, &dp)) {
+        // Accelerometer-propagated velocity, nudged by the position residual (alpha-beta).
+        const Eigen::Vector3d residual = T_map_lidar.translation() - (T_last_.translation() + dp);
+        v_map_ += dv + config_.accel_velocity_gain * residual / dt;
+        const Eigen::Vector3d w =
+            LogR(T_last_.rotation().transpose() * T_map_lidar.rotation()) / dt;
+        const double a = has_velocity_ ? config_.velocity_smoothing : 1.0;
+        w_lidar_ = (1.0 - a) * w_lidar_ + a * w;
+        has_velocity_ = true;
+    } else if (dt > 1e-6) {
         const Eigen::Vector3d v = (T_map_lidar.translation() - T_last_.translation()) / dt;
         const Eigen::Vector3d w =
             LogR(T_last_.rotation().transpose() * T_map_lidar.rotation()) / dt;

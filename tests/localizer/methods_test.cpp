@@ -146,5 +146,41 @@ TEST(Motion, GyroRelativeRotationAndTiltMatchTruth) {
     }
 }
 
+TEST(Motion, AccelerometerIntegrationPredictsConstantAcceleration) {
+    // Turning at 0.2 rad/s while accelerating at a constant a: the accelerometer measures
+    // R^T (a + g); integrating it (gravity removed) predicts p0 + v0 t + a t^2 / 2.
+    const Eigen::Vector3d a(0.5, -0.2, 0.1), v0(1.0, 0.0, 0.0), g(0, 0, 9.80665);
+    const double rate = 0.2;
+    LocalizerInit init;
+    init.v_map0 = v0;
+    const auto pose = [&](double t) {
+        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+        T.linear() = Eigen::AngleAxisd(rate * t, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        T.translation() = v0 * t + 0.5 * a * t * t;
+        return T;
+    };
+    for (bool accel : {true, false}) {
+        MotionConfig mc;
+        mc.accel_velocity = accel;
+        MotionModel m(mc, init);
+        std::vector<ImuSample> imu;
+        for (int k = 0; k <= 400; ++k) {
+            ImuSample s;
+            s.t = k * 0.005;
+            s.gyro = Eigen::Vector3d(0, 0, rate);
+            s.accel = pose(s.t).rotation().transpose() * (a + g);
+            imu.push_back(s);
+        }
+        m.AddImu(imu);
+        m.Correct(1.0, pose(1.0));
+        const double err = (m.Predict(1.5).translation() - pose(1.5).translation()).norm();
+        if (accel) {
+            EXPECT_LT(err, 1e-6);
+        } else {
+            EXPECT_GT(err, 0.05);  // constant velocity from the one finite difference
+        }
+    }
+}
+
 }  // namespace
 }  // namespace spanbench::localizer

@@ -24,6 +24,14 @@ struct CsmConfig {
     bool branch_and_bound = true;  ///< false: exhaustive search (same result, slower)
     bool refine = true;            ///< sub-cell Gauss-Newton refinement around the optimum
     bool refine_yaw = true;        ///< false: the refinement keeps the lattice yaw
+    /// > 0: the refinement uses point-to-line / point-to-plane residuals where the reference
+    /// neighbours within this radius are linear / planar; 0: point-to-point.
+    double refine_structure_radius_m = 0.0;
+    /// Motion prior (Olson 2009): normalized score lost per m^2 of translation away from the
+    /// guess (the predicted motion), in the lattice search and the refinement. 0: off. Ties
+    /// along directions the scan does not constrain then resolve to the prediction.
+    double prior_weight_per_m2 = 0.0;
+    double prior_weight_per_deg2 = 0.0;  ///< same for the yaw offset, lattice search only
 };
 
 /// Reads over `defaults` (csm and imu_csm differ in yaw handling).
@@ -32,7 +40,7 @@ CsmConfig LoadCsmConfig(config::Reader& reader, const CsmConfig& defaults = CsmC
 struct CsmMatch {
     bool found = false;
     Eigen::Isometry3d T_map_scan = Eigen::Isometry3d::Identity();
-    std::int64_t score = 0;         ///< sum of grid likelihoods (0..255 per point)
+    std::int64_t score = 0;         ///< sum of grid likelihoods (0..255 per point), no prior
     double normalized_score = 0.0;  ///< score / (255 * points), in [0, 1]
     std::int64_t nodes = 0;         ///< grid sums evaluated (search effort)
     std::int64_t candidate = -1;    ///< index of the winning candidate on the search lattice
@@ -53,7 +61,8 @@ class CorrelativeMatcher {
     bool has_reference() const { return grid_ != nullptr; }
 
     /// Searches T = Translation(t_guess + dt) * Rz(dyaw) * R_guess over the window for the scan
-    /// points (sensor frame). `branch_and_bound` overrides the config's choice.
+    /// points (sensor frame), maximizing the score less the motion prior's penalty for
+    /// (dt, dyaw). `branch_and_bound` overrides the config's choice.
     CsmMatch Match(const std::vector<Eigen::Vector3f>& scan, const Eigen::Isometry3d& T_guess,
                    bool branch_and_bound) const;
     CsmMatch Match(const std::vector<Eigen::Vector3f>& scan,
@@ -67,6 +76,7 @@ class CorrelativeMatcher {
     CsmConfig config_;
     std::unique_ptr<LikelihoodGrid> grid_;
     std::unique_ptr<SpatialHash> ref_hash_;  ///< for the sub-cell refinement
+    std::vector<Eigen::Matrix3f> ref_proj_;  ///< per reference point residual projector
 };
 
 }  // namespace spanbench::localizer

@@ -19,6 +19,12 @@ struct MotionConfig {
                                 ///< forward acceleration tilts the apparent vertical
     double tilt_accel_tolerance_mps2 = 0.5;  ///< use accel only when |f| is this close to g
     double gravity_mps2 = 9.80665;
+    /// With use_imu: the velocity is propagated by the accelerometer (gravity removed with the
+    /// tilt-corrected attitude) and the translation predicted by integrating it twice; each
+    /// correction feeds back accel_velocity_gain * (position residual) / dt into the velocity.
+    /// Off: constant velocity from the corrected poses.
+    bool accel_velocity = false;
+    double accel_velocity_gain = 0.02;
 };
 
 MotionConfig LoadMotionConfig(config::Reader& reader);
@@ -51,8 +57,13 @@ class MotionModel {
         double t;
         Eigen::Quaterniond q_gyro;  ///< pure gyro integration, map <- imu
         Eigen::Quaterniond q_att;   ///< tilt-corrected attitude, map <- imu
+        Eigen::Vector3d a_map;      ///< acceleration, gravity removed, held until the next
     };
     Eigen::Quaterniond GyroAt(double t) const;
+    /// Velocity change and displacement from t_last_ (velocity v_map_) to t, integrating the
+    /// accelerometer; false when the IMU history does not cover the interval.
+    bool Integrate(double t, Eigen::Vector3d* dv, Eigen::Vector3d* dp) const;
+    bool UsesAccel(double t) const;
     bool Covers(double t_a, double t_b) const;
 
     MotionConfig config_;
