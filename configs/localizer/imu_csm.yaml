@@ -18,7 +18,7 @@ csm:
   prior_weight_per_deg2: 1.0      # same per deg^2 of yaw (lattice search)
 motion:
   use_imu: true           # gyro prediction + deskewing, accel tilt correction
-  tilt_gain: 0.0002      # small: forward acceleration tilts the apparent vertical
+  tilt_gain: 0.00002     # 250 s: forward acceleration tilts the apparent vertical
   tilt_accel_tolerance_mps2: 0.5
   deskew: true
   velocity_smoothing: 0.5       # (constant-velocity prediction only)

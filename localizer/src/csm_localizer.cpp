@@ -132,6 +132,8 @@ CsmLocalizerConfig LoadCsmLocalizerConfig(config::Reader& r, bool imu_aided) {
         c.motion = LoadMotionConfig(motion);
         if (!motion.Has("use_imu")) c.motion.use_imu = defaults.use_imu;
         if (!motion.Has("accel_velocity")) c.motion.accel_velocity = imu_aided;
+        // 250 s at 200 Hz: longer than any acceleration phase, which tilts the apparent vertical.
+        if (imu_aided && !motion.Has("tilt_gain")) c.motion.tilt_gain = 0.00002;
     }
     ScanConfig scan_defaults;
     scan_defaults.voxel_m = c.csm.resolution_m;
