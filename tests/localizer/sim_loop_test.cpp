@@ -19,20 +19,6 @@ namespace {
 
 std::string Src(const std::string& rel) { return std::string(SPANBENCH_SOURCE_DIR) + "/" + rel; }
 
-Eigen::Isometry3d PoseAt(const std::vector<io::StampedPose>& traj, double t) {
-    auto it = std::lower_bound(traj.begin(), traj.end(), t,
-                               [](const io::StampedPose& p, double x) { return p.t < x; });
-    if (it == traj.begin()) return it->T;
-    if (it == traj.end()) return traj.back().T;
-    const double s = (t - (it - 1)->t) / (it->t - (it - 1)->t);
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = Eigen::Quaterniond((it - 1)->T.rotation())
-                     .slerp(s, Eigen::Quaterniond(it->T.rotation()))
-                     .toRotationMatrix();
-    T.translation() = (1 - s) * (it - 1)->T.translation() + s * it->T.translation();
-    return T;
-}
-
 class LocalizerOnSimulatedFlight : public ::testing::Test {
   protected:
     static void SetUpTestSuite() {
@@ -62,7 +48,7 @@ class LocalizerOnSimulatedFlight : public ::testing::Test {
         for (int k = 0; k < m.frame_count(); ++k) {
             const sim::RecordedFrame f = m.Frame(k);
             for (const sim::ScanPoint& p : f.points) {
-                const Eigen::Isometry3d T = PoseAt(m.trajectory(), f.t_start + p.time);
+                const Eigen::Isometry3d T = io::InterpolatePose(m.trajectory(), f.t_start + p.time);
                 pts.push_back((T * Eigen::Vector3d(p.x, p.y, p.z)).cast<float>());
                 truth_.push_back(p.label == 4 || p.label == 5);
             }

@@ -34,20 +34,6 @@ localizer::PriorMap WiresOf(const worlds::World& world) {
     return map;
 }
 
-Eigen::Isometry3d PoseAt(const std::vector<io::StampedPose>& traj, double t) {
-    auto it = std::lower_bound(traj.begin(), traj.end(), t,
-                               [](const io::StampedPose& p, double x) { return p.t < x; });
-    if (it == traj.begin()) return it->T;
-    if (it == traj.end()) return traj.back().T;
-    const double s = (t - (it - 1)->t) / (it->t - (it - 1)->t);
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = Eigen::Quaterniond((it - 1)->T.rotation())
-                     .slerp(s, Eigen::Quaterniond(it->T.rotation()))
-                     .toRotationMatrix();
-    T.translation() = (1 - s) * (it - 1)->T.translation() + s * it->T.translation();
-    return T;
-}
-
 class SecantOnSimulatedScans : public ::testing::Test {
   protected:
     static void SetUpTestSuite() {
@@ -92,8 +78,8 @@ TEST_F(SecantOnSimulatedScans, KeyFrameCorrectionUndoesAKnownOffset) {
         const Eigen::Vector3d s = flight.groundtruth()[k].T.translation();
         std::vector<Eigen::Vector3d> predicted;  // deskewed with the truth, then perturbed
         for (const sim::ScanPoint& p : f.points) {
-            const Eigen::Vector3d w =
-                PoseAt(flight.trajectory(), f.t_start + p.time) * Eigen::Vector3d(p.x, p.y, p.z);
+            const Eigen::Vector3d w = io::InterpolatePose(flight.trajectory(), f.t_start + p.time) *
+                                      Eigen::Vector3d(p.x, p.y, p.z);
             predicted.push_back(s + t_err + R * (w - s));
         }
         ++tried;

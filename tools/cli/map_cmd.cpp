@@ -24,22 +24,6 @@
 namespace spanbench::cli {
 namespace {
 
-// T_world_lidar at time t from the dense trajectory (slerp/lerp between samples).
-Eigen::Isometry3d PoseAt(const std::vector<io::StampedPose>& traj, double t) {
-    auto it = std::lower_bound(traj.begin(), traj.end(), t,
-                               [](const io::StampedPose& p, double x) { return p.t < x; });
-    if (it == traj.begin()) return it->T;
-    if (it == traj.end()) return traj.back().T;
-    const io::StampedPose &b = *it, &a = *(it - 1);
-    const double s = (t - a.t) / (b.t - a.t);
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = Eigen::Quaterniond(a.T.rotation())
-                     .slerp(s, Eigen::Quaterniond(b.T.rotation()))
-                     .toRotationMatrix();
-    T.translation() = (1 - s) * a.T.translation() + s * b.T.translation();
-    return T;
-}
-
 // A per-frame pose error keyed by (seed, frame): the stand-in for SLAM map error.
 Eigen::Isometry3d MapNoise(std::uint64_t seed, int frame, double sigma_m, double sigma_deg) {
     random::Stream rng(random::Key(seed, 0x4D4150, frame));
@@ -116,7 +100,8 @@ int RunMap(int argc, char** argv) {
         const sim::RecordedFrame f = flight.Frame(k);
         const Eigen::Isometry3d noise = MapNoise(seed, k, noise_m, noise_deg);
         for (const sim::ScanPoint& p : f.points) {
-            const Eigen::Isometry3d T = noise * PoseAt(flight.trajectory(), f.t_start + p.time);
+            const Eigen::Isometry3d T =
+                noise * io::InterpolatePose(flight.trajectory(), f.t_start + p.time);
             points.push_back((T * Eigen::Vector3d(p.x, p.y, p.z)).cast<float>());
             truth.push_back(p.label == 4 || p.label == 5);  // conductor, shield wire
         }

@@ -22,10 +22,6 @@ struct WorldScan {
     std::vector<int> ring;
 };
 
-/// Pose at time t by linear interpolation of translation and slerp of rotation; clamped at the
-/// ends. `poses` sorted by time, not empty.
-Eigen::Isometry3d InterpolatePose(const std::vector<io::StampedPose>& poses, double t);
-
 /// Frame `index` of the flight. The dense trajectory gives the motion during the scan:
 /// T_world_lidar(t) = T_world_x(t) · T_world_x(t0)⁻¹ · T_world_lidar(t0), whatever rigid frame x
 /// the dense trajectory is recorded in.

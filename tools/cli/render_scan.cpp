@@ -46,7 +46,7 @@ void AddScan(const WorldScan& scan, ColorMode mode, const std::vector<Estimate>&
             title = "intensity";
         } else {
             if (estimates.empty()) throw UsageError("--color error needs an --estimate");
-            const Eigen::Isometry3d T_est = InterpolatePose(estimates[0].poses, scan.t_start);
+            const Eigen::Isometry3d T_est = io::InterpolatePose(estimates[0].poses, scan.t_start);
             for (std::size_t i = 0; i < points.size(); ++i) {
                 points[i] = T_est * scan.points_lidar[i];
                 value.push_back((points[i] - scan.points[i]).norm());

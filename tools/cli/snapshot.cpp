@@ -33,8 +33,8 @@ render::Camera Snapshots::MakeCamera(const SnapshotSpec& spec, const WorldScan* 
         const auto& gt = flight_->groundtruth();
         Eigen::Vector3d heading = scan->T_world_lidar.linear().col(0);
         if (gt.size() >= 2) {
-            const Eigen::Vector3d a = InterpolatePose(gt, scan->t_start - 0.5).translation();
-            const Eigen::Vector3d b = InterpolatePose(gt, scan->t_start + 0.5).translation();
+            const Eigen::Vector3d a = io::InterpolatePose(gt, scan->t_start - 0.5).translation();
+            const Eigen::Vector3d b = io::InterpolatePose(gt, scan->t_start + 0.5).translation();
             if ((b - a).head<2>().norm() > 0.2) heading = b - a;
         }
         cam = render::ChaseCamera(scan->T_world_lidar.translation(), heading);
@@ -115,7 +115,7 @@ Snapshots::Picture Snapshots::Build(const SnapshotSpec& spec,
         // Where each estimate puts the UAV at this scan: a dot in its trajectory's colour.
         for (std::size_t i = 0; i < estimates_.size(); ++i) {
             const Eigen::Vector3d p =
-                InterpolatePose(estimates_[i].poses, scan->t_start).translation();
+                io::InterpolatePose(estimates_[i].poses, scan->t_start).translation();
             render::AddPoints({p}, {render::TrajectoryColor(static_cast<int>(i) + 1)}, 7.0f, scene);
         }
         AddScan(*scan, spec.color, estimates_, spec.point_size_px, scene);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -59,6 +60,25 @@ inline std::vector<StampedPose> ReadTum(const std::string& path) {
         out.push_back(p);
     }
     return out;
+}
+
+/// The pose at time t from stamped poses sorted by time: lerp/slerp between the neighbours,
+/// clamped to the first and last pose. Throws std::invalid_argument when `poses` is empty.
+inline Eigen::Isometry3d InterpolatePose(const std::vector<StampedPose>& poses, double t) {
+    if (poses.empty()) throw std::invalid_argument("InterpolatePose: no poses");
+    auto before = [](const StampedPose& p, double x) { return p.t < x; };
+    const auto hi = std::lower_bound(poses.begin(), poses.end(), t, before);
+    if (hi == poses.begin()) return poses.front().T;
+    if (hi == poses.end()) return poses.back().T;
+    const auto lo = std::prev(hi);
+    const double span = hi->t - lo->t;
+    const double f = span > 0.0 ? (t - lo->t) / span : 0.0;
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.translation() = (1.0 - f) * lo->T.translation() + f * hi->T.translation();
+    T.linear() = Eigen::Quaterniond(lo->T.linear())
+                     .slerp(f, Eigen::Quaterniond(hi->T.linear()))
+                     .toRotationMatrix();
+    return T;
 }
 
 }  // namespace spanbench::io
