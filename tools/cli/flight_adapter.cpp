@@ -1,6 +1,7 @@
 // sim recording -> localizer types.
 #include "flight_adapter.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "args.hpp"
@@ -41,10 +42,11 @@ std::vector<localizer::ImuSample> FlightAdapter::ImuSince(int k) const {
     const auto& gt = reader_.groundtruth();
     const double t1 = gt[k].t + period;
     const double t0 = k > 0 ? gt[k - 1].t + period : -1e300;
+    const auto& imu = reader_.imu();  // sorted by time
+    auto it = std::upper_bound(imu.begin(), imu.end(), t0,
+                               [](double t, const sim::ImuRecord& r) { return t < r.t; });
     std::vector<localizer::ImuSample> out;
-    for (const sim::ImuRecord& r : reader_.imu()) {
-        if (r.t > t0 && r.t <= t1) out.push_back({r.t, r.gyro, r.accel});
-    }
+    for (; it != imu.end() && it->t <= t1; ++it) out.push_back({it->t, it->gyro, it->accel});
     return out;
 }
 

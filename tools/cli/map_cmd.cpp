@@ -84,6 +84,8 @@ int RunMap(int argc, char** argv) {
     const double noise_deg = args.GetDouble("map-noise-deg", 0.05);
     if (noise_m < 0 || noise_deg < 0) throw UsageError("map noise must be >= 0");
     const auto seed = static_cast<std::uint64_t>(args.GetInt("seed", 1));
+    if (args.Has("frames") && args.GetInt("frames", 0) < 1)
+        throw UsageError("--frames must be >= 1");
     std::filesystem::create_directories(out);
     const std::string flight_dir =
         args.Has("world") ? RecordMappingFlight(args, out) : args.Get("flight", "");
@@ -103,7 +105,9 @@ int RunMap(int argc, char** argv) {
             const Eigen::Isometry3d T =
                 noise * io::InterpolatePose(flight.trajectory(), f.t_start + p.time);
             points.push_back((T * Eigen::Vector3d(p.x, p.y, p.z)).cast<float>());
-            truth.push_back(p.label == 4 || p.label == 5);  // conductor, shield wire
+            const auto label = static_cast<worlds::Label>(p.label);
+            truth.push_back(label == worlds::Label::kConductor ||
+                            label == worlds::Label::kShieldWire);
         }
         if (isatty(STDERR_FILENO)) std::fprintf(stderr, "\r  aggregate %d/%d", k + 1, frames);
     }

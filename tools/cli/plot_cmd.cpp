@@ -7,6 +7,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "flight_adapter.hpp"
 #include "render_flight.hpp"
 #include "spanbench/plot/error_plot.hpp"
 #include "spanbench/plot/gnuplot.hpp"
@@ -80,7 +81,8 @@ int Errors(const Args& args) {
         const std::string dir = args.Get("flight", "");
         if (!std::filesystem::is_directory(dir))
             throw plot::InputError(dir + ": no such directory");
-        const sim::FlightReader flight(dir);
+        const FlightAdapter adapter(dir);  // exit 2 unless a complete recording
+        const sim::FlightReader& flight = adapter.reader();
         in.groundtruth = flight.groundtruth();
         // The flight's own world gives the zones when it is still where the flight was made.
         if (world_dir.empty()) {
