@@ -64,6 +64,17 @@ TEST(RunCli, TinyExperimentWritesAScoredReport) {
     EXPECT_GT(fs::file_size(dir / "out/fast/errors.png"), 10000u);
     EXPECT_GT(fs::file_size(dir / "out/fast/snapshot.png"), 10000u);
     EXPECT_NE(Slurp(dir / "out/report.md").find("| imu_csm |"), std::string::npos);
+    // Determinism: the same estimate, byte for byte, on one thread.
+    for (const char* m : {"imu_csm", "ndt"}) {
+        ASSERT_EQ(Spanbench("localize --map " + (dir / "out/map").string() + " --flight " +
+                                (dir / "out/fast/flight").string() + " --method " + m +
+                                " --threads 1 --out " + (dir / "one").string(),
+                            dir / "log1.txt"),
+                  0)
+            << Slurp(dir / "log1.txt");
+        const std::string name = std::string("estimate_") + m + ".tum";
+        EXPECT_EQ(Slurp(dir / "one" / name), Slurp(dir / "out/fast" / name)) << m;
+    }
     fs::remove_all(dir);
 }
 
