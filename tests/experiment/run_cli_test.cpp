@@ -3,6 +3,7 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -39,7 +40,8 @@ TEST(RunCli, TinyExperimentWritesAScoredReport) {
                                         "frames: 40\n"
                                         "snapshot_frame: 20\n"
                                         "methods: [imu_csm, ndt]\n"
-                                        "runs:\n  - {name: fast, speed_kmh: 30}\n";
+                                        "runs:\n  - {name: fast, speed_kmh: 30}\n"
+                                        "  - {name: slow, speed_kmh: 15, frames: 20}\n";
     ASSERT_EQ(Spanbench("run --experiment " + (dir / "tiny.yaml").string() + " --out " +
                             (dir / "out").string(),
                         dir / "log.txt"),
@@ -64,6 +66,12 @@ TEST(RunCli, TinyExperimentWritesAScoredReport) {
     EXPECT_GT(fs::file_size(dir / "out/fast/errors.png"), 10000u);
     EXPECT_GT(fs::file_size(dir / "out/fast/snapshot.png"), 10000u);
     EXPECT_NE(Slurp(dir / "out/report.md").find("| imu_csm |"), std::string::npos);
+    // Two runs: a sweep over speed, one CSV row per run, and its plot.
+    EXPECT_EQ(report["runs"][1]["speed_kmh"].as<double>(), 15.0);
+    const std::string sweep = Slurp(dir / "out/sweep.csv");
+    EXPECT_EQ(sweep.rfind("speed_kmh,missing_fraction,imu_csm_ate_m,", 0), 0u) << sweep;
+    EXPECT_EQ(std::count(sweep.begin(), sweep.end(), '\n'), 3);
+    EXPECT_GT(fs::file_size(dir / "out/sweep_ate.png"), 5000u);
     // Determinism: the same estimate, byte for byte, on one thread.
     for (const char* m : {"imu_csm", "ndt"}) {
         ASSERT_EQ(Spanbench("localize --map " + (dir / "out/map").string() + " --flight " +

@@ -48,7 +48,8 @@ struct MethodResult {
 
 struct RunResult {
     RunSpec spec;
-    double speed_kmh = 0.0;  ///< as flown
+    double speed_kmh = 0.0;         ///< as flown
+    double missing_fraction = 0.0;  ///< as flown
     std::vector<MethodResult> methods;
 };
 

@@ -31,7 +31,7 @@ void Call(int (*command)(int, char**), const char* name, std::vector<std::string
 
 // The flight file with the run's overrides, written next to the run's outputs.
 std::string FlightFileFor(const ExperimentConfig& c, const RunSpec& run, const std::string& dir,
-                          double* speed_kmh) {
+                          RunResult* flown) {
     YAML::Node flight;
     try {
         flight = YAML::LoadFile(c.flight);
@@ -40,7 +40,9 @@ std::string FlightFileFor(const ExperimentConfig& c, const RunSpec& run, const s
     }
     if (run.speed_kmh > 0.0) flight["speed_kmh"] = run.speed_kmh;
     if (run.missing_fraction >= 0.0) flight["faults"]["missing_fraction"] = run.missing_fraction;
-    *speed_kmh = flight["speed_kmh"] ? flight["speed_kmh"].as<double>() : 0.0;
+    flown->speed_kmh = flight["speed_kmh"] ? flight["speed_kmh"].as<double>() : 0.0;
+    const YAML::Node missing = flight["faults"]["missing_fraction"];
+    flown->missing_fraction = missing ? missing.as<double>() : 0.0;
     YAML::Emitter e;
     e << flight;
     const std::string path = dir + "/flight.yaml";
@@ -63,6 +65,33 @@ void ReadTiming(const std::string& path, const std::string& method, MethodResult
         m.lost_frames += f[4] == "lost";
         m.degraded_frames += f[4] == "degraded";
     }
+}
+
+// sweep.csv (a row per run: speed, missing fraction, each method's mean ATE and ARE) and its
+// plot against whichever of speed or missing fraction the runs vary.
+std::string WriteSweep(const ExperimentResult& r, const std::string& out) {
+    std::ostringstream csv;
+    csv << "speed_kmh,missing_fraction";  // numbers only: rows are the runs in order
+    std::string ys;
+    for (const MethodResult& m : r.runs.front().methods) {
+        csv << "," << m.name << "_ate_m," << m.name << "_are_deg";
+        ys += (ys.empty() ? "" : ",") + m.name + "_ate_m";
+    }
+    csv << "\n";
+    bool speeds_vary = false;
+    for (const RunResult& run : r.runs) {
+        speeds_vary = speeds_vary || run.speed_kmh != r.runs.front().speed_kmh;
+        csv << run.speed_kmh << "," << run.missing_fraction;
+        for (const MethodResult& m : run.methods) {
+            csv << "," << m.score.ate_all.mean << "," << m.score.are_all.mean;
+        }
+        csv << "\n";
+    }
+    io::WriteTextAtomically(out + "/sweep.csv", csv.str());
+    Call(RunPlot, "plot",
+         {"--csv", out + "/sweep.csv", "--x", speeds_vary ? "speed_kmh" : "missing_fraction", "--y",
+          ys, "--ylabel", "ATE mean [m]", "--out", out + "/sweep_ate.png"});
+    return "sweep_ate.png";
 }
 
 }  // namespace
@@ -106,7 +135,7 @@ ExperimentResult RunExperiment(const ExperimentConfig& c, const std::string& out
         fs::create_directories(dir);
         RunResult run;
         run.spec = spec;
-        const std::string flight_yaml = FlightFileFor(c, spec, dir, &run.speed_kmh);
+        const std::string flight_yaml = FlightFileFor(c, spec, dir, &run);
         const int frames = spec.frames > 0 ? spec.frames : c.frames;
         std::vector<std::string> fly = {"--world",  out + "/world", "--flight", flight_yaml,
                                         "--sensor", c.sensor,       "--imu",    c.imu,
@@ -154,6 +183,7 @@ ExperimentResult RunExperiment(const ExperimentConfig& c, const std::string& out
     }
 
     std::vector<std::string> figures;
+    if (result.runs.size() > 1) figures.push_back(WriteSweep(result, out));
     for (const RunSpec& spec : c.runs) {
         figures.push_back(spec.name + "/errors.png");
         if (c.snapshot_frame >= 0) figures.push_back(spec.name + "/snapshot.png");
