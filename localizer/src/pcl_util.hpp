@@ -8,6 +8,8 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "scan_to_map.hpp"
+
 namespace spanbench::localizer::pclu {
 
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
@@ -37,5 +39,45 @@ inline double InlierRatio(const pcl::KdTreeFLANN<pcl::PointXYZ>& tree,
     }
     return double(inliers) / scan.size();
 }
+
+/// Scan-to-map registration with any pcl::Registration (NDT, GICP): the method's file only
+/// sets its parameters. The result's pose is re-orthonormalized (PCL works in float).
+template <class Registration>
+class RegistrationAligner : public Aligner {
+  public:
+    template <class Configure>
+    RegistrationAligner(double inlier_distance_m, const std::vector<Eigen::Vector3f>& map_cloud,
+                        Configure&& configure)
+        : inlier_distance_(inlier_distance_m), target_(ToPcl(map_cloud)) {
+        configure(reg_);
+        reg_.setInputTarget(target_);
+        tree_.setInputCloud(target_);
+    }
+
+    AlignResult Align(const std::vector<Eigen::Vector3f>& scan,
+                      const Eigen::Isometry3d& guess) override {
+        reg_.setInputSource(ToPcl(scan));
+        Cloud aligned;
+        reg_.align(aligned, guess.matrix().cast<float>());
+        AlignResult r;
+        r.converged = reg_.hasConverged();
+        r.iterations = reg_.nr_iterations_;
+        r.T_map_scan.matrix() = reg_.getFinalTransformation().template cast<double>();
+        r.T_map_scan.linear() =
+            Eigen::Quaterniond(r.T_map_scan.linear()).normalized().toRotationMatrix();
+        r.inlier_ratio = InlierRatio(tree_, scan, r.T_map_scan, inlier_distance_);
+        return r;
+    }
+
+  private:
+    // nr_iterations_ is protected in pcl::Registration; expose it for the result.
+    struct Exposed : Registration {
+        using Registration::nr_iterations_;
+    };
+    double inlier_distance_;
+    Cloud::Ptr target_;
+    Exposed reg_;
+    pcl::KdTreeFLANN<pcl::PointXYZ> tree_;
+};
 
 }  // namespace spanbench::localizer::pclu
