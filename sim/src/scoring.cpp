@@ -138,19 +138,20 @@ Score ScoreTrajectory(const std::vector<io::StampedPose>& groundtruth,
 }
 
 std::string ScoreJson(const Score& s, const std::string& extra_fields) {
-    std::string out = "{\"ate_m\": {";
-    AppendStats(out, "all", s.ate_all);
-    out += ", ";
-    AppendStats(out, "tower", s.ate_tower);
-    out += ", ";
-    AppendStats(out, "span", s.ate_span);
-    out += "}, \"are_deg\": {";
-    AppendStats(out, "all", s.are_all);
-    out += ", ";
-    AppendStats(out, "tower", s.are_tower);
-    out += ", ";
-    AppendStats(out, "span", s.are_span);
-    out += "}, ";
+    std::string out = "{";
+    // One object per error kind, with its all / tower / span statistics.
+    auto zones = [&out](const char* name, const ErrorStats& all, const ErrorStats& tower,
+                        const ErrorStats& span) {
+        out += std::string("\"") + name + "\": {";
+        AppendStats(out, "all", all);
+        out += ", ";
+        AppendStats(out, "tower", tower);
+        out += ", ";
+        AppendStats(out, "span", span);
+        out += "}, ";
+    };
+    zones("ate_m", s.ate_all, s.ate_tower, s.ate_span);
+    zones("are_deg", s.are_all, s.are_tower, s.are_span);
     AppendStats(out, "along_span_m", s.along_span);
     char buf[200];
     std::snprintf(buf, sizeof(buf),
