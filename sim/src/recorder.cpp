@@ -1,4 +1,4 @@
-// Recording a flight: scans, ground truth, IMU, then meta.yaml last.
+// The simulated flight as a stream of frames, and the recording writer.
 #include "spanbench/sim/recorder.hpp"
 
 #include <chrono>
@@ -20,17 +20,36 @@ double Seconds(Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double>(b - a).count();
 }
 
-YAML::Node MetaYaml(const worlds::World& world, const RecordOptions& o, const RecordResult& r,
-                    double scan_period) {
+constexpr int kBatch = 8;  // frames per parallel loop: keeps both cores busy to the end
+
+std::string WorldDir(const FlightSetup& s) {
+    if (s.world_dir.empty()) return "";
+    return std::filesystem::absolute(s.world_dir).lexically_normal().string();
+}
+
+// meta.yaml's set-up fields: the same node fills the in-memory record (ReadFlightSetup), so
+// the record holds exactly what a reader of the file gets.
+YAML::Node SetupYaml(const FlightSetup& s, int frames) {
+    YAML::Node m;
+    m["frames"] = frames;
+    m["scan_period_s"] = Num(s.lidar.scan_period_s());
+    m["world"]["dir"] = WorldDir(s);
+    m["sensor"] = LidarConfigToYaml(s.lidar);
+    m["imu"] = ImuConfigToYaml(s.imu);
+    return m;
+}
+
+YAML::Node MetaYaml(const worlds::World& world, const FlightSetup& s, const RecordResult& r,
+                    int threads) {
     YAML::Node m;
     m["schema"] = "spanbench.flight/1";
     m["software_version"] = "0.1.0";
-    m["world"]["dir"] = std::filesystem::absolute(o.world_dir).lexically_normal().string();
+    m["world"]["dir"] = WorldDir(s);
     m["world"]["name"] = world.recipe.name;
     m["world"]["seed"] = world.recipe.seed;
-    m["seed"] = o.flight.seed;
+    m["seed"] = s.flight.seed;
     m["frames"] = r.frames;
-    m["scan_period_s"] = Num(scan_period);
+    m["scan_period_s"] = Num(s.lidar.scan_period_s());
     YAML::Node lost(YAML::NodeType::Sequence);
     for (int f : r.lost_frames) lost.push_back(f);
     lost.SetStyle(YAML::EmitterStyle::Flow);
@@ -44,72 +63,129 @@ YAML::Node MetaYaml(const worlds::World& world, const RecordOptions& o, const Re
     sim["raycast_s"] = Num(r.raycast_s);
     sim["rays_per_s"] = Num(r.rays_per_s());
     sim["firings_per_s"] = Num(r.firings_per_s());
-    sim["realtime_factor"] = Num(r.firings_per_s() / o.lidar.firings_per_s());
-    sim["threads"] = o.threads;
+    sim["realtime_factor"] = Num(r.firings_per_s() / s.lidar.firings_per_s());
+    sim["threads"] = threads;
     sim["wall_s"] = Num(r.wall_s);
     m["sim"] = sim;
-    m["sensor"] = LidarConfigToYaml(o.lidar);
-    m["imu"] = ImuConfigToYaml(o.imu);
-    m["flight"] = FlightConfigToYaml(o.flight);
+    m["sensor"] = LidarConfigToYaml(s.lidar);
+    m["imu"] = ImuConfigToYaml(s.imu);
+    m["flight"] = FlightConfigToYaml(s.flight);
     m["complete"] = true;
     return m;
 }
 
 }  // namespace
 
-RecordResult RecordFlight(const worlds::World& world, const RecordOptions& o) {
-    const auto t0 = Clock::now();
-    namespace fs = std::filesystem;
-    fs::create_directories(fs::path(o.out_dir) / "scans");
-    fs::remove(fs::path(o.out_dir) / "meta.yaml");  // the old recording is no longer valid
-    for (const auto& e : fs::directory_iterator(fs::path(o.out_dir) / "scans")) {
-        if (e.path().extension() == ".pcd") fs::remove(e.path());  // no stale scans left over
+struct SimulatedFlight::Impl {
+    Impl(const worlds::World& world, const FlightSetup& s)
+        : scene(world, ResolveWireGaps(s.flight.faults, world, s.flight.seed)),
+          trajectory(world, s.flight),
+          lidar(scene, s.lidar, s.flight.faults, s.flight.seed) {}
+    WorldScene scene;
+    FlightTrajectory trajectory;
+    LidarSimulator lidar;
+};
+
+SimulatedFlight::SimulatedFlight(const worlds::World& world, const FlightSetup& setup)
+    : setup_(setup), impl_(std::make_unique<Impl>(world, setup)) {
+    const double T = setup.lidar.scan_period_s();
+    int frames = static_cast<int>(std::floor(impl_->trajectory.duration_s() / T + 1e-9));
+    if (setup.max_frames >= 0) frames = std::min(frames, setup.max_frames);
+    ReadFlightSetup(SetupYaml(setup, frames), "<meta.yaml>", record_);
+    ReadFlightSetup(SetupYaml(setup, frames), "<meta.yaml>", exact_);
+    const Eigen::Isometry3d& T_body_lidar = setup.lidar.T_body_lidar;
+    for (int f = 0; f < frames; ++f) {
+        const double t = impl_->lidar.ScanStart(f);
+        exact_.groundtruth.push_back({t, impl_->trajectory.Motion(t).T_world_body * T_body_lidar});
+        record_.groundtruth.push_back(StoredPose(exact_.groundtruth.back()));
     }
+    for (const ImuRecord& s :
+         SimulateImu(impl_->trajectory, setup.imu, setup.flight.seed, frames * T)) {
+        exact_.trajectory.push_back({s.t, impl_->trajectory.Motion(s.t).T_world_body * T_body_lidar});
+        record_.trajectory.push_back(StoredPose(exact_.trajectory.back()));
+        record_.imu.push_back(StoredImu(s));
+    }
+    exact_.imu = record_.imu;  // stable: its text reads back to the same doubles
+    stats_.frames = frames;
+}
 
-    const std::uint64_t seed = o.flight.seed;
-    const std::vector<WireGap> gaps = ResolveWireGaps(o.flight.faults, world, seed);
-    const WorldScene scene(world, gaps);
-    const FlightTrajectory trajectory(world, o.flight);
-    const LidarSimulator lidar(scene, o.lidar, o.flight.faults, seed);
-    const double T = o.lidar.scan_period_s();
-    int frames = static_cast<int>(std::floor(trajectory.duration_s() / T + 1e-9));
-    if (o.max_frames >= 0) frames = std::min(frames, o.max_frames);
+SimulatedFlight::~SimulatedFlight() = default;
 
-    RecordResult r;
-    r.frames = frames;
-    std::vector<io::StampedPose> groundtruth;
-    constexpr int kBatch = 8;  // frames per parallel loop: keeps both cores busy to the end
-    for (int f0 = 0; f0 < frames; f0 += kBatch) {
+RecordedFrame SimulatedFlight::Next() {
+    if (next_ >= record_.frames) {
+        throw std::out_of_range("frame " + std::to_string(next_) + " of " +
+                                std::to_string(record_.frames));
+    }
+    if (batch_.empty()) {
         const auto ts = Clock::now();
-        const std::vector<Scan> scans =
-            lidar.Simulate(trajectory, f0, std::min(kBatch, frames - f0));
-        r.raycast_s += Seconds(ts, Clock::now());
-        for (const Scan& scan : scans) {
-            r.firings += scan.stats.firings;
-            r.rays += scan.stats.rays;
-            r.points += scan.stats.points;
-            if (scan.lost) r.lost_frames.push_back(scan.frame);
-            WritePcd(ScanPath(o.out_dir, scan.frame), scan.points);
-            groundtruth.push_back({scan.t_start, trajectory.Motion(scan.t_start).T_world_body *
-                                                     o.lidar.T_body_lidar});
-            if (o.progress) o.progress(scan.frame + 1, frames);
+        std::vector<Scan> scans =
+            impl_->lidar.Simulate(impl_->trajectory, next_, std::min(kBatch, record_.frames - next_));
+        stats_.raycast_s += Seconds(ts, Clock::now());
+        for (Scan& scan : scans) {
+            stats_.firings += scan.stats.firings;
+            stats_.rays += scan.stats.rays;
+            stats_.points += scan.stats.points;
+            if (scan.lost) stats_.lost_frames.push_back(scan.frame);
+            batch_.push_back({scan.frame, record_.groundtruth[scan.frame].t, std::move(scan.points)});
         }
     }
-    const double end_s = frames * T;
-    const std::vector<ImuRecord> imu = SimulateImu(trajectory, o.imu, seed, end_s);
-    std::vector<io::StampedPose> dense;
-    dense.reserve(imu.size());
-    for (const ImuRecord& s : imu) {
-        dense.push_back({s.t, trajectory.Motion(s.t).T_world_body * o.lidar.T_body_lidar});
+    RecordedFrame f = std::move(batch_.front());
+    batch_.pop_front();
+    ++next_;
+    return f;
+}
+
+FlightWriter::FlightWriter(const std::string& out_dir) : dir_(out_dir) {
+    namespace fs = std::filesystem;
+    fs::create_directories(fs::path(dir_) / "scans");
+    fs::remove(fs::path(dir_) / "meta.yaml");  // the old recording is no longer valid
+    for (const auto& e : fs::directory_iterator(fs::path(dir_) / "scans")) {
+        if (e.path().extension() == ".pcd") fs::remove(e.path());  // no stale scans left over
     }
-    io::WriteTum((fs::path(o.out_dir) / "groundtruth.tum").string(), groundtruth);
-    io::WriteTum((fs::path(o.out_dir) / "trajectory.tum").string(), dense);
-    WriteImuCsv((fs::path(o.out_dir) / "imu.csv").string(), imu);
-    r.wall_s = Seconds(t0, Clock::now());
+}
+
+void FlightWriter::Write(const RecordedFrame& frame) {
+    WritePcd(ScanPath(dir_, frame.index), frame.points);
+}
+
+void FlightWriter::Finish(const worlds::World& world, const FlightSetup& setup,
+                          const FlightRecord& record, const RecordResult& result, int threads) {
+    namespace fs = std::filesystem;
+    io::WriteTum((fs::path(dir_) / "groundtruth.tum").string(), record.groundtruth);
+    io::WriteTum((fs::path(dir_) / "trajectory.tum").string(), record.trajectory);
+    WriteImuCsv((fs::path(dir_) / "imu.csv").string(), record.imu);
     YAML::Emitter out;
-    out << MetaYaml(world, o, r, T);
-    io::WriteTextAtomically((fs::path(o.out_dir) / "meta.yaml").string(),
+    out << MetaYaml(world, setup, result, threads);
+    io::WriteTextAtomically((fs::path(dir_) / "meta.yaml").string(),
                             std::string(out.c_str()) + "\n");
+}
+
+RecordedFrame RecordingTee::Next() {
+    RecordedFrame f = flight_.Next();
+    writer_.Write(f);
+    return f;
+}
+
+RecordResult RecordingTee::Finish(const worlds::World& world, int threads) {
+    if (flight_.next_index() != flight_.frame_count()) {
+        throw std::logic_error("RecordingTee::Finish: frames left unrecorded");
+    }
+    writer_.Finish(world, flight_.setup(), flight_.exact_record(), flight_.stats(), threads);
+    return flight_.stats();
+}
+
+RecordResult RecordFlight(const worlds::World& world, const RecordOptions& o) {
+    const auto t0 = Clock::now();
+    SimulatedFlight flight(world, o.setup);
+    FlightWriter writer(o.out_dir);
+    const int frames = flight.frame_count();
+    for (int k = 0; k < frames; ++k) {
+        writer.Write(flight.Next());
+        if (o.progress) o.progress(k + 1, frames);
+    }
+    RecordResult r = flight.stats();
+    r.wall_s = Seconds(t0, Clock::now());
+    writer.Finish(world, o.setup, flight.exact_record(), r, o.threads);
     return r;
 }
 

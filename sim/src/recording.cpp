@@ -1,4 +1,5 @@
-// FlightReader and the text files of a recording (imu.csv).
+// FlightReader, the text files of a recording (imu.csv), the stored precision of poses and IMU
+// samples, and the one scan-in-world function.
 #include "spanbench/sim/recording.hpp"
 
 #include <cstdio>
@@ -12,6 +13,64 @@
 
 namespace spanbench::sim {
 
+namespace {
+
+std::string FormatImuLine(const ImuRecord& r) {
+    char line[256];
+    std::snprintf(line, sizeof(line), "%.9f,%.9e,%.9e,%.9e,%.9e,%.9e,%.9e\n", r.t, r.gyro.x(),
+                  r.gyro.y(), r.gyro.z(), r.accel.x(), r.accel.y(), r.accel.z());
+    return line;
+}
+
+// One imu.csv data line; false unless it holds 7 numbers.
+bool ParseImuLine(const std::string& line, ImuRecord& r) {
+    double v[7];
+    char sep;
+    std::istringstream ss(line);
+    ss >> v[0];
+    for (int i = 1; i < 7; ++i) ss >> sep >> v[i];
+    if (!ss) return false;
+    r.t = v[0];
+    r.gyro = Eigen::Vector3d(v[1], v[2], v[3]);
+    r.accel = Eigen::Vector3d(v[4], v[5], v[6]);
+    return true;
+}
+
+}  // namespace
+
+io::StampedPose StoredPose(const io::StampedPose& pose) {
+    return io::ParseTumLine(io::FormatTumLine(pose)).value();
+}
+
+ImuRecord StoredImu(const ImuRecord& sample) {
+    ImuRecord r;
+    ParseImuLine(FormatImuLine(sample), r);
+    return r;
+}
+
+std::vector<Eigen::Vector3d> ScanInWorld(const RecordedFrame& frame,
+                                         const std::vector<io::StampedPose>& trajectory) {
+    std::vector<Eigen::Vector3d> out;
+    out.reserve(frame.points.size());
+    for (const ScanPoint& p : frame.points) {
+        const Eigen::Isometry3d T = io::InterpolatePose(trajectory, frame.t_start + p.time);
+        out.push_back(T * Eigen::Vector3d(p.x, p.y, p.z));
+    }
+    return out;
+}
+
+FrameList::FrameList(FrameSource& source) : record_(source.record()) {
+    while (source.next_index() < source.frame_count()) frames_.push_back(source.Next());
+}
+
+RecordedFrame FrameList::Next() {
+    if (next_ >= static_cast<int>(frames_.size())) {
+        throw std::out_of_range("frame " + std::to_string(next_) + " of " +
+                                std::to_string(frames_.size()));
+    }
+    return frames_[next_++];
+}
+
 std::string ScanPath(const std::string& dir, int index) {
     char name[32];
     std::snprintf(name, sizeof(name), "%06d.pcd", index);
@@ -21,13 +80,7 @@ std::string ScanPath(const std::string& dir, int index) {
 void WriteImuCsv(const std::string& path, const std::vector<ImuRecord>& records) {
     io::WriteAtomically(path, [&](std::ostream& out) {
         out << "t,gx,gy,gz,ax,ay,az\n";
-        char line[256];
-        for (const ImuRecord& r : records) {
-            std::snprintf(line, sizeof(line), "%.9f,%.9e,%.9e,%.9e,%.9e,%.9e,%.9e\n", r.t,
-                          r.gyro.x(), r.gyro.y(), r.gyro.z(), r.accel.x(), r.accel.y(),
-                          r.accel.z());
-            out << line;
-        }
+        for (const ImuRecord& r : records) out << FormatImuLine(r);
     });
 }
 
@@ -41,18 +94,26 @@ std::vector<ImuRecord> ReadImuCsv(const std::string& path) {
         ++n;
         if (n == 1 || line.empty()) continue;  // header
         ImuRecord r;
-        double v[7];
-        char sep;
-        std::istringstream ss(line);
-        ss >> v[0];
-        for (int i = 1; i < 7; ++i) ss >> sep >> v[i];
-        if (!ss) throw std::runtime_error(path + ":" + std::to_string(n) + ": expected 7 numbers");
-        r.t = v[0];
-        r.gyro = Eigen::Vector3d(v[1], v[2], v[3]);
-        r.accel = Eigen::Vector3d(v[4], v[5], v[6]);
+        if (!ParseImuLine(line, r)) {
+            throw std::runtime_error(path + ":" + std::to_string(n) + ": expected 7 numbers");
+        }
         out.push_back(r);
     }
     return out;
+}
+
+void ReadFlightSetup(const YAML::Node& meta, const std::string& path, FlightRecord& record) {
+    try {
+        record.frames = meta["frames"].as<int>();
+        record.scan_period_s = meta["scan_period_s"].as<double>();
+        record.world_dir = meta["world"]["dir"].as<std::string>();
+        record.T_body_lidar = ReadPose(config::Reader(meta["sensor"]["T_body_lidar"], path));
+        record.T_body_imu = ReadPose(config::Reader(meta["imu"]["T_body_imu"], path));
+    } catch (const YAML::Exception& e) {
+        throw std::runtime_error(path + ": " + e.what());
+    } catch (const config::ConfigError& e) {
+        throw std::runtime_error(e.what());
+    }
 }
 
 FlightReader::FlightReader(const std::string& dir) : dir_(dir) {
@@ -60,52 +121,37 @@ FlightReader::FlightReader(const std::string& dir) : dir_(dir) {
     if (!std::filesystem::exists(meta_path)) {
         throw std::runtime_error(dir + ": not a complete recording (no meta.yaml)");
     }
+    YAML::Node meta;
     try {
-        const YAML::Node meta = YAML::LoadFile(meta_path);
+        meta = YAML::LoadFile(meta_path);
         if (!meta["complete"] || !meta["complete"].as<bool>()) {
             throw std::runtime_error(meta_path + ": recording is not complete");
         }
-        frame_count_ = meta["frames"].as<int>();
-        scan_period_s_ = meta["scan_period_s"].as<double>();
-        world_dir_ = meta["world"]["dir"].as<std::string>();
-        T_body_lidar_ = ReadPose(config::Reader(meta["sensor"]["T_body_lidar"], meta_path));
-        T_body_imu_ = ReadPose(config::Reader(meta["imu"]["T_body_imu"], meta_path));
     } catch (const YAML::Exception& e) {
         throw std::runtime_error(meta_path + ": " + e.what());
-    } catch (const config::ConfigError& e) {
-        throw std::runtime_error(e.what());
     }
+    ReadFlightSetup(meta, meta_path, record_);
     const std::filesystem::path d(dir);
-    groundtruth_ = io::ReadTum((d / "groundtruth.tum").string());
-    trajectory_ = io::ReadTum((d / "trajectory.tum").string());
-    imu_ = ReadImuCsv((d / "imu.csv").string());
-    if (static_cast<int>(groundtruth_.size()) != frame_count_) {
+    record_.groundtruth = io::ReadTum((d / "groundtruth.tum").string());
+    record_.trajectory = io::ReadTum((d / "trajectory.tum").string());
+    record_.imu = ReadImuCsv((d / "imu.csv").string());
+    if (static_cast<int>(record_.groundtruth.size()) != record_.frames) {
         throw std::runtime_error(dir + ": groundtruth.tum has " +
-                                 std::to_string(groundtruth_.size()) + " poses for " +
-                                 std::to_string(frame_count_) + " frames");
+                                 std::to_string(record_.groundtruth.size()) + " poses for " +
+                                 std::to_string(record_.frames) + " frames");
     }
 }
 
-int FlightReader::frame_count() const { return frame_count_; }
-
 RecordedFrame FlightReader::Frame(int index) const {
-    if (index < 0 || index >= frame_count_) {
+    if (index < 0 || index >= record_.frames) {
         throw std::out_of_range("frame " + std::to_string(index) + " of " +
-                                std::to_string(frame_count_));
+                                std::to_string(record_.frames));
     }
     RecordedFrame f;
     f.index = index;
-    f.t_start = groundtruth_[index].t;
+    f.t_start = record_.groundtruth[index].t;
     f.points = ReadPcd(ScanPath(dir_, index));
     return f;
 }
-
-const std::vector<ImuRecord>& FlightReader::imu() const { return imu_; }
-const std::vector<io::StampedPose>& FlightReader::groundtruth() const { return groundtruth_; }
-const std::vector<io::StampedPose>& FlightReader::trajectory() const { return trajectory_; }
-Eigen::Isometry3d FlightReader::T_body_lidar() const { return T_body_lidar_; }
-Eigen::Isometry3d FlightReader::T_body_imu() const { return T_body_imu_; }
-std::string FlightReader::world_dir() const { return world_dir_; }
-double FlightReader::scan_period_s() const { return scan_period_s_; }
 
 }  // namespace spanbench::sim

@@ -67,13 +67,6 @@ void Drift(const std::vector<Eigen::Isometry3d>& gt, const std::vector<Eigen::Is
     score.rot_err_deg_per_100m = 100.0 * (180.0 / M_PI) * r_sum / n;
 }
 
-void AppendStats(std::string& out, const char* name, const ErrorStats& s) {
-    char buf[160];
-    std::snprintf(buf, sizeof(buf), "\"%s\": {\"mean\": %.6g, \"rmse\": %.6g, \"max\": %.6g}", name,
-                  s.mean, s.rmse, s.max);
-    out += buf;
-}
-
 }  // namespace
 
 std::vector<double> DistanceTravelled(const std::vector<io::StampedPose>& poses) {
@@ -135,31 +128,6 @@ Score ScoreTrajectory(const std::vector<io::StampedPose>& groundtruth,
     score.along_span = Stats(along);
     Drift(gt_poses, est_poses, dist, options.segment_lengths_m, score);
     return score;
-}
-
-std::string ScoreJson(const Score& s, const std::string& extra_fields) {
-    std::string out = "{";
-    // One object per error kind, with its all / tower / span statistics.
-    auto zones = [&out](const char* name, const ErrorStats& all, const ErrorStats& tower,
-                        const ErrorStats& span) {
-        out += std::string("\"") + name + "\": {";
-        AppendStats(out, "all", all);
-        out += ", ";
-        AppendStats(out, "tower", tower);
-        out += ", ";
-        AppendStats(out, "span", span);
-        out += "}, ";
-    };
-    zones("ate_m", s.ate_all, s.ate_tower, s.ate_span);
-    zones("are_deg", s.are_all, s.are_tower, s.are_span);
-    AppendStats(out, "along_span_m", s.along_span);
-    char buf[200];
-    std::snprintf(buf, sizeof(buf),
-                  ", \"trans_err_pct\": %.6g, \"rot_err_deg_per_100m\": %.6g, \"frames\": %d, "
-                  "\"unmatched\": %d",
-                  s.trans_err_pct, s.rot_err_deg_per_100m, static_cast<int>(s.frames.size()),
-                  s.unmatched);
-    return out + buf + (extra_fields.empty() ? "" : ", " + extra_fields) + "}";
 }
 
 }  // namespace spanbench::sim

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 namespace {
 
@@ -32,18 +33,33 @@ std::string Slurp(const fs::path& p) {
     return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
+// Every number of two reports but the timings; `tolerance` for numbers an older loop rounded.
+void ExpectSameScores(const YAML::Node& a, const YAML::Node& b, const std::string& path) {
+    static const std::set<std::string> kTimings = {"frame_ms", "rays_per_s", "realtime_factor"};
+    if (a.IsMap()) {
+        for (const auto& kv : a) {
+            const std::string key = kv.first.as<std::string>();
+            if (kTimings.count(key)) continue;
+            ASSERT_TRUE(b[key]) << path << "/" << key << " missing";
+            ExpectSameScores(kv.second, b[key], path + "/" + key);
+        }
+    } else if (a.IsSequence()) {
+        ASSERT_EQ(a.size(), b.size()) << path;
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            ExpectSameScores(a[i], b[i], path + "/" + std::to_string(i));
+        }
+    } else if (path.find("separation_") != std::string::npos) {
+        // The old loop read these back from map_stats.json, written with 4 decimals.
+        EXPECT_NEAR(a.as<double>(), b.as<double>(), 5e-5) << path;
+    } else {
+        EXPECT_EQ(a.as<std::string>(), b.as<std::string>()) << path;
+    }
+}
+
 TEST(RunCli, TinyExperimentWritesAScoredReport) {
     const fs::path dir = TempDir("tiny");
-    std::ofstream(dir / "tiny.yaml") << "name: tiny\n"
-                                        "sensor: configs/sensors/vlp16_single.yaml\n"
-                                        "mapping_frames: 300\n"
-                                        "frames: 40\n"
-                                        "snapshot_frame: 20\n"
-                                        "methods: [imu_csm, ndt]\n"
-                                        "runs:\n  - {name: fast, speed_kmh: 30}\n"
-                                        "  - {name: slow, speed_kmh: 15, frames: 20}\n";
-    ASSERT_EQ(Spanbench("run --experiment " + (dir / "tiny.yaml").string() + " --out " +
-                            (dir / "out").string(),
+    const std::string experiment = "tests/experiment/golden/tiny.yaml";
+    ASSERT_EQ(Spanbench("run --experiment " + experiment + " --out " + (dir / "out").string(),
                         dir / "log.txt"),
               0)
         << Slurp(dir / "log.txt");
@@ -54,33 +70,51 @@ TEST(RunCli, TinyExperimentWritesAScoredReport) {
     EXPECT_LE(report["map"]["bytes_per_wire_max"].as<int>(), 120);
     const YAML::Node run = report["runs"][0];
     EXPECT_EQ(run["speed_kmh"].as<double>(), 30.0);
-    for (const char* m : {"imu_csm", "ndt"}) {
+    for (const char* m : {"csm", "imu_csm", "ndt", "gicp", "secant"}) {
         const YAML::Node r = run["methods"][m];
         ASSERT_TRUE(r) << m;
         EXPECT_EQ(r["frames"].as<int>(), 40);
-        // The start of the pass is in the first tower zone, where both methods hold.
-        EXPECT_LT(r["ate_m"]["all"]["mean"].as<double>(), 3.0) << m;
         EXPECT_GT(r["frame_ms"]["mean"].as<double>(), 0.0) << m;
         EXPECT_TRUE(fs::exists(dir / ("out/fast/estimate_" + std::string(m) + ".tum")));
     }
+    // The start of the pass is in the first tower zone, where the IMU-aided methods hold.
+    EXPECT_LT(run["methods"]["imu_csm"]["ate_m"]["all"]["mean"].as<double>(), 3.0);
+    EXPECT_LT(run["methods"]["ndt"]["ate_m"]["all"]["mean"].as<double>(), 3.0);
+    EXPECT_TRUE(fs::exists(dir / "out/fast/groundtruth.tum"));
     EXPECT_GT(fs::file_size(dir / "out/fast/errors.png"), 10000u);
     EXPECT_GT(fs::file_size(dir / "out/fast/snapshot.png"), 10000u);
     EXPECT_NE(Slurp(dir / "out/report.md").find("| imu_csm |"), std::string::npos);
+    // Frames flow in memory: no scan reaches the disk without --record.
+    EXPECT_FALSE(fs::exists(dir / "out/fast/flight"));
+    EXPECT_FALSE(fs::exists(dir / "out/map/mapping_flight"));
     // Two runs: a sweep over speed, one CSV row per run, and its plot.
     EXPECT_EQ(report["runs"][1]["speed_kmh"].as<double>(), 15.0);
     const std::string sweep = Slurp(dir / "out/sweep.csv");
-    EXPECT_EQ(sweep.rfind("speed_kmh,missing_fraction,imu_csm_ate_m,", 0), 0u) << sweep;
+    EXPECT_EQ(sweep.rfind("speed_kmh,missing_fraction,csm_ate_m,", 0), 0u) << sweep;
     EXPECT_EQ(std::count(sweep.begin(), sweep.end(), '\n'), 3);
     EXPECT_GT(fs::file_size(dir / "out/sweep_ate.png"), 5000u);
-    // Determinism: the same estimate, byte for byte, on one thread.
-    for (const char* m : {"imu_csm", "ndt"}) {
-        ASSERT_EQ(Spanbench("localize --map " + (dir / "out/map").string() + " --flight " +
-                                (dir / "out/fast/flight").string() + " --method " + m +
-                                " --threads 1 --out " + (dir / "one").string(),
+    // The same scores as before the loop became a library (golden/tiny.yaml says which).
+    ExpectSameScores(YAML::LoadFile("tests/experiment/golden/tiny_report.json"), report, "");
+
+    // --record on one thread: the same report and estimates, byte for byte, and the recorded
+    // flights replayed through `spanbench localize` give them again.
+    ASSERT_EQ(Spanbench("run --record --threads 1 --experiment " + experiment + " --out " +
+                            (dir / "rec").string(),
+                        dir / "log_rec.txt"),
+              0)
+        << Slurp(dir / "log_rec.txt");
+    ExpectSameScores(report, YAML::LoadFile((dir / "rec/report.json").string()), "");
+    EXPECT_TRUE(fs::exists(dir / "rec/fast/flight/meta.yaml"));
+    EXPECT_TRUE(fs::exists(dir / "rec/map/mapping_flight/meta.yaml"));
+    for (const char* m : {"imu_csm", "ndt", "secant"}) {
+        const std::string name = std::string("estimate_") + m + ".tum";
+        EXPECT_EQ(Slurp(dir / "rec/fast" / name), Slurp(dir / "out/fast" / name)) << m;
+        ASSERT_EQ(Spanbench("localize --map " + (dir / "rec/map").string() + " --flight " +
+                                (dir / "rec/fast/flight").string() + " --method " + m +
+                                " --out " + (dir / "one").string(),
                             dir / "log1.txt"),
                   0)
             << Slurp(dir / "log1.txt");
-        const std::string name = std::string("estimate_") + m + ".tum";
         EXPECT_EQ(Slurp(dir / "one" / name), Slurp(dir / "out/fast" / name)) << m;
     }
     fs::remove_all(dir);

@@ -1,8 +1,6 @@
 spanbench_add_test(localizer_test
   SOURCES csm_test.cpp wire_fit_test.cpp map_builder_test.cpp methods_test.cpp cli_test.cpp
   LIBS spanbench_localizer)
-# The synthetic flight generator is shared with `spanbench bench localizer`.
-target_include_directories(localizer_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/cli)
 
 # Packaging: an outside project finds the installed spanbench and links spanbench::localizer.
 add_test(NAME localizer_install_outside_project
@@ -13,6 +11,5 @@ add_test(NAME localizer_install_outside_project
 
 # Closed loop on simulated flights (links sim and worlds; the library itself does not).
 spanbench_add_test(localizer_sim_test
-  SOURCES sim_loop_test.cpp ${PROJECT_SOURCE_DIR}/tools/cli/flight_adapter.cpp
-  LIBS spanbench_localizer spanbench_sim spanbench_worlds)
-target_include_directories(localizer_sim_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/cli)
+  SOURCES sim_loop_test.cpp
+  LIBS spanbench_loop)

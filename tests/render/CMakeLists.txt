@@ -5,9 +5,7 @@ spanbench_add_test(render_test
 spanbench_add_test(plot_test
   SOURCES plot_test.cpp
   LIBS spanbench_plot)
-# render_flight.cpp is the CLI's sim → renderer glue; compiled in to test it directly.
 spanbench_add_test(render_cli_test
-  SOURCES cli_test.cpp ${PROJECT_SOURCE_DIR}/tools/cli/render_flight.cpp
-  LIBS spanbench_sim spanbench_worlds opencv_imgcodecs opencv_core)
-target_include_directories(render_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/cli)
+  SOURCES cli_test.cpp
+  LIBS spanbench_loop opencv_imgcodecs opencv_core)
 add_dependencies(render_cli_test spanbench)

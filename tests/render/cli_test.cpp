@@ -12,7 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
-#include "render_flight.hpp"
+#include "spanbench/loop/world_scan.hpp"
 #include "spanbench/common/tum.hpp"
 #include "spanbench/sim/recorder.hpp"
 #include "spanbench/worlds/generator.hpp"
@@ -60,8 +60,8 @@ class CliTest : public ::testing::Test {
         worlds::SaveWorld(world, (*dir_ / "world").string());
         sim::RecordOptions o;
         o.out_dir = (*dir_ / "flight").string();
-        o.world_dir = (*dir_ / "world").string();
-        o.max_frames = 3;
+        o.setup.world_dir = (*dir_ / "world").string();
+        o.setup.max_frames = 3;
         sim::RecordFlight(world, o);
         // An estimate 0.8 m off the ground truth.
         auto gt = io::ReadTum((*dir_ / "flight" / "groundtruth.tum").string());
@@ -99,7 +99,7 @@ TEST_F(CliTest, ScanPointsLandOnTheWires) {
     const sim::FlightReader flight(P("flight"));
     std::vector<double> d;
     for (int f = 0; f < flight.frame_count(); ++f) {
-        const cli::WorldScan scan = cli::LoadWorldScan(flight, f);
+        const loop::WorldScan scan = loop::MakeWorldScan(flight.Frame(f), flight.record());
         ASSERT_EQ(scan.points.size(), scan.labels.size());
         for (std::size_t i = 0; i < scan.points.size(); ++i) {
             if (scan.labels[i] != worlds::Label::kConductor) continue;

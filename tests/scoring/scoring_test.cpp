@@ -68,14 +68,5 @@ TEST(Scoring, UnmatchedStampsAreCountedAndZonesSplit) {
     EXPECT_EQ(s.frames[50].zone.kind, worlds::Zone::Kind::kSpan);
 }
 
-TEST(Scoring, JsonHasTheReportKeys) {
-    const auto gt = Line();
-    const std::string j = ScoreJson(ScoreTrajectory(gt, gt, nullptr));
-    for (const char* key : {"\"ate_m\"", "\"are_deg\"", "\"tower\"", "\"span\"", "\"rmse\"",
-                            "\"trans_err_pct\"", "\"rot_err_deg_per_100m\"", "\"frames\": 201"}) {
-        EXPECT_NE(j.find(key), std::string::npos) << key << " in " << j;
-    }
-}
-
 }  // namespace
 }  // namespace spanbench::sim

@@ -1,14 +1,13 @@
 // Secant-slope correction on simulated VLP-16 scans of the default world: a pose perturbed by a
 // known offset is pulled back by the wires in one scan (the key-frame step of Sec. V).
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <filesystem>
 
-#include "flight_adapter.hpp"
 #include "spanbench/localizer/localizer.hpp"
+#include "spanbench/loop/experiment.hpp"
+#include "spanbench/loop/localize.hpp"
 #include "spanbench/localizer/secant.hpp"
 #include "spanbench/localizer/wire_fit.hpp"
 #include "spanbench/sim/recorder.hpp"
@@ -39,47 +38,40 @@ class SecantOnSimulatedScans : public ::testing::Test {
     static void SetUpTestSuite() {
         world_ = new worlds::World(
             worlds::GenerateWorld(worlds::LoadWorldRecipeFile(Src("worlds/presets/default.yaml"))));
-        dir_ = (std::filesystem::temp_directory_path() /
-                ("spanbench_secant_sim_" + std::to_string(::getpid())))
-                   .string();
-        worlds::SaveWorld(*world_, dir_ + "_world");
-        sim::RecordOptions o;
-        o.out_dir = dir_;
-        o.world_dir = dir_ + "_world";
-        o.lidar = sim::LoadLidarConfigFile(Src("configs/sensors/vlp16.yaml"));
-        o.lidar.beam_mode = sim::BeamMode::kSingle;
-        o.imu = sim::LoadImuConfigFile(Src("configs/imus/adis16448.yaml"));
-        o.flight = sim::LoadFlightConfigFile(Src("configs/flights/inspect.yaml"));
-        o.flight.speed_kmh = 40.0;
-        o.max_frames = 150;
-        sim::RecordFlight(*world_, o);
+        sim::FlightSetup s;
+        s.lidar = sim::LoadLidarConfigFile(Src("configs/sensors/vlp16.yaml"));
+        s.lidar.beam_mode = sim::BeamMode::kSingle;
+        s.imu = sim::LoadImuConfigFile(Src("configs/imus/adis16448.yaml"));
+        s.flight = sim::LoadFlightConfigFile(Src("configs/flights/inspect.yaml"));
+        s.flight.speed_kmh = 30.0;
+        s.max_frames = 300;  // 30 s: through the first tower zone, 250 m into the span
+        sim::SimulatedFlight flight(*world_, s);
+        flight_ = new sim::FrameList(flight);
     }
     static void TearDownTestSuite() {
-        std::filesystem::remove_all(dir_);
-        std::filesystem::remove_all(dir_ + "_world");
+        delete flight_;
         delete world_;
     }
     static worlds::World* world_;
-    static std::string dir_;
+    static sim::FrameList* flight_;
 };
 worlds::World* SecantOnSimulatedScans::world_ = nullptr;
-std::string SecantOnSimulatedScans::dir_;
+sim::FrameList* SecantOnSimulatedScans::flight_ = nullptr;
 
 TEST_F(SecantOnSimulatedScans, KeyFrameCorrectionUndoesAKnownOffset) {
     const localizer::PriorMap map = WiresOf(*world_);
-    const sim::FlightReader flight(dir_);
+    const sim::FrameList& flight = *flight_;
+    const sim::FlightRecord& record = flight.record();
     const double yaw_err = 0.5 * M_PI / 180.0;
     const Eigen::Vector3d t_err(1.0, -0.8, 0.3);
     const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw_err, Eigen::Vector3d::UnitZ()).matrix();
     int tried = 0, corrected = 0;
     std::vector<double> before, after, yaw_after;
     for (int k = 60; k < flight.frame_count(); k += 5) {
-        const sim::RecordedFrame f = flight.Frame(k);
-        const Eigen::Vector3d s = flight.groundtruth()[k].T.translation();
+        const sim::RecordedFrame& f = flight.frames()[k];
+        const Eigen::Vector3d s = record.groundtruth[k].T.translation();
         std::vector<Eigen::Vector3d> predicted;  // deskewed with the truth, then perturbed
-        for (const sim::ScanPoint& p : f.points) {
-            const Eigen::Vector3d w = io::InterpolatePose(flight.trajectory(), f.t_start + p.time) *
-                                      Eigen::Vector3d(p.x, p.y, p.z);
+        for (const Eigen::Vector3d& w : sim::ScanInWorld(f, record.trajectory)) {
             predicted.push_back(s + t_err + R * (w - s));
         }
         ++tried;
@@ -106,33 +98,30 @@ TEST_F(SecantOnSimulatedScans, KeyFrameCorrectionUndoesAKnownOffset) {
 
 // The whole method (Sec. V) through Localizer::process: imu_csm every frame, secant corrections
 // at key frames. The secant slope is measured in the IMU-levelled frame, so a pitch error δθ
-// reads as an along-span shift of a·δθ (≈ 31 m per degree here); key frames whose correction
-// exceeds max_translation_m are refused. The method must never do worse than imu_csm.
-TEST_F(SecantOnSimulatedScans, SecantMethodTracksNoWorseThanImuCsm) {
+// reads as an along-span shift of a·δθ (≈ 26 m per degree here); key frames whose correction
+// exceeds max_translation_m are refused. At least one correction must be accepted, and the
+// span error must be no worse than imu_csm's.
+TEST_F(SecantOnSimulatedScans, SecantMethodCorrectsAndIsNoWorseThanImuCsmInTheSpan) {
     const localizer::PriorMap map = WiresOf(*world_);
-    const cli::FlightAdapter flight(dir_);
-    double max_err[2] = {0.0, 0.0}, mean_err[2] = {0.0, 0.0};
-    int corrected = 0;
-    const char* methods[2] = {"imu_csm", "secant"};
-    for (int m = 0; m < 2; ++m) {
-        auto loc = localizer::MakeLocalizerFromFile(
-            methods[m], Src("configs/localizer/") + methods[m] + ".yaml", map, flight.Init());
-        for (int k = 0; k < flight.frames(); ++k) {
-            const localizer::FrameResult r = loc->process(flight.Frame(k), flight.ImuSince(k));
-            const double e =
-                (r.T_map_lidar.translation() - flight.reader().groundtruth()[k].T.translation())
-                    .norm();
-            max_err[m] = std::max(max_err[m], e);
-            mean_err[m] += e / flight.frames();
-            if (m == 1 && r.iterations > 1) ++corrected;
-        }
+    std::vector<loop::MethodSpec> methods;
+    for (const char* m : {"imu_csm", "secant"}) {
+        methods.push_back({m, Src("configs/localizer/") + m + ".yaml"});
     }
+    flight_->Rewind();
+    const std::vector<loop::MethodRun> runs = loop::Localize(*flight_, methods, map);
+    const std::vector<io::StampedPose>& gt = flight_->record().groundtruth;
+    const loop::MethodResult imu_csm = loop::ScoreRun(runs[0], gt, *world_);
+    const loop::MethodResult secant = loop::ScoreRun(runs[1], gt, *world_);
+    int corrected = 0;
+    for (const loop::FrameLog& f : runs[1].log) corrected += f.iterations > 1;
     std::printf(
-        "imu_csm max %.3f m mean %.3f m; secant max %.3f m mean %.3f m (%d key frames "
-        "corrected)\n",
-        max_err[0], mean_err[0], max_err[1], mean_err[1], corrected);
-    EXPECT_LT(mean_err[1], mean_err[0] + 0.5);
-    EXPECT_LT(max_err[1], std::max(3.0, max_err[0] + 1.0));
+        "imu_csm span mean %.3f m (max %.3f); secant span mean %.3f m (max %.3f); %d key frames "
+        "corrected\n",
+        imu_csm.score.ate_span.mean, imu_csm.score.ate_span.max, secant.score.ate_span.mean,
+        secant.score.ate_span.max, corrected);
+    ASSERT_GT(imu_csm.score.ate_span.count, 0) << "the flight must reach the span";
+    EXPECT_GE(corrected, 1);
+    EXPECT_LE(secant.score.ate_span.mean, imu_csm.score.ate_span.mean);
 }
 
 }  // namespace

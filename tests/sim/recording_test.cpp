@@ -36,13 +36,13 @@ std::string Slurp(const std::string& path) {
 RecordOptions Options(const std::string& out, int threads) {
     RecordOptions o;
     o.out_dir = out;
-    o.world_dir = "in-memory";
-    o.flight.speed_kmh = 30.0;
-    o.flight.faults.dropout_rate = 0.1;
-    o.flight.faults.outlier_rate = 0.001;
-    o.flight.faults.missing_fraction = 0.2;
-    o.flight.seed = 5;
-    o.max_frames = 3;
+    o.setup.world_dir = "in-memory";
+    o.setup.flight.speed_kmh = 30.0;
+    o.setup.flight.faults.dropout_rate = 0.1;
+    o.setup.flight.faults.outlier_rate = 0.001;
+    o.setup.flight.faults.missing_fraction = 0.2;
+    o.setup.flight.seed = 5;
+    o.setup.max_frames = 3;
     o.threads = threads;
     return o;
 }

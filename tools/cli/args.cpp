@@ -1,6 +1,10 @@
 #include "args.hpp"
 
+#include <tbb/info.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstdio>
 
 namespace spanbench::cli {
 
@@ -79,6 +83,31 @@ std::vector<std::string> Args::GetAll(const std::string& name) const {
     auto range = values_.equal_range(name);
     for (auto it = range.first; it != range.second; ++it) out.push_back(it->second);
     return out;
+}
+
+namespace {
+
+int ThreadsOf(const Args& args) {
+    const int n = args.GetInt("threads", tbb::info::default_concurrency());
+    if (n < 1) throw UsageError("--threads must be >= 1");
+    return n;
+}
+
+}  // namespace
+
+ThreadLimit::ThreadLimit(const Args& args)
+    : threads_(ThreadsOf(args)),
+      control_(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads_)) {}
+
+std::function<void(int, int)> ProgressBar(const std::string& what) {
+    if (!::isatty(STDERR_FILENO)) return {};
+    return [what](int done, int total) {
+        const int width = 40;
+        const int filled = total > 0 ? width * done / total : width;
+        std::fprintf(stderr, "\r  %s [%.*s%*s] %d/%d", what.c_str(), filled,
+                     "########################################", width - filled, "", done, total);
+        if (done == total) std::fprintf(stderr, "\n");
+    };
 }
 
 }  // namespace spanbench::cli

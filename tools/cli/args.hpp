@@ -2,6 +2,9 @@
 // switches, repeatable options. Bad usage throws UsageError (exit code 2).
 #pragma once
 
+#include <tbb/global_control.h>
+
+#include <functional>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -35,5 +38,19 @@ class Args {
     std::vector<std::string> positional_;
     bool help_ = false;
 };
+
+/// --threads N (default: every core), >= 1, and the TBB limit it sets while this object lives.
+class ThreadLimit {
+  public:
+    explicit ThreadLimit(const Args& args);
+    int threads() const { return threads_; }
+
+  private:
+    int threads_;
+    tbb::global_control control_;
+};
+
+/// A progress bar on stderr when it is a terminal (empty function otherwise).
+std::function<void(int done, int total)> ProgressBar(const std::string& what);
 
 }  // namespace spanbench::cli

@@ -2,10 +2,7 @@
 //                           [--json]
 // Per-method frame time (mean/p95) on the same frames; branch-and-bound vs exhaustive CSM on
 // identical searches (same reference, scan, guess and window: the same optimum, timed).
-// Without --flight it uses a synthetic flight made in code (tools/cli/synthetic_flight.hpp).
-#include <tbb/global_control.h>
-#include <tbb/info.h>
-
+// Without --flight it simulates the default world in memory (mapping pass, then inspection).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -14,11 +11,16 @@
 
 #include "args.hpp"
 #include "commands.hpp"
-#include "flight_adapter.hpp"
+#include "spanbench/common/config_reader.hpp"
+#include "spanbench/loop/frames.hpp"
+#include "spanbench/loop/localize.hpp"
+#include "spanbench/loop/map.hpp"
 #include "spanbench/localizer/csm.hpp"
 #include "spanbench/localizer/localizer.hpp"
 #include "spanbench/localizer/motion.hpp"
-#include "synthetic_flight.hpp"
+#include "spanbench/sim/recorder.hpp"
+#include "spanbench/sim/recording.hpp"
+#include "spanbench/worlds/generator.hpp"
 
 namespace spanbench::cli {
 namespace {
@@ -32,53 +34,50 @@ struct Frames {
     std::string source;
 };
 
+void Add(sim::FrameSource& flight, int n, Frames& f) {
+    const sim::FlightRecord& record = flight.record();
+    n = std::min(n, flight.frame_count());
+    for (int k = 0; k < n; ++k) {
+        f.frames.push_back(loop::ToLidarFrame(flight.Next()));
+        f.imu.push_back(loop::ImuSince(record, k));
+        f.gt.push_back(record.groundtruth[k].T);
+    }
+    f.init = loop::LocalizerInitOf(record);
+}
+
+// A recorded flight and its map, or (default) the default world's inspection pass and a map
+// from a mapping pass over the same stretch, both simulated in memory.
 Frames Load(const Args& args, int n) {
     Frames f;
     if (args.Has("flight")) {
-        const FlightAdapter a(args.Require("flight"));
+        sim::FlightReader reader(args.Require("flight"));
         f.map = localizer::LoadMap(args.Require("map"));
-        n = std::min(n, a.frames());
-        for (int k = 0; k < n; ++k) {
-            f.frames.push_back(a.Frame(k));
-            f.imu.push_back(a.ImuSince(k));
-            f.gt.push_back(a.reader().groundtruth()[k].T);
-        }
-        f.init = a.Init();
+        Add(reader, n, f);
         f.source = args.Get("flight", "");
         return f;
     }
-    synthetic::FlightConfig c;
-    c.frames = n;
-    const synthetic::Flight s = synthetic::MakeFlight(c);
-    for (int k = 0; k < n; ++k) {
-        f.frames.push_back(s.frames[k]);
-        f.imu.push_back(
-            s.ImuBetween(k ? s.frames[k - 1].t_start + 0.1 : -1.0, s.frames[k].t_start + 0.1));
-        f.gt.push_back(s.groundtruth[k]);
-    }
-    f.map.towers = localizer::VoxelDownsample(s.world_points, 0.3);
-    f.map.voxel_m = 0.3;
-    f.init.T_map_lidar0 = s.groundtruth[0];
-    f.init.v_map0 = (s.groundtruth[1].translation() - s.groundtruth[0].translation()) / 0.1;
-    f.source = "synthetic";
+    const worlds::World world =
+        worlds::GenerateWorld(worlds::LoadWorldRecipeFile("worlds/presets/default.yaml"));
+    sim::FlightSetup setup;
+    setup.lidar = sim::LoadLidarConfigFile("configs/sensors/vlp16.yaml");
+    setup.imu = sim::LoadImuConfigFile("configs/imus/adis16448.yaml");
+    setup.flight = sim::LoadFlightConfigFile("configs/flights/mapping.yaml");
+    setup.max_frames = 400;  // 40 s at 10 km/h: past the first tower into the span
+    sim::SimulatedFlight mapping(world, setup);
+    loop::MapOptions mo;
+    config::Reader r = config::Reader::FromFile("configs/localizer/map.yaml");
+    mo.build = localizer::LoadMapBuildConfig(r);
+    f.map = loop::BuildMap(mapping, &world, mo).map;
+    setup.flight = sim::LoadFlightConfigFile("configs/flights/inspect.yaml");
+    setup.max_frames = n;
+    sim::SimulatedFlight inspection(world, setup);
+    Add(inspection, n, f);
+    f.source = "simulated (default world, inspect.yaml)";
     return f;
 }
 
 double Ms(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-struct Timing {
-    double mean = 0.0, p95 = 0.0;
-};
-
-Timing Summarize(std::vector<double> ms) {
-    Timing t;
-    if (ms.empty()) return t;
-    for (double m : ms) t.mean += m / ms.size();
-    std::sort(ms.begin(), ms.end());
-    t.p95 = ms[std::min(ms.size() - 1, std::size_t(std::ceil(0.95 * ms.size())) - 1)];
-    return t;
 }
 
 std::vector<Eigen::Vector3f> Cloud(const localizer::LidarFrame& f) {
@@ -100,20 +99,19 @@ int RunBenchLocalizer(int argc, char** argv) {
                "The B&B-vs-exhaustive searches use csm's defaults unless the window is given.\n";
         return 0;
     }
-    const int threads = args.GetInt("threads", tbb::info::default_concurrency());
-    if (threads < 1) throw UsageError("--threads must be >= 1");
-    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    const ThreadLimit limit(args);
+    const int threads = limit.threads();
     const int n = args.GetInt("frames", 30);
     if (n < 3) throw UsageError("--frames must be >= 3");
     const Frames f = Load(args, n);
 
-    std::vector<std::pair<std::string, Timing>> methods;
+    std::vector<std::pair<std::string, loop::FrameTiming>> methods;
     for (const std::string& name : localizer::LocalizerNames()) {
         auto loc = localizer::MakeLocalizer(name, YAML::Node(), "<defaults>", f.map, f.init);
         std::vector<double> ms;
         for (std::size_t k = 0; k < f.frames.size(); ++k)
             ms.push_back(loc->process(f.frames[k], f.imu[k]).wall_ms);
-        methods.emplace_back(name, Summarize(ms));
+        methods.emplace_back(name, loop::TimingOf(ms));
     }
 
     // Identical searches: reference = previous scan at its true pose, guess = truth + offset.

@@ -8,6 +8,8 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "render_options.hpp"
+#include "spanbench/loop/world_scan.hpp"
 #include "spanbench/render/renderer.hpp"
 #include "spanbench/render/scene_builder.hpp"
 #include "spanbench/render/views.hpp"
@@ -40,6 +42,18 @@ int FrameNearTower(const worlds::World& world, const sim::Trajectory& trajectory
     return best;
 }
 
+// Ground truth around one scan, as a flight record holds it (T_world_lidar every 5 ms).
+sim::FlightRecord ScanRecord(const sim::Trajectory& trajectory, const sim::LidarConfig& lidar,
+                             double t_start) {
+    sim::FlightRecord r;
+    r.scan_period_s = lidar.scan_period_s();
+    for (double t = t_start - 0.01; t <= t_start + r.scan_period_s + 0.01; t += 0.005) {
+        r.trajectory.push_back({t, trajectory.At(t).T_world_body * lidar.T_body_lidar});
+    }
+    r.groundtruth.push_back({t_start, trajectory.At(t_start).T_world_body * lidar.T_body_lidar});
+    return r;
+}
+
 }  // namespace
 
 int RunBenchRender(int argc, char** argv) {
@@ -59,19 +73,8 @@ int RunBenchRender(int argc, char** argv) {
     }
     const int repeat = args.GetInt("repeat", 10);
     if (repeat < 1) throw UsageError("--repeat must be >= 1");
-    render::RenderOptions options;
-    options.width_px = args.GetInt("width", 1280);
-    options.height_px = args.GetInt("height", 720);
-    options.supersample = args.GetInt("supersample", options.supersample);
-    if (options.supersample < 1 || options.supersample > 4) {
-        throw UsageError("--supersample must be 1..4");
-    }
-    render::ContextOptions context;
-    try {
-        context.backend = render::ParseBackend(args.Get("backend", "auto"));
-    } catch (const std::invalid_argument& e) {
-        throw UsageError(e.what());
-    }
+    const render::RenderOptions options = RenderOptionsFromArgs(args);
+    const render::ContextOptions context = ContextOptionsFromArgs(args);
 
     const worlds::World world = worlds::GenerateWorld(
         worlds::LoadWorldRecipeFile(args.Get("world-config", "worlds/presets/default.yaml")));
@@ -89,16 +92,12 @@ int RunBenchRender(int argc, char** argv) {
     const auto t0 = Clock::now();
     render::Scene scene;  // everything but the world, whose terrain detail depends on the view
     render::AddTowerLabels(world, scene);
-    std::vector<Eigen::Vector3d> points;
+    const loop::WorldScan in_world = loop::MakeWorldScan(
+        {frame, scan.t_start, scan.points}, ScanRecord(trajectory, lidar, scan.t_start));
+    const std::vector<Eigen::Vector3d>& points = in_world.points;
+    const std::vector<worlds::Label>& labels = in_world.labels;
     std::vector<render::Rgb> colors;
-    std::vector<worlds::Label> labels;
-    for (const sim::ScanPoint& p : scan.points) {
-        const Eigen::Isometry3d T =
-            trajectory.At(scan.t_start + p.time).T_world_body * lidar.T_body_lidar;
-        points.push_back(T * Eigen::Vector3d(p.x, p.y, p.z));
-        labels.push_back(static_cast<worlds::Label>(p.label));
-        colors.push_back(render::PointColor(labels.back()));
-    }
+    for (const worlds::Label l : labels) colors.push_back(render::PointColor(l));
     render::AddPoints(points, colors, 3.0f, scene);
     render::AddLabelLegend(labels, scene);
     const Eigen::Isometry3d T_world_lidar =

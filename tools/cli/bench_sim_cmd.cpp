@@ -1,7 +1,5 @@
 // spanbench bench sim [--json] [--frames N] [--threads N] [--world-config YAML] [--flight YAML]
 //                     [--sensor YAML]: raw Embree vs the full simulator on one flight's rays.
-#include <tbb/global_control.h>
-#include <tbb/info.h>
 
 #include <cstdio>
 #include <iostream>
@@ -35,10 +33,8 @@ int RunBenchSim(int argc, char** argv) {
     sim::ThroughputConfig config;
     config.frames = args.GetInt("frames", config.frames);
     if (config.frames < 1) throw UsageError("--frames must be >= 1");
-    const int threads = args.GetInt("threads", tbb::info::default_concurrency());
-    if (threads < 1) throw UsageError("--threads must be >= 1");
-    const tbb::global_control control(tbb::global_control::max_allowed_parallelism,
-                                      static_cast<std::size_t>(threads));
+    const ThreadLimit limit(args);
+    const int threads = limit.threads();
     const sim::ThroughputReport r = sim::MeasureThroughput(world, flight, lidar, config);
     if (args.Has("json")) {
         std::printf(

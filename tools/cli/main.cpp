@@ -7,6 +7,8 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "spanbench/common/config_reader.hpp"
+#include "spanbench/loop/errors.hpp"
+#include "spanbench/plot/gnuplot.hpp"
 #include "spanbench/worlds/generator.hpp"
 
 namespace {
@@ -53,6 +55,12 @@ int main(int argc, char** argv) {
             return 2;
         } catch (const spanbench::cli::UsageError& e) {
             std::fprintf(stderr, "spanbench %s: usage error: %s\n", c.name, e.what());
+            return 2;
+        } catch (const spanbench::loop::InputError& e) {
+            std::fprintf(stderr, "spanbench %s: error: %s\n", c.name, e.what());
+            return 2;
+        } catch (const spanbench::plot::InputError& e) {
+            std::fprintf(stderr, "spanbench %s: error: %s\n", c.name, e.what());
             return 2;
         } catch (const spanbench::worlds::GenerationError& e) {
             std::fprintf(stderr, "spanbench %s: error: %s\n", c.name, e.what());

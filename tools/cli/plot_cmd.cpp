@@ -7,8 +7,8 @@
 
 #include "args.hpp"
 #include "commands.hpp"
-#include "flight_adapter.hpp"
-#include "render_flight.hpp"
+#include "spanbench/loop/world_scan.hpp"
+#include "spanbench/sim/recording.hpp"
 #include "spanbench/plot/error_plot.hpp"
 #include "spanbench/plot/gnuplot.hpp"
 #include "spanbench/plot/series_plot.hpp"
@@ -81,8 +81,13 @@ int Errors(const Args& args) {
         const std::string dir = args.Get("flight", "");
         if (!std::filesystem::is_directory(dir))
             throw plot::InputError(dir + ": no such directory");
-        const FlightAdapter adapter(dir);  // exit 2 unless a complete recording
-        const sim::FlightReader& flight = adapter.reader();
+        std::unique_ptr<sim::FlightReader> reader;
+        try {
+            reader = std::make_unique<sim::FlightReader>(dir);
+        } catch (const std::runtime_error& e) {
+            throw UsageError(dir + ": not a complete recorded flight (" + e.what() + ")");
+        }
+        const sim::FlightReader& flight = *reader;
         in.groundtruth = flight.groundtruth();
         // The flight's own world gives the zones when it is still where the flight was made.
         if (world_dir.empty()) {
@@ -101,7 +106,7 @@ int Errors(const Args& args) {
     }
     const std::vector<std::string> paths = args.GetAll("estimate");
     if (paths.empty()) throw UsageError("give at least one --estimate FILE.tum");
-    for (const auto& p : paths) in.estimates.push_back({MethodName(p), ReadTumInput(p)});
+    for (const auto& p : paths) in.estimates.push_back({loop::MethodName(p), ReadTumInput(p)});
     if (!world_dir.empty()) {
         if (!std::filesystem::is_directory(world_dir)) {
             throw plot::InputError(world_dir + ": no such world directory");

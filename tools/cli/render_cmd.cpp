@@ -11,14 +11,18 @@
 
 #include "args.hpp"
 #include "commands.hpp"
-#include "render_flight.hpp"
-#include "render_scan.hpp"
-#include "snapshot.hpp"
+#include "render_options.hpp"
+#include "spanbench/loop/snapshot.hpp"
+#include "spanbench/sim/recording.hpp"
 #include "spanbench/render/renderer.hpp"
 #include "spanbench/render/video.hpp"
 #include "spanbench/worlds/generator.hpp"
 
 namespace spanbench::cli {
+
+using loop::Estimate;
+using loop::Snapshots;
+using loop::SnapshotSpec;
 
 namespace {
 
@@ -84,7 +88,7 @@ Inputs LoadInputs(const Args& args) {
     for (const std::string& path : args.GetAll("estimate")) {
         if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such file");
         try {
-            in.estimates.push_back({MethodName(path), io::ReadTum(path)});
+            in.estimates.push_back({loop::MethodName(path), io::ReadTum(path)});
         } catch (const std::runtime_error& e) {
             throw InputError(e.what());
         }
@@ -98,7 +102,7 @@ SnapshotSpec SpecFromArgs(const Args& args) {
     spec.view = args.Get("view", "chase");
     spec.frame = args.GetInt("frame", 0);
     spec.span = args.GetInt("span", 0);
-    spec.color = ParseColor(args.Get("color", "label"));
+    spec.color = loop::ParseColor(args.Get("color", "label"));
     spec.point_size_px = static_cast<float>(args.GetDouble("point-size", 3.0));
     spec.extent_m = args.GetDouble("extent-m", 0.0);
     if (args.Has("extent-m") && !(spec.extent_m > 1.0)) {
@@ -145,28 +149,15 @@ double Ms(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::ti
 
 int Render(const Args& args) {
     const std::string out = args.Has("video") ? args.Get("out", "") : args.Require("out");
-    render::RenderOptions options;
-    options.width_px = args.GetInt("width", 1280);
-    options.height_px = args.GetInt("height", 720);
-    options.supersample = args.GetInt("supersample", 3);
-    if (options.width_px < 8 || options.height_px < 8 || options.width_px > 8192 ||
-        options.height_px > 8192) {
-        throw UsageError("--width and --height must be within 8..8192");
-    }
-    if (options.supersample < 1 || options.supersample > 4) {
-        throw UsageError("--supersample must be 1..4");
-    }
-    render::ContextOptions context;
-    try {
-        context.backend = render::ParseBackend(args.Get("backend", "auto"));
-    } catch (const std::invalid_argument& e) {
-        throw UsageError(e.what());
-    }
+    const render::RenderOptions options = RenderOptionsFromArgs(args);
+    const render::ContextOptions context = ContextOptionsFromArgs(args);
 
     const auto t0 = std::chrono::steady_clock::now();
     const SnapshotSpec spec = SpecFromArgs(args);
     const Inputs in = LoadInputs(args);
-    Snapshots snapshots(in.world, in.flight.get(), in.estimates);
+    Snapshots snapshots(
+        in.world, in.flight ? &in.flight->record() : nullptr,
+        [&in](int k) { return in.flight->Frame(k); }, in.estimates);
     render::Renderer renderer(context);
     if (!renderer.context().fallback_reason().empty()) {
         std::fprintf(stderr, "spanbench render: fell back to %s (%s)\n",

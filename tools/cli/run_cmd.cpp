@@ -3,16 +3,22 @@
 
 #include "args.hpp"
 #include "commands.hpp"
-#include "experiment.hpp"
+#include "spanbench/loop/experiment.hpp"
 
 namespace spanbench::cli {
 namespace {
 
-int RunAndSummarize(const std::string& experiment, const std::string& out) {
-    const ExperimentResult r = RunExperiment(LoadExperimentConfigFile(experiment), out);
-    for (const RunResult& run : r.runs) {
+int RunAndSummarize(const Args& args, const std::string& experiment, const std::string& out) {
+    const ThreadLimit threads(args);
+    loop::RunOptions options;
+    options.record = args.Has("record");
+    options.threads = threads.threads();
+    options.progress = true;
+    const loop::ExperimentResult r =
+        loop::RunExperiment(loop::LoadExperimentConfigFile(experiment), out, options);
+    for (const loop::RunResult& run : r.runs) {
         std::printf("%s (%.0f km/h):\n", run.spec.name.c_str(), run.speed_kmh);
-        for (const MethodResult& m : run.methods) {
+        for (const loop::MethodResult& m : run.methods) {
             std::printf(
                 "  %-8s ATE mean %7.3f m (tower %6.3f, span %7.3f)  ARE mean %6.3f deg  "
                 "lost %d\n",
@@ -21,32 +27,37 @@ int RunAndSummarize(const std::string& experiment, const std::string& out) {
         }
     }
     std::cout << "wrote " << out << "/report.json, " << out << "/report.md and per-run "
-              << "estimates, errors.png, snapshot.png\n";
+              << "estimates, errors.png, snapshot.png" << (options.record ? ", flights" : "")
+              << "\n";
     return 0;
 }
 
 }  // namespace
 
 int RunRun(int argc, char** argv) {
-    const Args args(argc, argv, {"experiment", "out"}, {});
+    const Args args(argc, argv, {"experiment", "out", "threads"}, {"record"});
     if (args.help()) {
         std::cout << "usage: spanbench run --experiment configs/experiments/NAME.yaml --out DIR\n"
+                     "         [--record] [--threads N]\n"
                      "World, mapping flight and prior map, then per run an inspection flight,\n"
-                     "every method, scores, error plot and snapshot; DIR/report.json, report.md.\n";
+                     "every method frame by frame in memory, scores, error plot and snapshot;\n"
+                     "DIR/report.json, report.md, per run groundtruth.tum, estimate_*.tum and\n"
+                     "timing.csv. --record also writes every flight's scans (map/mapping_flight,\n"
+                     "RUN/flight).\n";
         return 0;
     }
-    return RunAndSummarize(args.Require("experiment"), args.Require("out"));
+    return RunAndSummarize(args, args.Require("experiment"), args.Require("out"));
 }
 
 int RunDemo(int argc, char** argv) {
-    const Args args(argc, argv, {"out"}, {});
+    const Args args(argc, argv, {"out", "threads"}, {"record"});
     if (args.help()) {
-        std::cout << "usage: spanbench demo [--out out/demo]\n"
+        std::cout << "usage: spanbench demo [--out out/demo] [--record] [--threads N]\n"
                      "The default experiment (configs/experiments/default.yaml): see spanbench "
                      "run --help.\n";
         return 0;
     }
-    return RunAndSummarize("configs/experiments/default.yaml", args.Get("out", "out/demo"));
+    return RunAndSummarize(args, "configs/experiments/default.yaml", args.Get("out", "out/demo"));
 }
 
 }  // namespace spanbench::cli

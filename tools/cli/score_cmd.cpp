@@ -4,6 +4,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "spanbench/loop/experiment.hpp"
 #include "spanbench/sim/scoring.hpp"
 #include "spanbench/worlds/generator.hpp"
 
@@ -39,7 +40,7 @@ int RunScore(int argc, char** argv) {
         const sim::Score s = sim::ScoreTrajectory(gt, ReadTrajectory(estimates[i]), &world);
         const std::string name = std::filesystem::path(estimates[i]).stem().string();
         if (args.Has("json")) {
-            std::cout << (i ? ", " : "") << "\"" << name << "\": " << sim::ScoreJson(s);
+            std::cout << (i ? ", " : "") << "\"" << name << "\": " << loop::ScoreJson(s);
             continue;
         }
         std::printf("%s: %zu frames (%d unmatched)\n", name.c_str(), s.frames.size(), s.unmatched);

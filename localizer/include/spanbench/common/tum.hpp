@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -34,6 +35,21 @@ inline void WriteTum(const std::string& path, const std::vector<StampedPose>& po
     });
 }
 
+/// One "t tx ty tz qx qy qz qw" line; nullopt unless it starts with 8 numbers.
+inline std::optional<StampedPose> ParseTumLine(const std::string& line) {
+    std::istringstream ss(line);
+    double v[8];
+    for (double& x : v) {
+        if (!(ss >> x)) return std::nullopt;
+    }
+    StampedPose p;
+    p.t = v[0];
+    p.T.setIdentity();
+    p.T.translation() = Eigen::Vector3d(v[1], v[2], v[3]);
+    p.T.linear() = Eigen::Quaterniond(v[7], v[4], v[5], v[6]).normalized().toRotationMatrix();
+    return p;
+}
+
 /// Throws std::runtime_error("path:line: ...") on a malformed line; '#' starts a comment.
 inline std::vector<StampedPose> ReadTum(const std::string& path) {
     std::ifstream in(path);
@@ -44,20 +60,12 @@ inline std::vector<StampedPose> ReadTum(const std::string& path) {
     while (std::getline(in, line)) {
         ++n;
         if (line.empty() || line[0] == '#') continue;
-        std::istringstream ss(line);
-        double v[8];
-        for (double& x : v) {
-            if (!(ss >> x)) {
-                throw std::runtime_error(path + ":" + std::to_string(n) +
-                                         ": expected 8 numbers 't tx ty tz qx qy qz qw'");
-            }
+        std::optional<StampedPose> p = ParseTumLine(line);
+        if (!p) {
+            throw std::runtime_error(path + ":" + std::to_string(n) +
+                                     ": expected 8 numbers 't tx ty tz qx qy qz qw'");
         }
-        StampedPose p;
-        p.t = v[0];
-        p.T.setIdentity();
-        p.T.translation() = Eigen::Vector3d(v[1], v[2], v[3]);
-        p.T.linear() = Eigen::Quaterniond(v[7], v[4], v[5], v[6]).normalized().toRotationMatrix();
-        out.push_back(p);
+        out.push_back(*p);
     }
     return out;
 }

@@ -1,27 +1,29 @@
-// Recording a flight to a directory (DESIGN.md "Data on disk"); `spanbench fly` is a thin shell.
+// A simulated flight streamed frame by frame (SimulatedFlight), written to a directory when
+// asked (FlightWriter, DESIGN.md "Data on disk"); RecordFlight = both, for `spanbench fly`.
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "spanbench/sim/flight.hpp"
+#include "spanbench/sim/flight_record.hpp"
 #include "spanbench/sim/imu.hpp"
 #include "spanbench/sim/lidar_config.hpp"
 #include "spanbench/worlds/world.hpp"
 
 namespace spanbench::sim {
 
-struct RecordOptions {
-    std::string out_dir;
-    std::string world_dir;  ///< reference stored in meta.yaml
+/// What to fly: sensor, IMU and flight (its `faults` and `seed` are the ones used).
+struct FlightSetup {
     LidarConfig lidar;
     ImuConfig imu;
-    FlightConfig flight;  ///< its `faults` and `seed` are the ones used
-    int max_frames = -1;  ///< -1: every complete scan of the flight
-    int threads = 0;      ///< recorded in meta.yaml (the caller owns tbb::global_control)
-    std::function<void(int done, int total)> progress;
+    FlightConfig flight;
+    int max_frames = -1;    ///< -1: every complete scan of the flight
+    std::string world_dir;  ///< reference kept in the record and meta.yaml
 };
 
 struct RecordResult {
@@ -34,8 +36,73 @@ struct RecordResult {
     double firings_per_s() const { return raycast_s > 0 ? firings / raycast_s : 0.0; }
 };
 
-/// Writes scans/, groundtruth.tum, trajectory.tum (T_world_lidar at the IMU rate), imu.csv and,
-/// last, meta.yaml with complete: true. An existing meta.yaml is removed first.
+/// The simulator as a FrameSource: ground truth and IMU of the whole flight are made up front
+/// (cheap), scans a batch at a time (one parallel loop) as Next() asks for them. The world must
+/// outlive it. Throws std::invalid_argument when the world cannot host the flight.
+class SimulatedFlight : public FrameSource {
+  public:
+    SimulatedFlight(const worlds::World& world, const FlightSetup& setup);
+    ~SimulatedFlight() override;
+
+    const FlightRecord& record() const override { return record_; }
+    /// The same with the poses as computed, before the TUM text's rounding: what a recording
+    /// writes (formatting a read-back pose again can move a quaternion's 12th decimal).
+    const FlightRecord& exact_record() const { return exact_; }
+    RecordedFrame Next() override;
+    int next_index() const override { return next_; }
+    /// Counts of the frames simulated so far (raycast time, rays, lost frames).
+    const RecordResult& stats() const { return stats_; }
+    const FlightSetup& setup() const { return setup_; }
+
+  private:
+    struct Impl;
+    FlightSetup setup_;
+    std::unique_ptr<Impl> impl_;
+    FlightRecord record_, exact_;
+    std::deque<RecordedFrame> batch_;
+    RecordResult stats_;
+    int next_ = 0;
+};
+
+/// Writes a recording: scans as they come, then groundtruth.tum, trajectory.tum, imu.csv and,
+/// last, meta.yaml with complete: true. An existing meta.yaml and stale scans are removed first.
+class FlightWriter {
+  public:
+    explicit FlightWriter(const std::string& out_dir);
+    void Write(const RecordedFrame& frame);
+    /// `threads` is recorded in meta.yaml (the caller owns tbb::global_control).
+    void Finish(const worlds::World& world, const FlightSetup& setup, const FlightRecord& record,
+                const RecordResult& result, int threads);
+
+  private:
+    std::string dir_;
+};
+
+/// A SimulatedFlight whose frames are also written to a recording as they pass.
+class RecordingTee : public FrameSource {
+  public:
+    RecordingTee(SimulatedFlight& flight, const std::string& out_dir)
+        : flight_(flight), writer_(out_dir) {}
+    const FlightRecord& record() const override { return flight_.record(); }
+    int next_index() const override { return flight_.next_index(); }
+    RecordedFrame Next() override;
+    /// Writes the rest of the recording (meta.yaml last); throws std::logic_error unless every
+    /// frame has passed.
+    RecordResult Finish(const worlds::World& world, int threads);
+
+  private:
+    SimulatedFlight& flight_;
+    FlightWriter writer_;
+};
+
+struct RecordOptions {
+    std::string out_dir;
+    FlightSetup setup;
+    int threads = 0;  ///< recorded in meta.yaml (the caller owns tbb::global_control)
+    std::function<void(int done, int total)> progress;
+};
+
+/// Simulates the whole flight into `options.out_dir`.
 RecordResult RecordFlight(const worlds::World& world, const RecordOptions& options);
 
 }  // namespace spanbench::sim

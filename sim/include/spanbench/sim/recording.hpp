@@ -10,51 +10,38 @@
 #include <vector>
 
 #include "spanbench/common/tum.hpp"
+#include "spanbench/sim/flight_record.hpp"
 
 namespace spanbench::sim {
 
-struct ScanPoint {
-    float x, y, z, intensity;
-    std::uint16_t ring;
-    float time;           ///< s from scan start
-    std::uint16_t label;  ///< worlds::Label id
-};
-
-struct RecordedFrame {
-    int index = 0;
-    double t_start = 0.0;
-    std::vector<ScanPoint> points;
-};
-
-struct ImuRecord {
-    double t = 0.0;
-    Eigen::Vector3d gyro, accel;  ///< rad/s, m/s^2, IMU frame
-};
-
-class FlightReader {
+/// A recording on disk as a FrameSource (Next() reads the scans in order) with random access.
+class FlightReader : public FrameSource {
   public:
     explicit FlightReader(const std::string& dir);  ///< throws std::runtime_error unless complete
-    int frame_count() const;
+    const FlightRecord& record() const override { return record_; }
+    RecordedFrame Next() override { return Frame(next_++); }
+    int next_index() const override { return next_; }
     RecordedFrame Frame(int index) const;  ///< reads scans/NNNNNN.pcd
-    const std::vector<ImuRecord>& imu() const;
-    const std::vector<io::StampedPose>& groundtruth() const;  ///< T_world_lidar at scan starts
-    const std::vector<io::StampedPose>& trajectory() const;   ///< dense, IMU rate
-    Eigen::Isometry3d T_body_lidar() const;
-    Eigen::Isometry3d T_body_imu() const;
-    std::string world_dir() const;
-    double scan_period_s() const;
+    const std::vector<ImuRecord>& imu() const { return record_.imu; }
+    /// T_world_lidar at scan starts.
+    const std::vector<io::StampedPose>& groundtruth() const { return record_.groundtruth; }
+    /// Dense, IMU rate.
+    const std::vector<io::StampedPose>& trajectory() const { return record_.trajectory; }
+    Eigen::Isometry3d T_body_lidar() const { return record_.T_body_lidar; }
+    Eigen::Isometry3d T_body_imu() const { return record_.T_body_imu; }
+    std::string world_dir() const { return record_.world_dir; }
+    double scan_period_s() const { return record_.scan_period_s; }
+    const std::string& dir() const { return dir_; }
 
   private:
     std::string dir_;
-    int frame_count_ = 0;
-    std::vector<ImuRecord> imu_;
-    std::vector<io::StampedPose> groundtruth_;
-    std::vector<io::StampedPose> trajectory_;
-    Eigen::Isometry3d T_body_lidar_ = Eigen::Isometry3d::Identity();
-    Eigen::Isometry3d T_body_imu_ = Eigen::Isometry3d::Identity();
-    std::string world_dir_;
-    double scan_period_s_ = 0.1;
+    FlightRecord record_;
+    int next_ = 0;
 };
+
+/// The set-up fields of meta.yaml (frames, scan_period_s, world.dir, the sensor's T_body_lidar,
+/// the IMU's T_body_imu) into `record`. Throws std::runtime_error naming `path`.
+void ReadFlightSetup(const YAML::Node& meta, const std::string& path, FlightRecord& record);
 
 /// "scans/000042.pcd" inside a flight directory.
 std::string ScanPath(const std::string& dir, int index);

@@ -51,8 +51,4 @@ Score ScoreTrajectory(const std::vector<io::StampedPose>& groundtruth,
                       const std::vector<io::StampedPose>& estimate, const worlds::World* world,
                       const ScoreOptions& options = {});
 
-/// The per-method object of report.json ("ate_m", "are_deg", "trans_err_pct", ...);
-/// `extra_fields` (e.g. "\"lost_frames\": 3") are appended inside the object.
-std::string ScoreJson(const Score& score, const std::string& extra_fields = "");
-
 }  // namespace spanbench::sim

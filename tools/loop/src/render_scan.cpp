@@ -1,20 +1,20 @@
-#include "render_scan.hpp"
+#include "spanbench/loop/render_scan.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "args.hpp"
+#include "spanbench/loop/errors.hpp"
 #include "spanbench/render/colors.hpp"
 #include "spanbench/render/scene_builder.hpp"
 
-namespace spanbench::cli {
+namespace spanbench::loop {
 
 ColorMode ParseColor(const std::string& s) {
     if (s == "label") return ColorMode::kLabel;
     if (s == "intensity") return ColorMode::kIntensity;
     if (s == "ring") return ColorMode::kRing;
     if (s == "error") return ColorMode::kError;
-    throw UsageError("--color must be label, intensity, ring or error, got '" + s + "'");
+    throw InputError("--color must be label, intensity, ring or error, got '" + s + "'");
 }
 
 std::pair<double, double> Range(std::vector<double> v, bool from_zero) {
@@ -45,7 +45,7 @@ void AddScan(const WorldScan& scan, ColorMode mode, const std::vector<Estimate>&
             value.assign(scan.intensity.begin(), scan.intensity.end());
             title = "intensity";
         } else {
-            if (estimates.empty()) throw UsageError("--color error needs an --estimate");
+            if (estimates.empty()) throw InputError("--color error needs an --estimate");
             const Eigen::Isometry3d T_est = io::InterpolatePose(estimates[0].poses, scan.t_start);
             for (std::size_t i = 0; i < points.size(); ++i) {
                 points[i] = T_est * scan.points_lidar[i];
@@ -60,4 +60,4 @@ void AddScan(const WorldScan& scan, ColorMode mode, const std::vector<Estimate>&
     render::AddPoints(points, colors, size_px, scene);
 }
 
-}  // namespace spanbench::cli
+}  // namespace spanbench::loop

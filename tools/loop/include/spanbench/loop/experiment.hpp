@@ -1,14 +1,17 @@
-// The closed loop (spanbench run / spanbench demo): world → mapping flight → prior map →
-// inspection flights → every method → scores against ground truth → report.json/report.md,
-// estimates, error plots and a snapshot.
+// The closed loop as one call (spanbench run / spanbench demo): world → mapping flight → prior
+// map → inspection flights → every method, frame by frame in memory → scores against ground
+// truth → report.json/report.md, estimates, error plots and a snapshot. Scans reach the disk
+// only with RunOptions::record.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "spanbench/loop/localize.hpp"
+#include "spanbench/loop/map.hpp"
 #include "spanbench/sim/scoring.hpp"
 
-namespace spanbench::cli {
+namespace spanbench::loop {
 
 /// One inspection flight of the experiment; unset fields keep the flight file's values.
 struct RunSpec {
@@ -25,18 +28,24 @@ struct ExperimentConfig {
     std::string imu = "configs/imus/adis16448.yaml";
     std::string mapping_flight = "configs/flights/mapping.yaml";
     std::string flight = "configs/flights/inspect.yaml";
-    std::string localizer_configs = "configs/localizer";  ///< <dir>/<method>.yaml
+    std::string localizer_configs = "configs/localizer";  ///< <dir>/<method>.yaml, <dir>/map.yaml
     std::vector<std::string> methods = {"csm", "imu_csm", "ndt", "gicp", "secant"};
     std::vector<RunSpec> runs;
     int frames = -1;              ///< frames per inspection run (-1: the whole flight)
     int mapping_frames = -1;      ///< frames of the mapping flight (-1: all)
     double map_noise_m = 0.02;    ///< σ of the mapping poses' translation noise
     double map_noise_deg = 0.05;  ///< σ of their rotation noise
-    int snapshot_frame = 60;      ///< frame of the first run drawn in snapshot.png (-1: none)
+    int snapshot_frame = 60;      ///< frame of each run drawn in snapshot.png (-1: none)
 };
 
 /// Throws config::ConfigError (file:line: key) on bad input.
 ExperimentConfig LoadExperimentConfigFile(const std::string& path);
+
+struct RunOptions {
+    bool record = false;  ///< write every flight's scans (map/mapping_flight, <run>/flight)
+    int threads = 0;      ///< recorded in meta.yaml (the caller owns tbb::global_control)
+    bool progress = false;  ///< progress bars on stderr
+};
 
 struct MethodResult {
     std::string name;
@@ -73,12 +82,20 @@ struct ExperimentResult {
     std::vector<RunResult> runs;
 };
 
+/// Scores one method's run against the flight's ground truth (zones from `world`).
+MethodResult ScoreRun(const MethodRun& run, const std::vector<io::StampedPose>& groundtruth,
+                      const worlds::World& world);
+
 /// report.json, schema spanbench.report/1 (DESIGN.md).
 std::string ReportJson(const ExperimentResult& result);
 /// report.md: the same figures as tables, with the figures' file names.
 std::string ReportMarkdown(const ExperimentResult& result, const std::vector<std::string>& figures);
+/// The per-method object of report.json and `spanbench score --json`.
+std::string ScoreJson(const sim::Score& score);
 
-/// Runs the whole experiment into `out_dir`; progress lines go to stderr.
-ExperimentResult RunExperiment(const ExperimentConfig& config, const std::string& out_dir);
+/// Runs the whole experiment into `out_dir`; progress lines go to stderr. Throws
+/// loop::InputError or config::ConfigError on bad input.
+ExperimentResult RunExperiment(const ExperimentConfig& config, const std::string& out_dir,
+                               const RunOptions& options = {});
 
-}  // namespace spanbench::cli
+}  // namespace spanbench::loop

@@ -2,10 +2,10 @@
 #include <cctype>
 #include <filesystem>
 
-#include "experiment.hpp"
+#include "spanbench/loop/experiment.hpp"
 #include "spanbench/common/config_reader.hpp"
 
-namespace spanbench::cli {
+namespace spanbench::loop {
 namespace {
 
 void RequireFile(config::Reader& r, const std::string& key, const std::string& path) {
@@ -38,6 +38,7 @@ ExperimentConfig LoadExperimentConfigFile(const std::string& path) {
     for (const std::string& m : c.methods) {
         RequireFile(r, "methods", c.localizer_configs + "/" + m + ".yaml");
     }
+    RequireFile(r, "localizer_configs", c.localizer_configs + "/map.yaml");
     r.Optional("frames", &c.frames);
     r.Check(c.frames == -1 || c.frames >= 2, "frames", "-1 (all) or >= 2");
     r.Optional("mapping_frames", &c.mapping_frames);
@@ -55,10 +56,10 @@ ExperimentConfig LoadExperimentConfigFile(const std::string& path) {
                   "letters, digits, '_' or '-' (it names the run's directory)");
         for (const RunSpec& other : c.runs) run.Check(other.name != s.name, "name", "unique");
         run.Optional("speed_kmh", &s.speed_kmh);
-        run.Check(s.speed_kmh == 0.0 || (s.speed_kmh >= 1.0 && s.speed_kmh <= 100.0), "speed_kmh",
-                  "in [1, 100] (or 0: the flight's)");
+        run.Check(s.speed_kmh == 0.0 || (s.speed_kmh >= 1.0 && s.speed_kmh <= 60.0), "speed_kmh",
+                  "in [1, 60] (or 0: the flight's)");
         run.Optional("missing_fraction", &s.missing_fraction);
-        run.Check(s.missing_fraction < 1.0, "missing_fraction", "< 1");
+        run.Check(s.missing_fraction < 1.0, "missing_fraction", "< 1 (< 0: the flight's)");
         run.Optional("frames", &s.frames);
         run.Check(s.frames == -1 || s.frames >= 2, "frames", "-1 or >= 2");
         run.Finish();
@@ -69,4 +70,4 @@ ExperimentConfig LoadExperimentConfigFile(const std::string& path) {
     return c;
 }
 
-}  // namespace spanbench::cli
+}  // namespace spanbench::loop

@@ -1,14 +1,14 @@
-#include "snapshot.hpp"
+#include "spanbench/loop/snapshot.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <memory>
 
-#include "args.hpp"
+#include "spanbench/loop/errors.hpp"
 #include "spanbench/render/scene_builder.hpp"
 #include "spanbench/render/views.hpp"
 
-namespace spanbench::cli {
+namespace spanbench::loop {
 
 namespace {
 
@@ -20,17 +20,17 @@ std::vector<Eigen::Vector3d> Positions(const std::vector<io::StampedPose>& poses
 
 }  // namespace
 
-Snapshots::Snapshots(const worlds::World& world, const sim::FlightReader* flight,
-                     std::vector<Estimate> estimates)
-    : world_(world), flight_(flight), estimates_(std::move(estimates)) {}
+Snapshots::Snapshots(const worlds::World& world, const sim::FlightRecord* flight,
+                     FrameGetter frame, std::vector<Estimate> estimates)
+    : world_(world), flight_(flight), frame_(std::move(frame)), estimates_(std::move(estimates)) {}
 
 render::Camera Snapshots::MakeCamera(const SnapshotSpec& spec, const WorldScan* scan,
                                      double aspect) const {
     render::Camera cam;
     if (spec.view == "chase") {
-        if (scan == nullptr) throw UsageError("the chase view needs a flight");
+        if (scan == nullptr) throw InputError("the chase view needs a flight");
         // Heading from the ground-truth motion around the frame (the LiDAR may be tilted).
-        const auto& gt = flight_->groundtruth();
+        const auto& gt = flight_->groundtruth;
         Eigen::Vector3d heading = scan->T_world_lidar.linear().col(0);
         if (gt.size() >= 2) {
             const Eigen::Vector3d a = io::InterpolatePose(gt, scan->t_start - 0.5).translation();
@@ -40,11 +40,11 @@ render::Camera Snapshots::MakeCamera(const SnapshotSpec& spec, const WorldScan* 
         cam = render::ChaseCamera(scan->T_world_lidar.translation(), heading);
     } else if (spec.view == "top") {
         std::vector<Eigen::Vector3d> extra;
-        if (flight_ != nullptr) extra = Positions(flight_->groundtruth());
+        if (flight_ != nullptr) extra = Positions(flight_->groundtruth);
         cam = render::TopCamera(world_, extra, aspect);
         if (spec.extent_m != 0.0) {
             // A close-up: extent_m wide, centred on the UAV (or the corridor's centre).
-            if (!(spec.extent_m > 1.0)) throw UsageError("the top-view extent must be > 1 m");
+            if (!(spec.extent_m > 1.0)) throw InputError("the top-view extent must be > 1 m");
             Eigen::Vector3d shift = Eigen::Vector3d::Zero();
             if (scan != nullptr) {
                 shift.head<2>() =
@@ -57,10 +57,10 @@ render::Camera Snapshots::MakeCamera(const SnapshotSpec& spec, const WorldScan* 
         try {
             cam = render::SideCamera(world_, spec.span, aspect);
         } catch (const std::out_of_range& e) {
-            throw UsageError(std::string("--span: ") + e.what());
+            throw InputError(std::string("--span: ") + e.what());
         }
     } else {
-        throw UsageError("the view must be chase, top or side, got '" + spec.view + "'");
+        throw InputError("the view must be chase, top or side, got '" + spec.view + "'");
     }
     if (spec.eye || spec.target) {
         cam.orthographic = false;
@@ -77,11 +77,11 @@ Snapshots::Picture Snapshots::Build(const SnapshotSpec& spec,
                                     const render::RenderOptions& options) {
     std::unique_ptr<WorldScan> scan;
     if (flight_ != nullptr) {
-        if (spec.frame < 0 || spec.frame >= flight_->frame_count()) {
-            throw UsageError("--frame " + std::to_string(spec.frame) + ": the flight has " +
-                             std::to_string(flight_->frame_count()) + " frames");
+        if (spec.frame < 0 || spec.frame >= flight_->frames) {
+            throw InputError("--frame " + std::to_string(spec.frame) + ": the flight has " +
+                             std::to_string(flight_->frames) + " frames");
         }
-        scan = std::make_unique<WorldScan>(LoadWorldScan(*flight_, spec.frame));
+        scan = std::make_unique<WorldScan>(MakeWorldScan(frame_(spec.frame), *flight_));
     }
     const double aspect = static_cast<double>(options.width_px) / options.height_px;
     Picture pic;
@@ -103,7 +103,7 @@ Snapshots::Picture Snapshots::Build(const SnapshotSpec& spec,
     if (spec.view == "side") render::AddSection(world_, pic.camera, aspect, scene);
     if (spec.view != "chase") render::AddTowerLabels(world_, scene);
     if (flight_ != nullptr) {
-        render::AddPolyline(Positions(flight_->groundtruth()), render::TrajectoryColor(0), 2.0f,
+        render::AddPolyline(Positions(flight_->groundtruth), render::TrajectoryColor(0), 2.0f,
                             "ground truth", scene);
     }
     for (std::size_t i = 0; i < estimates_.size(); ++i) {
@@ -141,6 +141,14 @@ Snapshots::Picture Snapshots::Build(const SnapshotSpec& spec,
     return pic;
 }
 
+render::RenderOptions DefaultRenderOptions() {
+    render::RenderOptions o;
+    o.width_px = 1280;
+    o.height_px = 720;
+    o.supersample = 3;
+    return o;
+}
+
 void WriteSnapshot(Snapshots& snapshots, const SnapshotSpec& spec,
                    const render::RenderOptions& options, render::Renderer& renderer,
                    const std::string& png_path) {
@@ -148,4 +156,4 @@ void WriteSnapshot(Snapshots& snapshots, const SnapshotSpec& spec,
     render::WritePng(renderer.Render(pic.scene, pic.camera, pic.options), png_path);
 }
 
-}  // namespace spanbench::cli
+}  // namespace spanbench::loop

@@ -1,28 +1,12 @@
-// sim recording -> localizer types.
-#include "flight_adapter.hpp"
+#include "spanbench/loop/frames.hpp"
 
 #include <algorithm>
-#include <stdexcept>
 
-#include "args.hpp"
+#include "spanbench/loop/errors.hpp"
 
-namespace spanbench::cli {
-namespace {
+namespace spanbench::loop {
 
-sim::FlightReader Open(const std::string& dir) {
-    try {
-        return sim::FlightReader(dir);
-    } catch (const std::runtime_error& e) {
-        throw UsageError(dir + ": not a complete recorded flight (" + e.what() + ")");
-    }
-}
-
-}  // namespace
-
-FlightAdapter::FlightAdapter(const std::string& dir) : reader_(Open(dir)) {}
-
-localizer::LidarFrame FlightAdapter::Frame(int k) const {
-    const sim::RecordedFrame f = reader_.Frame(k);
+localizer::LidarFrame ToLidarFrame(const sim::RecordedFrame& f) {
     localizer::LidarFrame out;
     out.t_start = f.t_start;
     out.points.reserve(f.points.size());
@@ -37,12 +21,12 @@ localizer::LidarFrame FlightAdapter::Frame(int k) const {
     return out;
 }
 
-std::vector<localizer::ImuSample> FlightAdapter::ImuSince(int k) const {
-    const double period = reader_.scan_period_s();
-    const auto& gt = reader_.groundtruth();
+std::vector<localizer::ImuSample> ImuSince(const sim::FlightRecord& record, int k) {
+    const double period = record.scan_period_s;
+    const auto& gt = record.groundtruth;
     const double t1 = gt[k].t + period;
     const double t0 = k > 0 ? gt[k - 1].t + period : -1e300;
-    const auto& imu = reader_.imu();  // sorted by time
+    const auto& imu = record.imu;  // sorted by time
     auto it = std::upper_bound(imu.begin(), imu.end(), t0,
                                [](double t, const sim::ImuRecord& r) { return t < r.t; });
     std::vector<localizer::ImuSample> out;
@@ -50,16 +34,17 @@ std::vector<localizer::ImuSample> FlightAdapter::ImuSince(int k) const {
     return out;
 }
 
-localizer::LocalizerInit FlightAdapter::Init() const {
-    const auto& gt = reader_.groundtruth();
+localizer::LocalizerInit LocalizerInitOf(const sim::FlightRecord& record) {
+    const auto& gt = record.groundtruth;
+    if (gt.empty()) throw InputError("the flight has no frames");
     localizer::LocalizerInit init;
     init.T_map_lidar0 = gt.front().T;
     init.t0 = gt.front().t;
     if (gt.size() > 1 && gt[1].t > gt[0].t) {
         init.v_map0 = (gt[1].T.translation() - gt[0].T.translation()) / (gt[1].t - gt[0].t);
     }
-    init.T_imu_lidar = reader_.T_body_imu().inverse() * reader_.T_body_lidar();
+    init.T_imu_lidar = record.T_body_imu.inverse() * record.T_body_lidar;
     return init;
 }
 
-}  // namespace spanbench::cli
+}  // namespace spanbench::loop

@@ -1,11 +1,11 @@
 // Reconstructed wires against the world's exact catenaries, on the whole fitted range and on
 // the bridged sections (stretches the mapping data missed, filled by the fit: Sec. III-B).
-#include "map_truth.hpp"
+#include "spanbench/loop/map.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace spanbench::cli {
+namespace spanbench::loop {
 namespace {
 
 // Distance from q to the catenary, evaluated at q's horizontal position along the span.
@@ -70,4 +70,4 @@ WireTruthReport CompareWithWorld(const localizer::MapBuildResult& r,
     return out;
 }
 
-}  // namespace spanbench::cli
+}  // namespace spanbench::loop

@@ -1,18 +1,19 @@
-// Snapshots of a world and a recorded flight: the sim → renderer glue behind `spanbench render`,
-// callable by anything in tools/ that embeds pictures (reports).
+// Snapshots of a world and a flight: the sim → renderer glue behind `spanbench render` and the
+// experiment reports.
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "render_scan.hpp"
+#include "spanbench/loop/render_scan.hpp"
 #include "spanbench/render/renderer.hpp"
-#include "spanbench/sim/recording.hpp"
+#include "spanbench/sim/flight_record.hpp"
 #include "spanbench/worlds/world.hpp"
 
-namespace spanbench::cli {
+namespace spanbench::loop {
 
 struct SnapshotSpec {
     std::string view = "chase";  ///< chase (needs a flight), top or side
@@ -28,8 +29,11 @@ struct SnapshotSpec {
 
 class Snapshots {
   public:
+    /// Reads frame k of the flight (a recording's FlightReader::Frame, or a frame kept while
+    /// streaming).
+    using FrameGetter = std::function<sim::RecordedFrame(int k)>;
     /// World only when `flight` is null; world and flight must outlive this object.
-    Snapshots(const worlds::World& world, const sim::FlightReader* flight,
+    Snapshots(const worlds::World& world, const sim::FlightRecord* flight, FrameGetter frame,
               std::vector<Estimate> estimates);
 
     struct Picture {
@@ -37,22 +41,26 @@ class Snapshots {
         render::Camera camera;
         render::RenderOptions options;  ///< the given ones, with the view's fog
     };
-    /// Throws UsageError for a view, frame or span that does not exist.
+    /// Throws loop::InputError for a view, frame or span that does not exist.
     Picture Build(const SnapshotSpec& spec, const render::RenderOptions& options);
 
   private:
     render::Camera MakeCamera(const SnapshotSpec& spec, const WorldScan* scan, double aspect) const;
 
     const worlds::World& world_;
-    const sim::FlightReader* flight_;
+    const sim::FlightRecord* flight_;
+    FrameGetter frame_;
     std::vector<Estimate> estimates_;
     render::Scene world_scene_;  ///< AddWorld once per terrain stride
     int world_stride_ = 0;
 };
+
+/// 1280×720, 3× supersampling: the snapshots of reports and `spanbench render`'s defaults.
+render::RenderOptions DefaultRenderOptions();
 
 /// Build, render, write the PNG atomically.
 void WriteSnapshot(Snapshots& snapshots, const SnapshotSpec& spec,
                    const render::RenderOptions& options, render::Renderer& renderer,
                    const std::string& png_path);
 
-}  // namespace spanbench::cli
+}  // namespace spanbench::loop

@@ -1,17 +1,16 @@
-// Flight recordings → plain arrays for the renderer (the render library knows nothing of sim).
+// A scan placed in the world for pictures: points (sim::ScanInWorld), the sensor-frame points
+// at the scan start, labels, intensity and ring (the render library knows nothing of sim).
 #pragma once
 
 #include <Eigen/Geometry>
 #include <string>
 #include <vector>
 
-#include "spanbench/common/tum.hpp"
-#include "spanbench/sim/recording.hpp"
+#include "spanbench/sim/flight_record.hpp"
 #include "spanbench/worlds/world.hpp"
 
-namespace spanbench::cli {
+namespace spanbench::loop {
 
-/// One scan, every point placed in the world with the ground-truth pose at its own firing time.
 struct WorldScan {
     double t_start = 0.0;
     Eigen::Isometry3d T_world_lidar = Eigen::Isometry3d::Identity();  ///< at t_start
@@ -22,12 +21,10 @@ struct WorldScan {
     std::vector<int> ring;
 };
 
-/// Frame `index` of the flight. The dense trajectory gives the motion during the scan:
-/// T_world_lidar(t) = T_world_x(t) · T_world_x(t0)⁻¹ · T_world_lidar(t0), whatever rigid frame x
-/// the dense trajectory is recorded in.
-WorldScan LoadWorldScan(const sim::FlightReader& flight, int index);
+/// `frame` of the flight `record` with the ground truth at every point's time.
+WorldScan MakeWorldScan(const sim::RecordedFrame& frame, const sim::FlightRecord& record);
 
 /// "out/est/estimate_secant.tum" → "secant"; other names → the file's stem.
 std::string MethodName(const std::string& tum_path);
 
-}  // namespace spanbench::cli
+}  // namespace spanbench::loop

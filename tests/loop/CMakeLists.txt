@@ -1,0 +1,3 @@
+spanbench_add_test(loop_test
+  SOURCES json_test.cpp flight_source_test.cpp
+  LIBS spanbench_loop)

@@ -1,0 +1,19 @@
+# spanbench_loop: the closed loop as typed calls (map, fly, localize, score, experiment, report,
+# snapshots). The CLI and the tests link it; nothing here parses argv.
+add_library(spanbench_loop
+  src/experiment_config.cpp
+  src/experiment_run.cpp
+  src/frames.cpp
+  src/json.cpp
+  src/localize.cpp
+  src/map.cpp
+  src/map_truth.cpp
+  src/render_scan.cpp
+  src/report.cpp
+  src/snapshot.cpp
+  src/world_scan.cpp
+)
+target_include_directories(spanbench_loop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(spanbench_loop PUBLIC spanbench_worlds spanbench_sim spanbench_localizer
+                                            spanbench_render spanbench_plot)
+spanbench_configure_target(spanbench_loop)
