@@ -14,21 +14,29 @@ find_package(PCL 1.10 REQUIRED COMPONENTS common kdtree search registration)
 # Shared, so PCL and TBB stay private dependencies of the installed library.
 add_library(spanbench_localizer SHARED
   src/cloud.cpp
+  src/config_yaml.cpp
+  src/csm_lattice.cpp
   src/csm_localizer.cpp
   src/csm_matcher.cpp
+  src/csm_refine.cpp
+  src/csm_search.cpp
+  src/csm_structure.cpp
   src/factory.cpp
   src/gicp_aligner.cpp
   src/likelihood_grid.cpp
   src/map_builder.cpp
   src/map_ground_towers.cpp
   src/map_io.cpp
+  src/max_grid.cpp
   src/method_common.cpp
   src/motion.cpp
   src/ndt_aligner.cpp
   src/pcd_io.cpp
   src/scan_to_map.cpp
   src/secant_correction.cpp
+  src/secant_localizer.cpp
   src/secant_match.cpp
+  src/types.cpp
   src/wire_candidates.cpp
   src/wire_clustering.cpp
   src/wire_fit.cpp

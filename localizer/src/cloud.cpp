@@ -1,8 +1,10 @@
 // Point-cloud helpers shared by the methods: deskewing, voxel downsampling, range cropping.
-#include <cmath>
-#include <unordered_set>
+#include "spanbench/localizer/cloud.hpp"
 
-#include "spanbench/localizer/motion.hpp"
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <unordered_set>
 
 namespace spanbench::localizer {
 
@@ -61,12 +63,6 @@ std::vector<Eigen::Vector3f> CropRange(const std::vector<Eigen::Vector3f>& point
         if (r >= min_m && r <= max_m && std::isfinite(r)) out.push_back(p);
     }
     return out;
-}
-
-double YawOf(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
-
-Eigen::Matrix3d TiltOf(const Eigen::Matrix3d& R) {
-    return Eigen::AngleAxisd(-YawOf(R), Eigen::Vector3d::UnitZ()).toRotationMatrix() * R;
 }
 
 }  // namespace spanbench::localizer

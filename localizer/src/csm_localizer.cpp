@@ -1,22 +1,24 @@
 // CSM and IMU-aided CSM localizers: scan-to-scan correlative matching (Olson 2009).
 #include "csm_localizer.hpp"
 
+#include <deque>
+
+#include "methods.hpp"
+
 namespace spanbench::localizer {
 namespace {
 
 class CsmLocalizer : public Localizer {
   public:
-    CsmLocalizer(const CsmLocalizerConfig& config, const LocalizerInit& init, const PriorMap* map)
+    CsmLocalizer(const CsmLoopConfig& config, const LocalizerInit& init,
+                 std::unique_ptr<KeyframeCorrection> keyframes)
         : config_(config),
           init_(init),
-          map_(map),
           motion_(config.motion, init),
           matcher_(config.csm),
-          last_keyframe_(init.T_map_lidar0.translation()) {}
+          keyframes_(std::move(keyframes)) {}
 
-    std::string name() const override {
-        return config_.secant ? "secant" : config_.imu_aided ? "imu_csm" : "csm";
-    }
+    std::string name() const override { return config_.name; }
 
     FrameResult process(const LidarFrame& frame, const std::vector<ImuSample>& imu) override {
         const Stopwatch watch;
@@ -33,14 +35,12 @@ class CsmLocalizer : public Localizer {
         } else if (!matcher_.has_reference()) {
             r.status = Status::kDegraded;
         } else {
-            const CsmMatch m = matcher_.Match(scan, r.T_map_lidar);
-            r.T_map_lidar = m.T_map_scan;
-            r.score = m.normalized_score;
-            r.iterations = 1;
-            r.status =
-                m.score > 0 && r.score >= config_.degraded_score ? Status::kOk : Status::kDegraded;
+            MatchScan(scan, r);
         }
-        if (config_.secant && !first_ && r.status != Status::kLost) ApplyKeyframe(frame, r);
+        if (keyframes_ && !first_ && r.status != Status::kLost &&
+            keyframes_->Apply(frame, motion_, r)) {
+            refs_.clear();
+        }
         first_ = false;
         motion_.Correct(t, r.T_map_lidar);
         if (r.status != Status::kLost) UpdateReference(scan, r.T_map_lidar);
@@ -60,26 +60,14 @@ class CsmLocalizer : public Localizer {
         return T;
     }
 
-    // Sec. V: once keyframe_distance_m has been travelled since the last correction, the wires'
-    // secants in this scan correct the CSM pose (Sec. IV), and scan-to-scan matching restarts
-    // from the corrected pose. Frames without a usable wire wait for the next one.
-    void ApplyKeyframe(const LidarFrame& frame, FrameResult& r) {
-        if ((r.T_map_lidar.translation() - last_keyframe_).norm() < config_.keyframe_distance_m) {
-            return;
-        }
-        std::vector<Eigen::Vector3d> in_map;
-        for (const auto& p : PrepareScan(frame, motion_, config_.secant_scan)) {
-            in_map.push_back(r.T_map_lidar * p.cast<double>());
-        }
-        const SecantCorrection c = EstimateSecantCorrection(
-            *map_, in_map, r.T_map_lidar.translation(), config_.secant_config);
-        if (!c.ok) return;
-        r.T_map_lidar.linear() =
-            Eigen::AngleAxisd(c.yaw_rad, Eigen::Vector3d::UnitZ()) * r.T_map_lidar.linear();
-        r.T_map_lidar.translation() += c.translation;
-        r.iterations += 1;
-        last_keyframe_ = r.T_map_lidar.translation();
-        refs_.clear();
+    // Matches the scan around r's guess against the reference scans.
+    void MatchScan(const std::vector<Eigen::Vector3f>& scan, FrameResult& r) const {
+        const CsmMatch m = matcher_.Match(scan, r.T_map_lidar);
+        r.T_map_lidar = m.T_map_scan;
+        r.score = m.normalized_score;
+        r.iterations = 1;
+        r.status =
+            m.score > 0 && r.score >= config_.degraded_score ? Status::kOk : Status::kDegraded;
     }
 
     void UpdateReference(const std::vector<Eigen::Vector3f>& scan, const Eigen::Isometry3d& T) {
@@ -94,84 +82,30 @@ class CsmLocalizer : public Localizer {
         matcher_.SetReference(all);
     }
 
-    CsmLocalizerConfig config_;
+    CsmLoopConfig config_;
     LocalizerInit init_;
-    const PriorMap* map_;
     MotionModel motion_;
     CorrelativeMatcher matcher_;
+    std::unique_ptr<KeyframeCorrection> keyframes_;
     std::deque<std::vector<Eigen::Vector3f>> refs_;
     bool first_ = true;
-    Eigen::Vector3d last_keyframe_;
 };
 
 }  // namespace
 
-CsmLocalizerConfig LoadCsmLocalizerConfig(config::Reader& r, bool imu_aided) {
-    CsmLocalizerConfig c;
-    c.imu_aided = imu_aided;
-    c.motion.use_imu = imu_aided;
-    // imu_csm trusts the gyro's yaw: a narrow yaw window, no yaw in the refinement (scan-to-scan
-    // refinement on VLP-16 rings is biased towards zero motion). The IMU prediction (gyro
-    // attitude, accelerometer-integrated velocity) is a motion prior on the lattice search, and
-    // sparse wire samples are drawn out along their lines; the sub-cell refinement, which pulls
-    // the sparse samples back onto the previous scan's, is off.
-    CsmConfig csm_defaults;
-    if (imu_aided) {
-        csm_defaults.window_yaw_deg = 1.0, csm_defaults.refine_yaw = false;
-        csm_defaults.refine = false;
-        csm_defaults.refine_structure_radius_m = 6.0;
-        csm_defaults.prior_weight_per_m2 = 1.0;
-        csm_defaults.prior_weight_per_deg2 = 1.0;
-    }
-    config::Reader csm = r.Child("csm");
-    c.csm = LoadCsmConfig(csm, csm_defaults);
-    config::Reader motion = r.Child("motion");
-    c.motion.use_imu = imu_aided;
-    {
-        MotionConfig defaults = c.motion;
-        c.motion = LoadMotionConfig(motion);
-        if (!motion.Has("use_imu")) c.motion.use_imu = defaults.use_imu;
-        if (!motion.Has("accel_velocity")) c.motion.accel_velocity = imu_aided;
-        // 250 s at 200 Hz: longer than any acceleration phase, which tilts the apparent vertical.
-        if (imu_aided && !motion.Has("tilt_gain")) c.motion.tilt_gain = 0.00002;
-    }
-    ScanConfig scan_defaults;
-    scan_defaults.voxel_m = c.csm.resolution_m;
-    config::Reader scan = r.Child("scan");
-    c.scan = LoadScanConfig(scan, scan_defaults);
-    r.Optional("reference_scans", &c.reference_scans);
-    r.Check(c.reference_scans >= 1 && c.reference_scans <= 20, "reference_scans", "in [1, 20]");
-    r.Optional("degraded_score", &c.degraded_score);
-    r.Check(c.degraded_score >= 0.0 && c.degraded_score <= 1.0, "degraded_score", "in [0, 1]");
-    r.Finish();
-    return c;
-}
-
-CsmLocalizerConfig LoadSecantLocalizerConfig(config::Reader& r) {
-    config::Reader secant = r.Child("secant");
-    const SecantConfig secant_config = LoadSecantConfig(secant);
-    double keyframe_distance_m = 10.0;
-    r.Optional("keyframe_distance_m", &keyframe_distance_m);
-    r.Check(keyframe_distance_m >= 0.0, "keyframe_distance_m", ">= 0");
-    ScanConfig scan_defaults;
-    scan_defaults.max_range_m = 100.0;
-    scan_defaults.voxel_m = 0.0;
-    scan_defaults.max_points = 60000;
-    scan_defaults.min_points = 1;
-    config::Reader scan = r.Child("secant_scan");
-    const ScanConfig secant_scan = LoadScanConfig(scan, scan_defaults);
-    CsmLocalizerConfig c = LoadCsmLocalizerConfig(r, true);  // the rest: imu_csm's keys
-    c.secant = true;
-    c.secant_config = secant_config;
-    c.keyframe_distance_m = keyframe_distance_m;
-    c.secant_scan = secant_scan;
-    return c;
+std::unique_ptr<Localizer> MakeCsmLoop(const CsmLoopConfig& config, const LocalizerInit& init,
+                                       std::unique_ptr<KeyframeCorrection> keyframes) {
+    return std::make_unique<CsmLocalizer>(config, init, std::move(keyframes));
 }
 
 std::unique_ptr<Localizer> MakeCsmLocalizer(const CsmLocalizerConfig& config,
-                                            const LocalizerInit& init, const PriorMap* map) {
-    if (config.secant && !map) throw std::invalid_argument("secant needs a prior map");
-    return std::make_unique<CsmLocalizer>(config, init, map);
+                                            const LocalizerInit& init) {
+    return MakeCsmLoop(CsmLoopOf(config, "csm", false), init);
+}
+
+std::unique_ptr<Localizer> MakeImuCsmLocalizer(const ImuCsmLocalizerConfig& config,
+                                               const LocalizerInit& init) {
+    return MakeCsmLoop(CsmLoopOf(config, "imu_csm", true), init);
 }
 
 }  // namespace spanbench::localizer

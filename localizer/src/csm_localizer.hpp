@@ -1,41 +1,46 @@
-// CSM (scan-to-scan odometry, roll/pitch held) and IMU-aided CSM (Sec. V's two baselines), and
-// the paper's combined method: IMU-aided CSM every frame with secant-slope correction at key
-// frames (Sec. V).
+// The scan-to-scan CSM frame loop behind csm and imu_csm (Sec. V's two baselines), with an
+// optional key-frame correction after each match (secant, Sec. V).
 #pragma once
 
-#include <deque>
 #include <memory>
+#include <string>
 
 #include "method_common.hpp"
-#include "spanbench/localizer/csm.hpp"
+#include "spanbench/localizer/config.hpp"
 #include "spanbench/localizer/localizer.hpp"
-#include "spanbench/localizer/secant.hpp"
 
 namespace spanbench::localizer {
 
-struct CsmLocalizerConfig {
+/// What the loop runs on: the fields csm and imu_csm share, and which of the two it is.
+struct CsmLoopConfig {
+    std::string name;
+    bool imu_aided = false;  ///< search centre's roll/pitch from the IMU attitude
     CsmConfig csm;
     MotionConfig motion;
     ScanConfig scan;
-    bool imu_aided = false;       ///< imu_csm: gyro prediction + IMU roll/pitch
-    int reference_scans = 1;      ///< previous scans in the likelihood grid
-    double degraded_score = 0.2;  ///< normalized CSM score below this: kDegraded
-    // secant (Sec. V): key frames every keyframe_distance_m travelled get the secant-slope
-    // correction against the prior map's wires.
-    bool secant = false;
-    SecantConfig secant_config;
-    double keyframe_distance_m = 10.0;
-    ScanConfig secant_scan;  ///< the key-frame scan: full resolution, the sensor's whole range
+    int reference_scans = 1;
+    double degraded_score = 0.2;
 };
 
-/// `imu_aided` picks the defaults of csm (false) or imu_csm (true) before reading `reader`.
-CsmLocalizerConfig LoadCsmLocalizerConfig(config::Reader& reader, bool imu_aided);
-/// imu_csm's keys plus `secant:`, `secant_scan:` and `keyframe_distance_m`.
-CsmLocalizerConfig LoadSecantLocalizerConfig(config::Reader& reader);
+/// `config` is a CsmLocalizerConfig or an ImuCsmLocalizerConfig (or derived).
+template <class MethodFields>
+CsmLoopConfig CsmLoopOf(const MethodFields& config, std::string name, bool imu_aided) {
+    return {std::move(name),      imu_aided,   config.csm,
+            config.motion,        config.scan, config.reference_scans,
+            config.degraded_score};
+}
 
-/// `map` (its wires) is needed, and must outlive the localizer, when config.secant is set.
-std::unique_ptr<Localizer> MakeCsmLocalizer(const CsmLocalizerConfig& config,
-                                            const LocalizerInit& init,
-                                            const PriorMap* map = nullptr);
+/// Runs after the CSM match of every frame but the first, unless the frame is lost.
+class KeyframeCorrection {
+  public:
+    virtual ~KeyframeCorrection() = default;
+    /// Corrects `r.T_map_lidar` when this is a key frame; true when it did (the scan-to-scan
+    /// reference then restarts from the corrected pose). `motion` has not seen this frame's
+    /// pose yet.
+    virtual bool Apply(const LidarFrame& frame, const MotionModel& motion, FrameResult& r) = 0;
+};
+
+std::unique_ptr<Localizer> MakeCsmLoop(const CsmLoopConfig& config, const LocalizerInit& init,
+                                       std::unique_ptr<KeyframeCorrection> keyframes = nullptr);
 
 }  // namespace spanbench::localizer

@@ -6,7 +6,7 @@
 
 namespace spanbench::localizer {
 
-std::unique_ptr<Aligner> MakeGicpAligner(const ScanToMapConfig& c,
+std::unique_ptr<Aligner> MakeGicpAligner(const GicpLocalizerConfig& c,
                                          const std::vector<Eigen::Vector3f>& map_cloud) {
     using Gicp = pcl::GeneralizedIterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ>;
     return std::make_unique<pclu::RegistrationAligner<Gicp>>(

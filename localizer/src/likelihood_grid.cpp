@@ -1,32 +1,15 @@
-// Likelihood grid construction: Gaussian-blurred occupancy, then max grids by doubling windows.
+// Likelihood grid construction: Gaussian-blurred occupancy (level 0), then the max grids.
 #include "likelihood_grid.hpp"
 
 #include <algorithm>
 #include <cmath>
 
+#include "max_grid.hpp"
+
 namespace spanbench::localizer {
 namespace {
 
 constexpr std::size_t kMaxCells = 96u << 20;  // refuse absurd boxes (bad resolution or range)
-
-// In place: v(c) = max(v(c), v(c + h e_axis)); forward order reads only unmodified cells.
-void MaxShift(std::vector<std::uint8_t>& v, const Eigen::Vector3i& size, int axis, int h) {
-    const int nx = size.x(), ny = size.y(), nz = size.z();
-    const auto row = [&](int y, int z) { return v.data() + (std::size_t(z) * ny + y) * nx; };
-    for (int z = 0; z < nz; ++z) {
-        for (int y = 0; y < ny; ++y) {
-            std::uint8_t* a = row(y, z);
-            if (axis == 0) {
-                for (int x = 0; x + h < nx; ++x) a[x] = std::max(a[x], a[x + h]);
-                continue;
-            }
-            if (axis == 1 && y + h >= ny) continue;
-            if (axis == 2 && z + h >= nz) continue;
-            const std::uint8_t* b = axis == 1 ? row(y + h, z) : row(y, z + h);
-            for (int x = 0; x < nx; ++x) a[x] = std::max(a[x], b[x]);
-        }
-    }
-}
 
 }  // namespace
 
@@ -80,11 +63,7 @@ LikelihoodGrid::LikelihoodGrid(const std::vector<Eigen::Vector3f>& points, doubl
             }
         }
     }
-    for (int d = 1; d <= depth; ++d) {
-        levels_[d] = levels_[d - 1];
-        const int h = 1 << (d - 1);  // window 2^(d-1) doubled to 2^d
-        for (int axis = 0; axis < 3; ++axis) MaxShift(levels_[d], size_, axis, h);
-    }
+    levels_ = BuildMaxGrids(std::move(l0), size_, depth);
 }
 
 }  // namespace spanbench::localizer

@@ -20,27 +20,6 @@ Eigen::Vector3d LogR(const Eigen::Matrix3d& R) {
 
 }  // namespace
 
-MotionConfig LoadMotionConfig(config::Reader& r) {
-    MotionConfig c;
-    r.Optional("use_imu", &c.use_imu);
-    r.Optional("deskew", &c.deskew);
-    r.Optional("velocity_smoothing", &c.velocity_smoothing);
-    r.Check(c.velocity_smoothing > 0.0 && c.velocity_smoothing <= 1.0, "velocity_smoothing",
-            "in (0, 1]");
-    r.Optional("tilt_gain", &c.tilt_gain);
-    r.Check(c.tilt_gain >= 0.0 && c.tilt_gain < 1.0, "tilt_gain", "in [0, 1)");
-    r.Optional("tilt_accel_tolerance_mps2", &c.tilt_accel_tolerance_mps2);
-    r.Check(c.tilt_accel_tolerance_mps2 >= 0.0, "tilt_accel_tolerance_mps2", ">= 0");
-    r.Optional("gravity_mps2", &c.gravity_mps2);
-    r.Check(c.gravity_mps2 > 0.0, "gravity_mps2", "> 0");
-    r.Optional("accel_velocity", &c.accel_velocity);
-    r.Optional("accel_velocity_gain", &c.accel_velocity_gain);
-    r.Check(c.accel_velocity_gain >= 0.0 && c.accel_velocity_gain <= 1.0, "accel_velocity_gain",
-            "in [0, 1]");
-    r.Finish();
-    return c;
-}
-
 MotionModel::MotionModel(const MotionConfig& config, const LocalizerInit& init)
     : config_(config),
       T_imu_lidar_(init.T_imu_lidar),
@@ -181,6 +160,12 @@ void MotionModel::Correct(double t, const Eigen::Isometry3d& T_map_lidar) {
     }
     t_last_ = t;
     T_last_ = T_map_lidar;
+}
+
+double YawOf(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
+
+Eigen::Matrix3d TiltOf(const Eigen::Matrix3d& R) {
+    return Eigen::AngleAxisd(-YawOf(R), Eigen::Vector3d::UnitZ()).toRotationMatrix() * R;
 }
 
 }  // namespace spanbench::localizer

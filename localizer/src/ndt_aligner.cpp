@@ -6,7 +6,7 @@
 
 namespace spanbench::localizer {
 
-std::unique_ptr<Aligner> MakeNdtAligner(const ScanToMapConfig& c,
+std::unique_ptr<Aligner> MakeNdtAligner(const NdtLocalizerConfig& c,
                                         const std::vector<Eigen::Vector3f>& map_cloud) {
     using Ndt = pcl::NormalDistributionsTransform<pcl::PointXYZ, pcl::PointXYZ>;
     return std::make_unique<pclu::RegistrationAligner<Ndt>>(

@@ -1,22 +1,28 @@
 // The scan-to-map localizer loop shared by NDT and GICP: predict, deskew, align, grade.
 #include "scan_to_map.hpp"
 
+#include <functional>
+#include <string>
+
+#include "methods.hpp"
+
 namespace spanbench::localizer {
 namespace {
 
+using AlignerFactory =
+    std::function<std::unique_ptr<Aligner>(const std::vector<Eigen::Vector3f>& map_cloud)>;
+
 class ScanToMapLocalizer : public Localizer {
   public:
-    ScanToMapLocalizer(const ScanToMapConfig& config, const PriorMap& map,
+    ScanToMapLocalizer(const ScanToMapLocalizerConfig& config, std::string name,
+                       const AlignerFactory& make_aligner, const PriorMap& map,
                        const LocalizerInit& init)
-        : config_(config), init_(init), motion_(config.motion, init) {
+        : config_(config), name_(std::move(name)), init_(init), motion_(config.motion, init) {
         const auto cloud = VoxelDownsample(map.Cloud(config.wire_spacing_m), config.map_voxel_m);
-        if (!cloud.empty()) {
-            aligner_ = config.method == "gicp" ? MakeGicpAligner(config, cloud)
-                                               : MakeNdtAligner(config, cloud);
-        }
+        if (!cloud.empty()) aligner_ = make_aligner(cloud);
     }
 
-    std::string name() const override { return config_.method; }
+    std::string name() const override { return name_; }
 
     FrameResult process(const LidarFrame& frame, const std::vector<ImuSample>& imu) override {
         const Stopwatch watch;
@@ -42,7 +48,8 @@ class ScanToMapLocalizer : public Localizer {
     }
 
   private:
-    ScanToMapConfig config_;
+    ScanToMapLocalizerConfig config_;
+    std::string name_;
     LocalizerInit init_;
     MotionModel motion_;
     std::unique_ptr<Aligner> aligner_;
@@ -51,54 +58,16 @@ class ScanToMapLocalizer : public Localizer {
 
 }  // namespace
 
-ScanToMapConfig LoadScanToMapConfig(config::Reader& r, const std::string& method) {
-    ScanToMapConfig c;
-    c.method = method;
-    if (method == "ndt") {
-        config::Reader n = r.Child("ndt");
-        n.Optional("resolution_m", &c.ndt.resolution_m);
-        n.Check(c.ndt.resolution_m > 0.05, "resolution_m", "> 0.05");
-        n.Optional("step_size_m", &c.ndt.step_size_m);
-        n.Check(c.ndt.step_size_m > 0.0, "step_size_m", "> 0");
-        n.Optional("epsilon", &c.ndt.epsilon);
-        n.Check(c.ndt.epsilon > 0.0, "epsilon", "> 0");
-        n.Optional("max_iterations", &c.ndt.max_iterations);
-        n.Check(c.ndt.max_iterations >= 1, "max_iterations", ">= 1");
-        n.Finish();
-    } else {
-        config::Reader g = r.Child("gicp");
-        g.Optional("max_correspondence_m", &c.gicp.max_correspondence_m);
-        g.Check(c.gicp.max_correspondence_m > 0.0, "max_correspondence_m", "> 0");
-        g.Optional("k_correspondences", &c.gicp.k_correspondences);
-        g.Check(c.gicp.k_correspondences >= 5, "k_correspondences", ">= 5");
-        g.Optional("epsilon", &c.gicp.epsilon);
-        g.Check(c.gicp.epsilon > 0.0, "epsilon", "> 0");
-        g.Optional("max_iterations", &c.gicp.max_iterations);
-        g.Check(c.gicp.max_iterations >= 1, "max_iterations", ">= 1");
-        g.Finish();
-    }
-    config::Reader motion = r.Child("motion");
-    c.motion = LoadMotionConfig(motion);
-    ScanConfig scan_defaults;
-    scan_defaults.voxel_m = 0.5;
-    config::Reader scan = r.Child("scan");
-    c.scan = LoadScanConfig(scan, scan_defaults);
-    r.Optional("map_voxel_m", &c.map_voxel_m);
-    r.Check(c.map_voxel_m >= 0.0, "map_voxel_m", ">= 0");
-    r.Optional("wire_spacing_m", &c.wire_spacing_m);
-    r.Check(c.wire_spacing_m > 0.01, "wire_spacing_m", "> 0.01");
-    r.Optional("inlier_distance_m", &c.inlier_distance_m);
-    r.Check(c.inlier_distance_m > 0.0, "inlier_distance_m", "> 0");
-    r.Optional("degraded_inlier_ratio", &c.degraded_inlier_ratio);
-    r.Check(c.degraded_inlier_ratio >= 0.0 && c.degraded_inlier_ratio <= 1.0,
-            "degraded_inlier_ratio", "in [0, 1]");
-    r.Finish();
-    return c;
+std::unique_ptr<Localizer> MakeNdtLocalizer(const NdtLocalizerConfig& config, const PriorMap& map,
+                                            const LocalizerInit& init) {
+    const auto make = [&config](const auto& cloud) { return MakeNdtAligner(config, cloud); };
+    return std::make_unique<ScanToMapLocalizer>(config, "ndt", make, map, init);
 }
 
-std::unique_ptr<Localizer> MakeScanToMapLocalizer(const ScanToMapConfig& config,
-                                                  const PriorMap& map, const LocalizerInit& init) {
-    return std::make_unique<ScanToMapLocalizer>(config, map, init);
+std::unique_ptr<Localizer> MakeGicpLocalizer(const GicpLocalizerConfig& config, const PriorMap& map,
+                                             const LocalizerInit& init) {
+    const auto make = [&config](const auto& cloud) { return MakeGicpAligner(config, cloud); };
+    return std::make_unique<ScanToMapLocalizer>(config, "gicp", make, map, init);
 }
 
 }  // namespace spanbench::localizer

@@ -6,34 +6,6 @@
 
 namespace spanbench::localizer {
 
-SecantConfig LoadSecantConfig(config::Reader& r) {
-    SecantConfig c;
-    r.Optional("gate_m", &c.gate_m);
-    r.Check(c.gate_m > 0.0, "gate_m", "> 0");
-    r.Optional("end_margin_m", &c.end_margin_m);
-    r.Check(c.end_margin_m >= 0.0, "end_margin_m", ">= 0");
-    r.Optional("propagation_distance_m", &c.propagation_distance_m);
-    r.Check(c.propagation_distance_m > 0.0, "propagation_distance_m", "> 0");
-    r.Optional("endpoint_radius_m", &c.endpoint_radius_m);
-    r.Check(c.endpoint_radius_m > 0.0, "endpoint_radius_m", "> 0");
-    r.Optional("min_points", &c.min_points);
-    r.Check(c.min_points >= 2, "min_points", ">= 2");
-    r.Optional("min_length_m", &c.min_length_m);
-    r.Check(c.min_length_m > 0.0, "min_length_m", "> 0");
-    r.Optional("error_threshold_rad", &c.error_threshold_rad);
-    r.Check(c.error_threshold_rad > 0.0, "error_threshold_rad", "> 0");
-    r.Optional("max_iterations", &c.max_iterations);
-    r.Check(c.max_iterations >= 1, "max_iterations", ">= 1");
-    r.Optional("min_yaw_extent_m", &c.min_yaw_extent_m);
-    r.Check(c.min_yaw_extent_m > 0.0, "min_yaw_extent_m", "> 0");
-    r.Optional("max_translation_m", &c.max_translation_m);
-    r.Check(c.max_translation_m > 0.0, "max_translation_m", "> 0");
-    r.Optional("max_yaw_deg", &c.max_yaw_deg);
-    r.Check(c.max_yaw_deg > 0.0, "max_yaw_deg", "> 0");
-    r.Finish();
-    return c;
-}
-
 Secant MakeSecant(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     Secant s;
     s.t0 = a.x() <= b.x() ? a : b;

@@ -36,19 +36,6 @@ int PickDegree(const std::vector<double>& s, const WireFitConfig& c) {
 
 }  // namespace
 
-WireFitConfig LoadWireFitConfig(config::Reader& r) {
-    WireFitConfig c;
-    r.Optional("error_threshold_m", &c.error_threshold_m);
-    r.Check(c.error_threshold_m > 0.0, "error_threshold_m", "> 0");
-    r.Optional("max_degree", &c.max_degree);
-    r.Check(c.max_degree >= 1 && c.max_degree <= 9, "max_degree", "in [1, 9] (<= 120 bytes)");
-    r.Optional("min_relative_gain", &c.min_relative_gain);
-    r.Check(c.min_relative_gain >= 0.0 && c.min_relative_gain < 1.0, "min_relative_gain",
-            "in [0, 1)");
-    r.Finish();
-    return c;
-}
-
 WireFitResult FitWire(const std::vector<Eigen::Vector3d>& points, const WireFitConfig& config) {
     WireFitResult out;
     const int m = static_cast<int>(points.size());

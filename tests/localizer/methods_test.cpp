@@ -93,10 +93,33 @@ TEST_P(Methods, UnknownConfigKeyNamesFileLineKey) {
 
 INSTANTIATE_TEST_SUITE_P(
     All, Methods,
-    // csm holds roll/pitch, so its rotation error is the flight's roll (1.7 deg).
+    // csm holds roll/pitch, so its rotation error is the flight's roll (1.7 deg). The synthetic
+    // scene has no wires, so secant never corrects and tracks as imu_csm does (0.017 m, 0.01 deg).
     testing::Values(Bound{"csm", 0.4, 2.5}, Bound{"imu_csm", 0.15, 0.3}, Bound{"ndt", 0.05, 0.1},
-                    Bound{"gicp", 0.05, 0.1}),
+                    Bound{"gicp", 0.05, 0.1}, Bound{"secant", 0.05, 0.05}),
     [](const auto& p) { return std::string(p.param.method); });
+
+TEST(Methods, SecantWithoutWiresIsImuCsm) {
+    // No wire in the map: no key frame can be corrected, so every estimate is imu_csm's.
+    synthetic::FlightConfig fc;
+    fc.frames = 15;
+    fc.max_range_m = 32.0;
+    const synthetic::Flight f = synthetic::MakeFlight(fc);
+    const PriorMap map = MapOf(f);
+    LocalizerInit init;
+    init.T_map_lidar0 = f.groundtruth[0];
+    init.v_map0 = (f.groundtruth[1].translation() - f.groundtruth[0].translation()) / 0.1;
+    auto secant = MakeLocalizer(DefaultConfig("secant"), map, init);
+    auto imu_csm = MakeLocalizer(DefaultConfig("imu_csm"), map, init);
+    for (std::size_t k = 0; k < f.frames.size(); ++k) {
+        const double t0 = k == 0 ? -1.0 : f.frames[k - 1].t_start + 0.1;
+        const auto imu = f.ImuBetween(t0, f.frames[k].t_start + 0.1);
+        const FrameResult a = secant->process(f.frames[k], imu);
+        const FrameResult b = imu_csm->process(f.frames[k], imu);
+        EXPECT_EQ(a.T_map_lidar.matrix(), b.T_map_lidar.matrix()) << "frame " << k;
+        EXPECT_EQ(a.iterations, b.iterations) << "frame " << k;
+    }
+}
 
 TEST(Factory, UnknownMethodIsAConfigError) {
     EXPECT_THROW(MakeLocalizer("slam9000", YAML::Node(), "x.yaml", PriorMap{}, {}),

@@ -8,8 +8,6 @@
 #include <memory>
 #include <vector>
 
-#include "spanbench/common/config_reader.hpp"
-
 namespace spanbench::localizer {
 
 struct CsmConfig {
@@ -33,9 +31,6 @@ struct CsmConfig {
     double prior_weight_per_m2 = 0.0;
     double prior_weight_per_deg2 = 0.0;  ///< same for the yaw offset, lattice search only
 };
-
-/// Reads over `defaults` (csm and imu_csm differ in yaw handling).
-CsmConfig LoadCsmConfig(config::Reader& reader, const CsmConfig& defaults = CsmConfig{});
 
 struct CsmMatch {
     bool found = false;

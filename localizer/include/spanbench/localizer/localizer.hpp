@@ -1,4 +1,5 @@
-// The common interface of every localization method and the factory that makes one by name.
+// The common interface of every localization method and the factories that make one: from a
+// typed config (config.hpp) or by name from YAML.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -7,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "spanbench/localizer/config.hpp"
 #include "spanbench/localizer/prior_map.hpp"
 #include "spanbench/localizer/types.hpp"
 
@@ -25,12 +27,19 @@ class Localizer {
     virtual std::string name() const = 0;
 };
 
-/// Names accepted by MakeLocalizer.
+/// Names accepted by MakeLocalizer and DefaultConfig.
 std::vector<std::string> LocalizerNames();
 
-/// Makes method `name` ("csm", "imu_csm", "ndt", "gicp", "secant") from its YAML config (null node:
-/// all defaults). `config_file` names the source in error messages. Throws config::ConfigError on
-/// an unknown method or a bad config. `map` must outlive the localizer.
+/// Makes the method `config` holds, no YAML involved (start from DefaultConfig(name)). The
+/// values are used as given: range checks are the YAML loaders'. `map` must outlive the
+/// localizer.
+std::unique_ptr<Localizer> MakeLocalizer(const MethodConfig& config, const PriorMap& map,
+                                         const LocalizerInit& init);
+
+/// Makes method `name` ("csm", "imu_csm", "ndt", "gicp", "secant") from its YAML config, which
+/// overrides DefaultConfig(name) (null node: all defaults). `config_file` names the source in error
+/// messages. Throws config::ConfigError on an unknown method or a bad config. `map` must outlive
+/// the localizer.
 std::unique_ptr<Localizer> MakeLocalizer(const std::string& name, const YAML::Node& config,
                                          const std::string& config_file, const PriorMap& map,
                                          const LocalizerInit& init);

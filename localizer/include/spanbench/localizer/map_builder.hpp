@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "spanbench/common/config_reader.hpp"
+#include "spanbench/localizer/config_yaml.hpp"  // LoadMapBuildConfig, for this header's callers
 #include "spanbench/localizer/prior_map.hpp"
 #include "spanbench/localizer/wire_fit.hpp"
 
@@ -38,8 +38,6 @@ struct MapBuildConfig {
     WireFitConfig fit;
     double tower_voxel_m = 0.3;  ///< voxel of the stored tower/terrain cloud
 };
-
-MapBuildConfig LoadMapBuildConfig(config::Reader& reader);
 
 struct MapBuildResult {
     PriorMap map;

@@ -1,12 +1,13 @@
-// Motion prediction and deskewing shared by every method: gyro integration (or constant
-// velocity without an IMU), a tilt-corrected IMU attitude, and per-point scan deskewing.
+// Motion prediction shared by every method: gyro integration (or constant velocity without an
+// IMU), accelerometer-integrated velocity, and a tilt-corrected IMU attitude.
 #pragma once
 
 #include <Eigen/Geometry>
 #include <deque>
 #include <vector>
 
-#include "spanbench/common/config_reader.hpp"
+// The deskewing the prediction drives lives in cloud.hpp (included for the callers of both).
+#include "spanbench/localizer/cloud.hpp"
 #include "spanbench/localizer/types.hpp"
 
 namespace spanbench::localizer {
@@ -26,8 +27,6 @@ struct MotionConfig {
     bool accel_velocity = false;
     double accel_velocity_gain = 0.02;
 };
-
-MotionConfig LoadMotionConfig(config::Reader& reader);
 
 /// Tracks the last corrected pose and predicts the motion from it. Times are absolute [s].
 class MotionModel {
@@ -76,22 +75,6 @@ class MotionModel {
     Eigen::Vector3d w_lidar_ = Eigen::Vector3d::Zero();  ///< [rad/s], lidar frame
     bool has_velocity_;
 };
-
-/// Deskewed points in the frame at the scan start: point at offset tau is moved by the motion
-/// T_start_end interpolated (slerp/lerp) at tau / duration.
-std::vector<Eigen::Vector3f> Deskew(const LidarFrame& frame, const Eigen::Isometry3d& T_start_end,
-                                    double duration_s);
-/// Points as given (no deskewing).
-std::vector<Eigen::Vector3f> Positions(const LidarFrame& frame);
-/// The largest point time offset (the revolution's duration) [s].
-double FrameDuration(const LidarFrame& frame);
-
-/// One point per occupied voxel (the first in input order), deterministic.
-std::vector<Eigen::Vector3f> VoxelDownsample(const std::vector<Eigen::Vector3f>& points,
-                                             double voxel_m);
-/// Points with min_m <= |p| <= max_m.
-std::vector<Eigen::Vector3f> CropRange(const std::vector<Eigen::Vector3f>& points, double min_m,
-                                       double max_m);
 
 /// ZYX Euler split: R = Rz(yaw) * tilt, tilt = Ry(pitch) Rx(roll).
 double YawOf(const Eigen::Matrix3d& R);

@@ -8,7 +8,6 @@
 #include <string>
 #include <vector>
 
-#include "spanbench/common/config_reader.hpp"
 #include "spanbench/localizer/prior_map.hpp"
 
 namespace spanbench::localizer {
@@ -26,8 +25,6 @@ struct SecantConfig {
     double max_translation_m = 3.0;  ///< larger corrections are taken as a failed match
     double max_yaw_deg = 2.0;        ///< larger yaw corrections likewise
 };
-
-SecantConfig LoadSecantConfig(config::Reader& reader);
 
 /// A secant in a wire's vertical plane: end points (y', z) ordered by y', Eq. (8)–(9).
 struct Secant {

@@ -5,7 +5,6 @@
 #include <string>
 #include <vector>
 
-#include "spanbench/common/config_reader.hpp"
 #include "spanbench/localizer/prior_map.hpp"
 
 namespace spanbench::localizer {
@@ -17,8 +16,6 @@ struct WireFitConfig {
     /// with sensor noise S levels off at the noise, above a small E_T).
     double min_relative_gain = 0.02;
 };
-
-WireFitConfig LoadWireFitConfig(config::Reader& reader);
 
 struct WireFitResult {
     WireModel model;

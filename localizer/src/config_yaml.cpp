@@ -1,0 +1,282 @@
+// Every YAML loader of the localizer: the method configs and their components, and the
+// prior-map build config. Each reads over its defaults, checks ranges and rejects unknown keys.
+#include "spanbench/localizer/config_yaml.hpp"
+
+#include "methods.hpp"
+#include "spanbench/localizer/map_builder.hpp"
+#include "spanbench/localizer/wire_fit.hpp"
+
+namespace spanbench::localizer {
+namespace {
+
+// csm and imu_csm share every key; they differ in the defaults only.
+template <class Config>
+Config LoadCsmFamily(config::Reader& r, const Config& defaults) {
+    Config c = defaults;
+    config::Reader csm = r.Child("csm");
+    c.csm = LoadCsmConfig(csm, defaults.csm);
+    config::Reader motion = r.Child("motion");
+    c.motion = LoadMotionConfig(motion, defaults.motion);
+    ScanConfig scan_defaults = defaults.scan;
+    scan_defaults.voxel_m = c.csm.resolution_m;
+    config::Reader scan = r.Child("scan");
+    c.scan = LoadScanConfig(scan, scan_defaults);
+    r.Optional("reference_scans", &c.reference_scans);
+    r.Check(c.reference_scans >= 1 && c.reference_scans <= 20, "reference_scans", "in [1, 20]");
+    r.Optional("degraded_score", &c.degraded_score);
+    r.Check(c.degraded_score >= 0.0 && c.degraded_score <= 1.0, "degraded_score", "in [0, 1]");
+    r.Finish();
+    return c;
+}
+
+// The keys ndt and gicp share, after the method's own child.
+template <class Config>
+void LoadScanToMap(config::Reader& r, Config& c) {
+    config::Reader motion = r.Child("motion");
+    c.motion = LoadMotionConfig(motion, c.motion);
+    config::Reader scan = r.Child("scan");
+    c.scan = LoadScanConfig(scan, c.scan);
+    r.Optional("map_voxel_m", &c.map_voxel_m);
+    r.Check(c.map_voxel_m >= 0.0, "map_voxel_m", ">= 0");
+    r.Optional("wire_spacing_m", &c.wire_spacing_m);
+    r.Check(c.wire_spacing_m > 0.01, "wire_spacing_m", "> 0.01");
+    r.Optional("inlier_distance_m", &c.inlier_distance_m);
+    r.Check(c.inlier_distance_m > 0.0, "inlier_distance_m", "> 0");
+    r.Optional("degraded_inlier_ratio", &c.degraded_inlier_ratio);
+    r.Check(c.degraded_inlier_ratio >= 0.0 && c.degraded_inlier_ratio <= 1.0,
+            "degraded_inlier_ratio", "in [0, 1]");
+    r.Finish();
+}
+
+}  // namespace
+
+MethodConfig LoadMethodConfig(const std::string& name, config::Reader& r) {
+    if (name == "csm") return LoadCsmLocalizerConfig(r);
+    if (name == "imu_csm") return LoadImuCsmLocalizerConfig(r);
+    if (name == "secant") return LoadSecantLocalizerConfig(r);
+    if (name == "ndt") return LoadNdtLocalizerConfig(r);
+    if (name == "gicp") return LoadGicpLocalizerConfig(r);
+    throw UnknownMethodError(name, r.file());
+}
+
+CsmLocalizerConfig LoadCsmLocalizerConfig(config::Reader& r, const CsmLocalizerConfig& defaults) {
+    return LoadCsmFamily(r, defaults);
+}
+
+ImuCsmLocalizerConfig LoadImuCsmLocalizerConfig(config::Reader& r,
+                                                const ImuCsmLocalizerConfig& defaults) {
+    return LoadCsmFamily(r, defaults);
+}
+
+SecantLocalizerConfig LoadSecantLocalizerConfig(config::Reader& r,
+                                                const SecantLocalizerConfig& defaults) {
+    SecantLocalizerConfig c = defaults;
+    config::Reader secant = r.Child("secant");
+    c.secant = LoadSecantConfig(secant, defaults.secant);
+    r.Optional("keyframe_distance_m", &c.keyframe_distance_m);
+    r.Check(c.keyframe_distance_m >= 0.0, "keyframe_distance_m", ">= 0");
+    config::Reader scan = r.Child("secant_scan");
+    c.secant_scan = LoadScanConfig(scan, defaults.secant_scan);
+    static_cast<ImuCsmLocalizerConfig&>(c) = LoadImuCsmLocalizerConfig(r, defaults);  // the rest
+    return c;
+}
+
+NdtLocalizerConfig LoadNdtLocalizerConfig(config::Reader& r, const NdtLocalizerConfig& defaults) {
+    NdtLocalizerConfig c = defaults;
+    config::Reader ndt = r.Child("ndt");
+    c.ndt = LoadNdtParams(ndt, defaults.ndt);
+    LoadScanToMap(r, c);
+    return c;
+}
+
+GicpLocalizerConfig LoadGicpLocalizerConfig(config::Reader& r,
+                                            const GicpLocalizerConfig& defaults) {
+    GicpLocalizerConfig c = defaults;
+    config::Reader gicp = r.Child("gicp");
+    c.gicp = LoadGicpParams(gicp, defaults.gicp);
+    LoadScanToMap(r, c);
+    return c;
+}
+
+CsmConfig LoadCsmConfig(config::Reader& r, const CsmConfig& defaults) {
+    CsmConfig c = defaults;
+    r.Optional("resolution_m", &c.resolution_m);
+    r.Check(c.resolution_m >= 0.02 && c.resolution_m <= 5.0, "resolution_m", "in [0.02, 5]");
+    r.Optional("blur_sigma_m", &c.blur_sigma_m);
+    r.Check(c.blur_sigma_m > 0.0 && c.blur_sigma_m <= 5.0, "blur_sigma_m", "in (0, 5]");
+    r.Optional("window_xy_m", &c.window_xy_m);
+    r.Check(c.window_xy_m >= 0.0 && c.window_xy_m <= 50.0, "window_xy_m", "in [0, 50]");
+    r.Optional("window_z_m", &c.window_z_m);
+    r.Check(c.window_z_m >= 0.0 && c.window_z_m <= 50.0, "window_z_m", "in [0, 50]");
+    r.Optional("window_yaw_deg", &c.window_yaw_deg);
+    r.Check(c.window_yaw_deg >= 0.0 && c.window_yaw_deg <= 180.0, "window_yaw_deg", "in [0, 180]");
+    r.Optional("yaw_step_deg", &c.yaw_step_deg);
+    r.Check(c.yaw_step_deg >= 0.0 && c.yaw_step_deg <= 10.0, "yaw_step_deg", "in [0, 10]");
+    r.Optional("branch_depth", &c.branch_depth);
+    r.Check(c.branch_depth >= 0 && c.branch_depth <= 6, "branch_depth", "in [0, 6]");
+    r.Optional("search_voxel_m", &c.search_voxel_m);
+    r.Check(c.search_voxel_m >= 0.0 && c.search_voxel_m <= 10.0, "search_voxel_m", "in [0, 10]");
+    r.Optional("branch_and_bound", &c.branch_and_bound);
+    r.Optional("refine", &c.refine);
+    r.Optional("refine_yaw", &c.refine_yaw);
+    r.Optional("refine_structure_radius_m", &c.refine_structure_radius_m);
+    r.Check(c.refine_structure_radius_m >= 0.0 && c.refine_structure_radius_m <= 10.0,
+            "refine_structure_radius_m", "in [0, 10]");
+    r.Optional("prior_weight_per_m2", &c.prior_weight_per_m2);
+    r.Check(c.prior_weight_per_m2 >= 0.0 && c.prior_weight_per_m2 <= 100.0, "prior_weight_per_m2",
+            "in [0, 100]");
+    r.Optional("prior_weight_per_deg2", &c.prior_weight_per_deg2);
+    r.Check(c.prior_weight_per_deg2 >= 0.0 && c.prior_weight_per_deg2 <= 100.0,
+            "prior_weight_per_deg2", "in [0, 100]");
+    r.Finish();
+    return c;
+}
+
+MotionConfig LoadMotionConfig(config::Reader& r, const MotionConfig& defaults) {
+    MotionConfig c = defaults;
+    r.Optional("use_imu", &c.use_imu);
+    r.Optional("deskew", &c.deskew);
+    r.Optional("velocity_smoothing", &c.velocity_smoothing);
+    r.Check(c.velocity_smoothing > 0.0 && c.velocity_smoothing <= 1.0, "velocity_smoothing",
+            "in (0, 1]");
+    r.Optional("tilt_gain", &c.tilt_gain);
+    r.Check(c.tilt_gain >= 0.0 && c.tilt_gain < 1.0, "tilt_gain", "in [0, 1)");
+    r.Optional("tilt_accel_tolerance_mps2", &c.tilt_accel_tolerance_mps2);
+    r.Check(c.tilt_accel_tolerance_mps2 >= 0.0, "tilt_accel_tolerance_mps2", ">= 0");
+    r.Optional("gravity_mps2", &c.gravity_mps2);
+    r.Check(c.gravity_mps2 > 0.0, "gravity_mps2", "> 0");
+    r.Optional("accel_velocity", &c.accel_velocity);
+    r.Optional("accel_velocity_gain", &c.accel_velocity_gain);
+    r.Check(c.accel_velocity_gain >= 0.0 && c.accel_velocity_gain <= 1.0, "accel_velocity_gain",
+            "in [0, 1]");
+    r.Finish();
+    return c;
+}
+
+ScanConfig LoadScanConfig(config::Reader& r, const ScanConfig& defaults) {
+    ScanConfig c = defaults;
+    r.Optional("min_range_m", &c.min_range_m);
+    r.Check(c.min_range_m >= 0.0, "min_range_m", ">= 0");
+    r.Optional("max_range_m", &c.max_range_m);
+    r.Check(c.max_range_m > c.min_range_m && c.max_range_m <= 500.0, "max_range_m",
+            "in (min_range_m, 500]");
+    r.Optional("voxel_m", &c.voxel_m);
+    r.Check(c.voxel_m >= 0.0 && c.voxel_m <= 10.0, "voxel_m", "in [0, 10]");
+    r.Optional("max_points", &c.max_points);
+    r.Check(c.max_points >= 10 && c.max_points <= 60000, "max_points", "in [10, 60000]");
+    r.Optional("min_points", &c.min_points);
+    r.Check(c.min_points >= 1, "min_points", ">= 1");
+    r.Finish();
+    return c;
+}
+
+SecantConfig LoadSecantConfig(config::Reader& r, const SecantConfig& defaults) {
+    SecantConfig c = defaults;
+    r.Optional("gate_m", &c.gate_m);
+    r.Check(c.gate_m > 0.0, "gate_m", "> 0");
+    r.Optional("end_margin_m", &c.end_margin_m);
+    r.Check(c.end_margin_m >= 0.0, "end_margin_m", ">= 0");
+    r.Optional("propagation_distance_m", &c.propagation_distance_m);
+    r.Check(c.propagation_distance_m > 0.0, "propagation_distance_m", "> 0");
+    r.Optional("endpoint_radius_m", &c.endpoint_radius_m);
+    r.Check(c.endpoint_radius_m > 0.0, "endpoint_radius_m", "> 0");
+    r.Optional("min_points", &c.min_points);
+    r.Check(c.min_points >= 2, "min_points", ">= 2");
+    r.Optional("min_length_m", &c.min_length_m);
+    r.Check(c.min_length_m > 0.0, "min_length_m", "> 0");
+    r.Optional("error_threshold_rad", &c.error_threshold_rad);
+    r.Check(c.error_threshold_rad > 0.0, "error_threshold_rad", "> 0");
+    r.Optional("max_iterations", &c.max_iterations);
+    r.Check(c.max_iterations >= 1, "max_iterations", ">= 1");
+    r.Optional("min_yaw_extent_m", &c.min_yaw_extent_m);
+    r.Check(c.min_yaw_extent_m > 0.0, "min_yaw_extent_m", "> 0");
+    r.Optional("max_translation_m", &c.max_translation_m);
+    r.Check(c.max_translation_m > 0.0, "max_translation_m", "> 0");
+    r.Optional("max_yaw_deg", &c.max_yaw_deg);
+    r.Check(c.max_yaw_deg > 0.0, "max_yaw_deg", "> 0");
+    r.Finish();
+    return c;
+}
+
+NdtParams LoadNdtParams(config::Reader& r, const NdtParams& defaults) {
+    NdtParams c = defaults;
+    r.Optional("resolution_m", &c.resolution_m);
+    r.Check(c.resolution_m > 0.05, "resolution_m", "> 0.05");
+    r.Optional("step_size_m", &c.step_size_m);
+    r.Check(c.step_size_m > 0.0, "step_size_m", "> 0");
+    r.Optional("epsilon", &c.epsilon);
+    r.Check(c.epsilon > 0.0, "epsilon", "> 0");
+    r.Optional("max_iterations", &c.max_iterations);
+    r.Check(c.max_iterations >= 1, "max_iterations", ">= 1");
+    r.Finish();
+    return c;
+}
+
+GicpParams LoadGicpParams(config::Reader& r, const GicpParams& defaults) {
+    GicpParams c = defaults;
+    r.Optional("max_correspondence_m", &c.max_correspondence_m);
+    r.Check(c.max_correspondence_m > 0.0, "max_correspondence_m", "> 0");
+    r.Optional("k_correspondences", &c.k_correspondences);
+    r.Check(c.k_correspondences >= 5, "k_correspondences", ">= 5");
+    r.Optional("epsilon", &c.epsilon);
+    r.Check(c.epsilon > 0.0, "epsilon", "> 0");
+    r.Optional("max_iterations", &c.max_iterations);
+    r.Check(c.max_iterations >= 1, "max_iterations", ">= 1");
+    r.Finish();
+    return c;
+}
+
+WireFitConfig LoadWireFitConfig(config::Reader& r) {
+    WireFitConfig c;
+    r.Optional("error_threshold_m", &c.error_threshold_m);
+    r.Check(c.error_threshold_m > 0.0, "error_threshold_m", "> 0");
+    r.Optional("max_degree", &c.max_degree);
+    r.Check(c.max_degree >= 1 && c.max_degree <= 9, "max_degree", "in [1, 9] (<= 120 bytes)");
+    r.Optional("min_relative_gain", &c.min_relative_gain);
+    r.Check(c.min_relative_gain >= 0.0 && c.min_relative_gain < 1.0, "min_relative_gain",
+            "in [0, 1)");
+    r.Finish();
+    return c;
+}
+
+MapBuildConfig LoadMapBuildConfig(config::Reader& r) {
+    MapBuildConfig c;
+    const auto positive = [&](const char* key, double* v) {
+        r.Optional(key, v);
+        r.Check(*v > 0.0, key, "> 0");
+    };
+    positive("ground_cell_m", &c.ground_cell_m);
+    positive("min_wire_height_m", &c.min_wire_height_m);
+    positive("column_cell_m", &c.column_cell_m);
+    positive("column_bin_m", &c.column_bin_m);
+    r.Optional("column_min_fill", &c.column_min_fill);
+    r.Check(c.column_min_fill > 0.0 && c.column_min_fill <= 1.0, "column_min_fill", "in (0, 1]");
+    positive("column_min_extent_m", &c.column_min_extent_m);
+    r.Optional("tower_margin_m", &c.tower_margin_m);
+    r.Check(c.tower_margin_m >= 0.0, "tower_margin_m", ">= 0");
+    positive("neighbour_radius_m", &c.neighbour_radius_m);
+    r.Optional("min_neighbours", &c.min_neighbours);
+    r.Check(c.min_neighbours >= 2, "min_neighbours", ">= 2");
+    r.Optional("max_neighbours", &c.max_neighbours);
+    r.Check(c.max_neighbours >= c.min_neighbours, "max_neighbours", ">= min_neighbours");
+    r.Optional("min_linearity", &c.min_linearity);
+    r.Check(c.min_linearity >= 0.0 && c.min_linearity <= 1.0, "min_linearity", "in [0, 1]");
+    r.Optional("max_inclination_deg", &c.max_inclination_deg);
+    r.Check(c.max_inclination_deg > 0.0 && c.max_inclination_deg <= 90.0, "max_inclination_deg",
+            "in (0, 90]");
+    positive("cluster_radius_m", &c.cluster_radius_m);
+    positive("merge_lateral_m", &c.merge_lateral_m);
+    positive("merge_height_m", &c.merge_height_m);
+    r.Optional("merge_gap_m", &c.merge_gap_m);
+    r.Check(c.merge_gap_m >= 0.0, "merge_gap_m", ">= 0");
+    r.Optional("min_wire_points", &c.min_wire_points);
+    r.Check(c.min_wire_points >= 12, "min_wire_points", ">= 12");
+    positive("min_wire_length_m", &c.min_wire_length_m);
+    config::Reader fit = r.Child("fit");
+    c.fit = LoadWireFitConfig(fit);
+    positive("tower_voxel_m", &c.tower_voxel_m);
+    r.Finish();
+    return c;
+}
+
+}  // namespace spanbench::localizer
