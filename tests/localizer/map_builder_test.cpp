@@ -1,5 +1,6 @@
 // Prior map: wire/tower separation on a synthetic corridor, per-wire reconstruction, bridging
 // of a missing section, compact storage, and an exact save/load round trip.
+#include "spanbench/localizer/config_yaml.hpp"
 #include "spanbench/localizer/map_builder.hpp"
 
 #include <gtest/gtest.h>

@@ -9,6 +9,7 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "spanbench/common/config_reader.hpp"
+#include "spanbench/localizer/config_yaml.hpp"
 #include "spanbench/loop/map.hpp"
 #include "spanbench/sim/recorder.hpp"
 #include "spanbench/sim/recording.hpp"

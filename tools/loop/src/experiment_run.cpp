@@ -12,6 +12,7 @@
 
 #include "spanbench/common/atomic_file.hpp"
 #include "spanbench/common/config_reader.hpp"
+#include "spanbench/localizer/config_yaml.hpp"
 #include "spanbench/loop/errors.hpp"
 #include "spanbench/loop/experiment.hpp"
 #include "spanbench/loop/snapshot.hpp"

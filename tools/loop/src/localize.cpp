@@ -16,6 +16,7 @@ namespace {
 
 std::unique_ptr<localizer::Localizer> Make(const MethodSpec& spec, const localizer::PriorMap& map,
                                            const sim::FlightRecord& flight) {
+    if (spec.config) return localizer::MakeLocalizer(*spec.config, map, LocalizerInitOf(flight));
     if (!std::filesystem::is_regular_file(spec.config_file)) {
         throw InputError(spec.config_file + ": no such method config for '" + spec.name + "'");
     }

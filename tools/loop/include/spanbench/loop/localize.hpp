@@ -4,19 +4,23 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "spanbench/common/tum.hpp"
+#include "spanbench/localizer/config.hpp"
 #include "spanbench/localizer/localizer.hpp"
 #include "spanbench/sim/flight_record.hpp"
 
 namespace spanbench::loop {
 
-/// One method and the YAML file that configures it (configs/localizer/<name>.yaml).
+/// One method: its typed config when given, else the YAML file that configures it
+/// (configs/localizer/<name>.yaml; a missing file is bad input, never a fall-back to defaults).
 struct MethodSpec {
     std::string name;
     std::string config_file;
+    std::optional<localizer::MethodConfig> config;
 };
 
 struct FrameLog {
