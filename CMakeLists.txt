@@ -20,6 +20,7 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(TBB REQUIRED)
 
+add_subdirectory(localizer/common)  # spanbench_common: helpers of every room
 add_subdirectory(localizer)
 add_subdirectory(worlds)
 add_subdirectory(sim)

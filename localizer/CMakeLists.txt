@@ -1,13 +1,3 @@
-# Header-only helpers every room uses (validated YAML reading, keyed random numbers). They live
-# with the localizer because it is the library users embed and must stand alone.
-add_library(spanbench_common INTERFACE)
-add_library(spanbench::common ALIAS spanbench_common)
-target_include_directories(spanbench_common INTERFACE
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
-target_link_libraries(spanbench_common INTERFACE yaml-cpp Eigen3::Eigen)
-target_compile_features(spanbench_common INTERFACE cxx_std_17)
-
 # The localizer library users embed: methods, prior map, motion model. PCL stays private and
 # is confined to ndt_aligner.cpp / gicp_aligner.cpp.
 find_package(PCL 1.10 REQUIRED COMPONENTS common kdtree search registration)
@@ -63,7 +53,7 @@ set_target_properties(spanbench_common PROPERTIES EXPORT_NAME common)
 install(TARGETS spanbench_localizer spanbench_common EXPORT spanbenchTargets COMPONENT localizer
   LIBRARY DESTINATION lib ARCHIVE DESTINATION lib RUNTIME DESTINATION bin
   INCLUDES DESTINATION include)
-install(DIRECTORY include/ DESTINATION include COMPONENT localizer)
+install(DIRECTORY include/ common/include/ DESTINATION include COMPONENT localizer)
 install(EXPORT spanbenchTargets NAMESPACE spanbench:: DESTINATION lib/cmake/spanbench
   COMPONENT localizer)
 configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/cmake/spanbenchConfig.cmake.in

@@ -6,22 +6,15 @@
 
 #include "spanbench/common/atomic_file.hpp"
 #include "spanbench/common/config_reader.hpp"
+#include "spanbench/common/yaml_number.hpp"
 #include "spanbench/localizer/prior_map.hpp"
+#include "spanbench/localizer/map_io.hpp"
 
 namespace spanbench::localizer {
 namespace {
 
-// Shortest text that reads back to the same binary value.
-std::string Num(double v) {
-    char buf[40];
-    std::snprintf(buf, sizeof(buf), "%.17g", v);
-    return buf;
-}
-std::string Num(float v) {
-    char buf[40];
-    std::snprintf(buf, sizeof(buf), "%.9g", static_cast<double>(v));
-    return buf;
-}
+std::string Num(double v) { return yaml::ExactNumber(v); }
+std::string Num(float v) { return yaml::ExactNumber(v); }
 template <class Vec>
 std::string List(const Vec& v) {
     std::string s = "[";

@@ -6,6 +6,7 @@
 
 #include "spanbench/common/atomic_file.hpp"
 #include "spanbench/localizer/prior_map.hpp"
+#include "spanbench/localizer/map_io.hpp"
 
 namespace spanbench::localizer {
 

@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "spanbench/common/config_reader.hpp"
-#include "spanbench/common/random.hpp"
+#include "spanbench/worlds/random.hpp"
 #include "yaml_number.hpp"
 
 namespace spanbench::sim {

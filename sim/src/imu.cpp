@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "spanbench/common/config_reader.hpp"
-#include "spanbench/common/random.hpp"
+#include "spanbench/worlds/random.hpp"
 #include "spanbench/sim/lidar_config.hpp"
 #include "yaml_number.hpp"
 

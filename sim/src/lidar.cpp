@@ -9,7 +9,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "spanbench/common/random.hpp"
+#include "spanbench/worlds/random.hpp"
 
 namespace spanbench::sim {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "spanbench/common/random.hpp"
+#include "spanbench/worlds/random.hpp"
 #include "spanbench/sim/lidar.hpp"
 
 namespace spanbench::sim {

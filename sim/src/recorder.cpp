@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "spanbench/common/atomic_file.hpp"
-#include "spanbench/common/tum.hpp"
+#include "spanbench/sim/tum.hpp"
 #include "spanbench/sim/lidar.hpp"
 #include "spanbench/sim/recording.hpp"
 #include "yaml_number.hpp"

@@ -1,20 +1,16 @@
-// Numbers for emitted YAML with 12 significant digits: a yaml-cpp Node stores a double with 17
-// ("0.029999999999999999"), which is exact but hard to read in meta.yaml.
+// YAML nodes of numbers for the emitted files (meta.yaml, configs as used), through the one
+// number writer (spanbench/common/yaml_number.hpp): exact and as short as it reads back.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
 
-#include <cstdio>
-#include <string>
 #include <vector>
+
+#include "spanbench/common/yaml_number.hpp"
 
 namespace spanbench::sim {
 
-inline YAML::Node Num(double v) {
-    char buf[40];
-    std::snprintf(buf, sizeof(buf), "%.12g", v);
-    return YAML::Node(std::string(buf));
-}
+inline YAML::Node Num(double v) { return YAML::Node(yaml::ExactNumber(v)); }
 
 inline YAML::Node NumList(const std::vector<double>& values) {
     YAML::Node list(YAML::NodeType::Sequence);

@@ -10,6 +10,7 @@
 
 #include "corridor.hpp"
 #include "spanbench/common/config_reader.hpp"
+#include "spanbench/localizer/map_io.hpp"
 
 namespace spanbench::localizer {
 namespace {

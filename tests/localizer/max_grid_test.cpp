@@ -6,7 +6,7 @@
 
 #include <algorithm>
 
-#include "spanbench/common/random.hpp"
+#include "spanbench/worlds/random.hpp"
 
 namespace spanbench::localizer {
 namespace {

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <vector>
 
-#include "spanbench/common/random.hpp"
+#include "spanbench/worlds/random.hpp"
 
 namespace spanbench::test {
 

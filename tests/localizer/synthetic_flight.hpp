@@ -7,7 +7,7 @@
 #include <cmath>
 #include <vector>
 
-#include "spanbench/common/random.hpp"
+#include "spanbench/worlds/random.hpp"
 #include "spanbench/localizer/types.hpp"
 
 namespace spanbench::synthetic {

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "spanbench/common/random.hpp"
+#include "spanbench/worlds/random.hpp"
 
 namespace spanbench::localizer {
 namespace {

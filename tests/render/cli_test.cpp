@@ -13,9 +13,10 @@
 #include <sstream>
 
 #include "spanbench/loop/world_scan.hpp"
-#include "spanbench/common/tum.hpp"
+#include "spanbench/sim/tum.hpp"
 #include "spanbench/sim/recorder.hpp"
 #include "spanbench/worlds/generator.hpp"
+#include "spanbench/worlds/world_io.hpp"
 #include "spanbench/worlds/recipe.hpp"
 
 namespace spanbench {

@@ -6,7 +6,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "spanbench/common/random.hpp"
+#include "spanbench/worlds/random.hpp"
 #include "spanbench/localizer/wire_fit.hpp"
 
 namespace spanbench::localizer {

@@ -1,4 +1,5 @@
 #include "spanbench/worlds/generator.hpp"
+#include "spanbench/worlds/world_io.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

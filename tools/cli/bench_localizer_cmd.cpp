@@ -23,6 +23,7 @@
 #include "spanbench/sim/recorder.hpp"
 #include "spanbench/sim/recording.hpp"
 #include "spanbench/worlds/generator.hpp"
+#include "spanbench/localizer/map_io.hpp"
 
 namespace spanbench::cli {
 namespace {

@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "spanbench/sim/recorder.hpp"
 #include "spanbench/worlds/generator.hpp"
+#include "spanbench/worlds/world_io.hpp"
 
 namespace spanbench::cli {
 

@@ -12,6 +12,7 @@
 #include "spanbench/common/atomic_file.hpp"
 #include "spanbench/loop/localize.hpp"
 #include "spanbench/sim/recording.hpp"
+#include "spanbench/localizer/map_io.hpp"
 
 namespace spanbench::cli {
 

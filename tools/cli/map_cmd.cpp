@@ -14,6 +14,8 @@
 #include "spanbench/sim/recorder.hpp"
 #include "spanbench/sim/recording.hpp"
 #include "spanbench/worlds/generator.hpp"
+#include "spanbench/worlds/world_io.hpp"
+#include "spanbench/localizer/map_io.hpp"
 
 namespace spanbench::cli {
 namespace {

@@ -13,6 +13,7 @@
 #include "spanbench/plot/gnuplot.hpp"
 #include "spanbench/plot/series_plot.hpp"
 #include "spanbench/worlds/generator.hpp"
+#include "spanbench/worlds/world_io.hpp"
 
 namespace spanbench::cli {
 

@@ -17,6 +17,7 @@
 #include "spanbench/render/renderer.hpp"
 #include "spanbench/render/video.hpp"
 #include "spanbench/worlds/generator.hpp"
+#include "spanbench/worlds/world_io.hpp"
 
 namespace spanbench::cli {
 

@@ -7,6 +7,7 @@
 #include "spanbench/loop/experiment.hpp"
 #include "spanbench/sim/scoring.hpp"
 #include "spanbench/worlds/generator.hpp"
+#include "spanbench/worlds/world_io.hpp"
 
 namespace spanbench::cli {
 namespace {

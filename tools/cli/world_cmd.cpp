@@ -5,6 +5,7 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "spanbench/worlds/generator.hpp"
+#include "spanbench/worlds/world_io.hpp"
 
 namespace spanbench::cli {
 

@@ -6,6 +6,6 @@ add_library(spanbench_plot
   src/trajectory_errors.cpp
 )
 target_include_directories(spanbench_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(spanbench_plot PUBLIC spanbench_worlds spanbench_common Eigen3::Eigen
-                      PRIVATE spanbench_sim)
+target_link_libraries(spanbench_plot
+  PUBLIC spanbench_worlds spanbench_sim spanbench_common Eigen3::Eigen)
 spanbench_configure_target(spanbench_plot)

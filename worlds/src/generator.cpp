@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "primitives.hpp"
-#include "spanbench/common/random.hpp"
+#include "spanbench/worlds/random.hpp"
 #include "tower_builder.hpp"
 
 namespace spanbench::worlds {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "spanbench/common/random.hpp"
+#include "spanbench/worlds/random.hpp"
 #include "spanbench/worlds/world.hpp"
 
 namespace spanbench::worlds {

@@ -10,20 +10,14 @@
 #include "primitives.hpp"
 #include "spanbench/common/atomic_file.hpp"
 #include "spanbench/common/config_reader.hpp"
+#include "spanbench/common/yaml_number.hpp"
 #include "spanbench/worlds/generator.hpp"
+#include "spanbench/worlds/world_io.hpp"
 
 namespace spanbench::worlds {
 namespace {
 
-// Shortest decimal text that reads back as exactly the same double.
-std::string Num(double x) {
-    char buf[64];
-    for (int precision = 6; precision <= 17; ++precision) {
-        std::snprintf(buf, sizeof(buf), "%.*g", precision, x);
-        if (std::strtod(buf, nullptr) == x) break;
-    }
-    return buf;
-}
+std::string Num(double x) { return yaml::ExactNumber(x); }
 
 void EmitVec(YAML::Emitter& e, const Eigen::Vector3d& v) {
     e << YAML::Flow << YAML::BeginSeq << Num(v.x()) << Num(v.y()) << Num(v.z()) << YAML::EndSeq;

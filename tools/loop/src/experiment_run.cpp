@@ -20,6 +20,7 @@
 #include "spanbench/plot/series_plot.hpp"
 #include "spanbench/sim/recorder.hpp"
 #include "spanbench/worlds/generator.hpp"
+#include "spanbench/worlds/world_io.hpp"
 
 namespace spanbench::loop {
 namespace {

@@ -3,8 +3,9 @@
 #include <filesystem>
 
 #include "spanbench/common/atomic_file.hpp"
-#include "spanbench/common/random.hpp"
+#include "spanbench/worlds/random.hpp"
 #include "spanbench/loop/json.hpp"
+#include "spanbench/localizer/map_io.hpp"
 
 namespace spanbench::loop {
 namespace {

@@ -1,5 +1,5 @@
 // The prior map of Sec. III: parametric wires (Sec. III-B) stored apart from a voxelized
-// tower/terrain cloud. Saved as map.yaml (wires) + towers.pcd (cloud).
+// tower/terrain cloud. On disk: map_io.hpp.
 #pragma once
 
 #include <Eigen/Core>
@@ -49,14 +49,5 @@ struct PriorMap {
     /// registration (NDT, GICP) aligns to.
     std::vector<Eigen::Vector3f> Cloud(double wire_spacing_m) const;
 };
-
-/// Writes `dir/map.yaml` and `dir/towers.pcd` atomically; creates `dir`.
-void SaveMap(const PriorMap& map, const std::string& dir);
-/// Reads what SaveMap wrote, bit-exact. Throws config::ConfigError (file:line: key) on bad input.
-PriorMap LoadMap(const std::string& dir);
-
-/// Binary PCD with float fields x y z (the subset towers.pcd uses).
-void WritePcdXyz(const std::string& path, const std::vector<Eigen::Vector3f>& points);
-std::vector<Eigen::Vector3f> ReadPcdXyz(const std::string& path);
 
 }  // namespace spanbench::localizer

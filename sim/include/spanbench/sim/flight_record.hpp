@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "spanbench/common/tum.hpp"
+#include "spanbench/sim/tum.hpp"
 
 namespace spanbench::sim {
 

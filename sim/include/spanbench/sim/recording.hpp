@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "spanbench/common/tum.hpp"
+#include "spanbench/sim/tum.hpp"
 #include "spanbench/sim/flight_record.hpp"
 
 namespace spanbench::sim {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "spanbench/common/tum.hpp"
+#include "spanbench/sim/tum.hpp"
 #include "spanbench/worlds/world.hpp"
 
 namespace spanbench::sim {

@@ -1,4 +1,4 @@
-// World generation and the world directory on disk (world.yaml + world.ply).
+// World generation from a recipe (the world directory on disk: world_io.hpp).
 #pragma once
 
 #include <stdexcept>
@@ -16,14 +16,5 @@ class GenerationError : public std::runtime_error {
 
 /// Deterministic: the same recipe (and seed) gives the same world, bit for bit.
 World GenerateWorld(const WorldRecipe& recipe);
-
-/// Writes DIR/world.yaml and DIR/world.ply atomically (temporary names, then rename).
-void SaveWorld(const World& world, const std::string& dir);
-/// Reads DIR/world.yaml, regenerates from its resolved recipe and checks that every conductor's
-/// stored catenary matches the regenerated one (guards against a generator version change).
-World LoadWorld(const std::string& dir);
-
-/// One-screen text summary.
-std::string Summary(const World& world);
 
 }  // namespace spanbench::worlds

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "spanbench/common/tum.hpp"
+#include "spanbench/sim/tum.hpp"
 #include "spanbench/localizer/config.hpp"
 #include "spanbench/localizer/localizer.hpp"
 #include "spanbench/sim/flight_record.hpp"

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "spanbench/common/tum.hpp"
+#include "spanbench/sim/tum.hpp"
 #include "spanbench/loop/world_scan.hpp"
 #include "spanbench/plot/error_plot.hpp"
 #include "spanbench/render/scene.hpp"
