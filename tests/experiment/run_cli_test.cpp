@@ -117,6 +117,15 @@ TEST(RunCli, TinyExperimentWritesAScoredReport) {
             << Slurp(dir / "log1.txt");
         EXPECT_EQ(Slurp(dir / "one" / name), Slurp(dir / "out/fast" / name)) << m;
     }
+    // A method config that is not there is bad input, never a fall-back to defaults.
+    EXPECT_EQ(Spanbench("localize --map " + (dir / "rec/map").string() + " --flight " +
+                            (dir / "rec/fast/flight").string() +
+                            " --method csm --config /nonexistent/csm.yaml --out " +
+                            (dir / "two").string(),
+                        dir / "log2.txt"),
+              2);
+    EXPECT_NE(Slurp(dir / "log2.txt").find("/nonexistent/csm.yaml"), std::string::npos);
+    EXPECT_FALSE(fs::exists(dir / "two/estimate_csm.tum"));
     fs::remove_all(dir);
 }
 

@@ -14,6 +14,7 @@
 #include "spanbench/common/config_reader.hpp"
 #include "spanbench/localizer/config_yaml.hpp"
 #include "spanbench/loop/frames.hpp"
+#include "spanbench/loop/json.hpp"
 #include "spanbench/loop/localize.hpp"
 #include "spanbench/loop/map.hpp"
 #include "spanbench/localizer/cloud.hpp"
@@ -155,20 +156,22 @@ int RunBenchLocalizer(int argc, char** argv) {
         if (name == "ndt") ndt_ms = t.mean;
     }
     if (args.Has("json")) {
-        std::printf("{\"methods\": {");
-        for (std::size_t i = 0; i < methods.size(); ++i) {
-            std::printf("%s\"%s\": {\"frame_ms_mean\": %.3f, \"frame_ms_p95\": %.3f}",
-                        i ? ", " : "", methods[i].first.c_str(), methods[i].second.mean,
-                        methods[i].second.p95);
+        loop::JsonWriter j;
+        j.BeginObject().Key("methods").BeginObject();
+        for (const auto& [name, t] : methods) {
+            j.Key(name).BeginObject().Key("frame_ms_mean").Number(t.mean, 5);
+            j.Key("frame_ms_p95").Number(t.p95, 5).EndObject();
         }
-        std::printf(
-            "},\n \"csm_bnb_speedup\": %.2f, \"csm_search_ms\": {\"bnb\": %.3f, "
-            "\"brute_force\": %.3f, \"grid_build\": %.3f},\n \"bnb_equals_brute_force\": %s, "
-            "\"csm_vs_ndt_frame_time\": %.3f, \"frames\": %zu, \"pairs\": %d, \"threads\": %d, "
-            "\"source\": \"%s\"}\n",
-            speedup, bnb_ms / std::max(1, pairs), brute_ms / std::max(1, pairs),
-            grid_ms / std::max(1, pairs), equal ? "true" : "false",
-            ndt_ms > 0 ? csm_ms / ndt_ms : 0.0, f.frames.size(), pairs, threads, f.source.c_str());
+        j.EndObject().Break().Key("csm_bnb_speedup").Number(speedup, 4);
+        j.Key("csm_search_ms").BeginObject().Key("bnb").Number(bnb_ms / std::max(1, pairs), 5);
+        j.Key("brute_force").Number(brute_ms / std::max(1, pairs), 5);
+        j.Key("grid_build").Number(grid_ms / std::max(1, pairs), 5).EndObject();
+        j.Break().Key("bnb_equals_brute_force").Bool(equal);
+        j.Key("csm_vs_ndt_frame_time").Number(ndt_ms > 0 ? csm_ms / ndt_ms : 0.0, 4);
+        j.Key("frames").Integer(static_cast<std::int64_t>(f.frames.size()));
+        j.Key("pairs").Integer(pairs).Key("threads").Integer(threads);
+        j.Key("source").String(f.source).EndObject();
+        std::fputs(j.str().c_str(), stdout);
         return equal ? 0 : 1;
     }
     std::printf("localizer bench: %zu frames (%s), %d threads\n", f.frames.size(), f.source.c_str(),

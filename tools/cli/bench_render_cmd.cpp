@@ -9,6 +9,7 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "render_options.hpp"
+#include "spanbench/loop/json.hpp"
 #include "spanbench/loop/world_scan.hpp"
 #include "spanbench/render/renderer.hpp"
 #include "spanbench/render/scene_builder.hpp"
@@ -127,12 +128,11 @@ int RunBenchRender(int argc, char** argv) {
             world.mesh.triangles.size(), world.wires.size(), frame, scan.points.size(),
             options.width_px, options.height_px, options.supersample, scene_ms, context_ms);
     }
-    std::string json = "{\"backend\": \"" +
-                       std::string(render::BackendName(renderer.context().backend())) +
-                       "\", \"width\": " + std::to_string(options.width_px) +
-                       ", \"height\": " + std::to_string(options.height_px) +
-                       ", \"supersample\": " + std::to_string(options.supersample) +
-                       ", \"points\": " + std::to_string(scan.points.size());
+    loop::JsonWriter json;
+    json.BeginObject().Key("backend").String(render::BackendName(renderer.context().backend()));
+    json.Key("width").Integer(options.width_px).Key("height").Integer(options.height_px);
+    json.Key("supersample").Integer(options.supersample);
+    json.Key("points").Integer(static_cast<std::int64_t>(scan.points.size()));
     for (const View& v : views) {
         render::WorldStyle style;
         style.terrain_stride =
@@ -156,13 +156,10 @@ int RunBenchRender(int argc, char** argv) {
         std::sort(ms.begin(), ms.end());
         double mean = 0.0;
         for (double x : ms) mean += x / ms.size();
-        char buf[256];
         if (args.Has("json")) {
-            std::snprintf(buf, sizeof(buf),
-                          ", \"%s_ms\": {\"mean\": %.2f, \"median\": %.2f, \"min\": %.2f, "
-                          "\"first\": %.2f}",
-                          v.name, mean, ms[ms.size() / 2], ms.front(), first_ms);
-            json += buf;
+            json.Key(std::string(v.name) + "_ms").BeginObject().Key("mean").Number(mean, 4);
+            json.Key("median").Number(ms[ms.size() / 2], 4).Key("min").Number(ms.front(), 4);
+            json.Key("first").Number(first_ms, 4).EndObject();
         } else {
             std::printf(
                 "  %-6s %7.1f ms per snapshot (mean of %d; median %.1f, min %.1f; "
@@ -171,7 +168,7 @@ int RunBenchRender(int argc, char** argv) {
                 style.terrain_stride);
         }
     }
-    if (args.Has("json")) std::printf("%s}\n", json.c_str());
+    if (args.Has("json")) std::fputs(json.EndObject().str().c_str(), stdout);
     return 0;
 }
 

@@ -6,6 +6,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "spanbench/loop/json.hpp"
 #include "spanbench/sim/throughput.hpp"
 #include "spanbench/worlds/generator.hpp"
 
@@ -37,21 +38,23 @@ int RunBenchSim(int argc, char** argv) {
     const int threads = limit.threads();
     const sim::ThroughputReport r = sim::MeasureThroughput(world, flight, lidar, config);
     if (args.Has("json")) {
-        std::printf(
-            "{\"frames\": %d, \"rays\": %lld, \"threads\": %d, \"subrays\": %d, "
-            "\"hit_fraction\": %.4f, \"raw_embree_rays_per_s\": %.0f, "
-            "\"raw_embree_packet16_rays_per_s\": %.0f, "
-            "\"sim_single_rays_per_s\": %.0f, \"sim_divergence_rays_per_s\": %.0f, "
-            "\"sim_divergence_firings_per_s\": %.0f, \"sim_single_vs_raw\": %.3f, "
-            "\"points_per_s_single\": %.0f, \"points_per_s_divergence\": %.0f, "
-            "\"points_per_scan_single\": %.1f, \"points_per_scan_divergence\": %.1f, "
-            "\"realtime_factor_single\": %.2f, \"realtime_factor_divergence\": %.2f}\n",
-            r.frames, static_cast<long long>(r.rays), threads, r.subrays, r.hit_fraction,
-            r.raw_embree_rays_per_s, r.raw_embree_packet16_rays_per_s, r.sim_single_rays_per_s,
-            r.sim_divergence_rays_per_s, r.sim_divergence_firings_per_s,
-            r.sim_single_rays_per_s / r.raw_embree_rays_per_s, r.points_per_s_single,
-            r.points_per_s_divergence, r.points_per_scan_single, r.points_per_scan_divergence,
-            r.realtime_factor_single, r.realtime_factor_divergence);
+        loop::JsonWriter j;
+        j.BeginObject().Key("frames").Integer(r.frames).Key("rays").Integer(r.rays);
+        j.Key("threads").Integer(threads).Key("subrays").Integer(r.subrays);
+        j.Key("hit_fraction").Number(r.hit_fraction, 4);
+        j.Key("raw_embree_rays_per_s").Number(r.raw_embree_rays_per_s, 8);
+        j.Key("raw_embree_packet16_rays_per_s").Number(r.raw_embree_packet16_rays_per_s, 8);
+        j.Key("sim_single_rays_per_s").Number(r.sim_single_rays_per_s, 8);
+        j.Key("sim_divergence_rays_per_s").Number(r.sim_divergence_rays_per_s, 8);
+        j.Key("sim_divergence_firings_per_s").Number(r.sim_divergence_firings_per_s, 8);
+        j.Key("sim_single_vs_raw").Number(r.sim_single_rays_per_s / r.raw_embree_rays_per_s, 4);
+        j.Key("points_per_s_single").Number(r.points_per_s_single, 7);
+        j.Key("points_per_s_divergence").Number(r.points_per_s_divergence, 7);
+        j.Key("points_per_scan_single").Number(r.points_per_scan_single, 5);
+        j.Key("points_per_scan_divergence").Number(r.points_per_scan_divergence, 5);
+        j.Key("realtime_factor_single").Number(r.realtime_factor_single, 4);
+        j.Key("realtime_factor_divergence").Number(r.realtime_factor_divergence, 4);
+        std::fputs(j.EndObject().str().c_str(), stdout);
         return 0;
     }
     std::printf("bench sim: %d frames, %lld rays, %d threads, %.1f %% of rays hit\n", r.frames,

@@ -5,6 +5,7 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "spanbench/loop/experiment.hpp"
+#include "spanbench/loop/json.hpp"
 #include "spanbench/sim/scoring.hpp"
 #include "spanbench/worlds/generator.hpp"
 #include "spanbench/worlds/world_io.hpp"
@@ -36,12 +37,12 @@ int RunScore(int argc, char** argv) {
     const auto gt = ReadTrajectory(args.Require("flight") + "/groundtruth.tum");
     const std::vector<std::string> estimates = args.GetAll("estimate");
     if (estimates.empty()) throw UsageError("missing required option --estimate");
-    if (args.Has("json")) std::cout << "{";
+    std::string json = "{";
     for (std::size_t i = 0; i < estimates.size(); ++i) {
         const sim::Score s = sim::ScoreTrajectory(gt, ReadTrajectory(estimates[i]), &world);
         const std::string name = std::filesystem::path(estimates[i]).stem().string();
         if (args.Has("json")) {
-            std::cout << (i ? ", " : "") << "\"" << name << "\": " << loop::ScoreJson(s);
+            json += (i ? ", " : "") + loop::JsonQuote(name) + ": " + loop::ScoreJson(s);
             continue;
         }
         std::printf("%s: %zu frames (%d unmatched)\n", name.c_str(), s.frames.size(), s.unmatched);
@@ -54,7 +55,7 @@ int RunScore(int argc, char** argv) {
         std::printf("  along-span [m] mean %.3f max %.3f; drift %.2f %% , %.3f deg/100 m\n",
                     s.along_span.mean, s.along_span.max, s.trans_err_pct, s.rot_err_deg_per_100m);
     }
-    if (args.Has("json")) std::cout << "}\n";
+    if (args.Has("json")) std::cout << json << "}\n";
     return 0;
 }
 
