@@ -67,6 +67,59 @@ void Drift(const std::vector<Eigen::Isometry3d>& gt, const std::vector<Eigen::Is
     score.rot_err_deg_per_100m = 100.0 * (180.0 / M_PI) * r_sum / n;
 }
 
+// Ground-truth speed at each pose (central differences).
+std::vector<double> Speeds(const std::vector<io::StampedPose>& gt) {
+    std::vector<double> v(gt.size(), 0.0);
+    for (std::size_t i = 0; i < gt.size() && gt.size() > 1; ++i) {
+        const std::size_t a = i > 0 ? i - 1 : 0, b = std::min(i + 1, gt.size() - 1);
+        const double dt = gt[b].t - gt[a].t;
+        if (dt > 0) v[i] = (gt[b].T.translation() - gt[a].T.translation()).norm() / dt;
+    }
+    return v;
+}
+
+// "A".."Z", "AA", "AB", ... like spreadsheet columns.
+std::string AreaName(int k) {
+    std::string name;
+    for (++k; k > 0; k = (k - 1) / 26) name.insert(name.begin(), char('A' + (k - 1) % 26));
+    return name;
+}
+
+// Consecutive frames in the same zone form one area, in flight order.
+void Areas(Score& score) {
+    std::vector<double> t, r;
+    auto close = [&](const worlds::Zone& zone) {
+        if (t.empty()) return;
+        score.areas.push_back({AreaName(static_cast<int>(score.areas.size())), zone, Stats(t),
+                               Stats(r)});
+        t.clear(), r.clear();
+    };
+    for (std::size_t i = 0; i < score.frames.size(); ++i) {
+        const FrameError& f = score.frames[i];
+        if (i > 0 && (f.zone.kind != score.frames[i - 1].zone.kind ||
+                      f.zone.index != score.frames[i - 1].zone.index)) {
+            close(score.frames[i - 1].zone);
+        }
+        t.push_back(f.trans_m), r.push_back(f.rot_deg);
+    }
+    if (!score.frames.empty()) close(score.frames.back().zone);
+}
+
+void Cruise(const std::vector<double>& speeds, const ScoreOptions& o, Score& score) {
+    double cruise = o.cruise_speed_mps;
+    if (cruise <= 0.0) {
+        for (double v : speeds) cruise = std::max(cruise, v);
+    }
+    std::vector<double> t, r;
+    for (const FrameError& f : score.frames) {
+        if (std::abs(f.speed_mps - cruise) <= o.cruise_tolerance * cruise) {
+            t.push_back(f.trans_m), r.push_back(f.rot_deg);
+        }
+    }
+    score.ate_cruise = Stats(t);
+    score.are_cruise = Stats(r);
+}
+
 }  // namespace
 
 std::vector<double> DistanceTravelled(const std::vector<io::StampedPose>& poses) {
@@ -85,6 +138,7 @@ Score ScoreTrajectory(const std::vector<io::StampedPose>& groundtruth,
     std::vector<Eigen::Isometry3d> gt_poses, est_poses;
     std::vector<double> dist;
     const std::vector<double> travelled_to = DistanceTravelled(groundtruth);
+    const std::vector<double> speeds = Speeds(groundtruth);
     for (const io::StampedPose& e : estimate) {
         const int i = Match(groundtruth, e.t, options.max_dt_s);
         if (i < 0) {
@@ -96,6 +150,7 @@ Score ScoreTrajectory(const std::vector<io::StampedPose>& groundtruth,
         FrameError f;
         f.t = e.t;
         f.distance_m = travelled;
+        f.speed_mps = speeds[i];
         const Eigen::Vector3d err = e.T.translation() - g.translation();
         f.trans_m = err.norm();
         f.rot_deg = RotationDeg(e.T.rotation(), g.rotation());
@@ -127,6 +182,8 @@ Score ScoreTrajectory(const std::vector<io::StampedPose>& groundtruth,
     score.are_span = Stats(rot[2]);
     score.along_span = Stats(along);
     Drift(gt_poses, est_poses, dist, options.segment_lengths_m, score);
+    Areas(score);
+    Cruise(speeds, options, score);
     return score;
 }
 

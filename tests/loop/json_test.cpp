@@ -83,5 +83,33 @@ TEST(Timing, CsvKeepsOtherMethodsRowsAndReplacesItsOwn) {
               "csm,0,1.500000,2.250,degraded,0.5000,1\n");
 }
 
+// Integrity: a frame counts as confidently wrong when it is off by more than the threshold
+// while its status says ok; degraded or lost frames never count.
+TEST(Report, ConfidentlyWrongFramesCountOkFramesOverTheThreshold) {
+    std::vector<io::StampedPose> gt;
+    MethodRun run;
+    run.name = "x";
+    const localizer::Status status[] = {localizer::Status::kOk, localizer::Status::kOk,
+                                        localizer::Status::kDegraded, localizer::Status::kLost,
+                                        localizer::Status::kOk};
+    const double offset[] = {0.5, 4.0, 9.0, 9.0, 3.5};
+    for (int i = 0; i < 5; ++i) {
+        io::StampedPose p;
+        p.t = 0.1 * i;
+        p.T.translation() = Eigen::Vector3d(i, 0, 0);
+        gt.push_back(p);
+        p.T.translation().y() += offset[i];
+        run.estimate.push_back(p);
+        run.log.push_back({i, p.t, 1.0, status[i], 0.0, 1});
+    }
+    worlds::World world;
+    EXPECT_EQ(ScoreRun(run, gt, world, {0.0, 3.0}).confidently_wrong_frames, 2);
+    EXPECT_EQ(ScoreRun(run, gt, world, {0.0, 3.8}).confidently_wrong_frames, 1);
+    const std::string j = ScoreJson(ScoreRun(run, gt, world).score);
+    const YAML::Node n = YAML::Load(j);
+    EXPECT_TRUE(n["areas"]["A"]["ate_m"]["mean"]);
+    EXPECT_EQ(n["cruise"]["frames"].as<int>(), 5);
+}
+
 }  // namespace
 }  // namespace spanbench::loop

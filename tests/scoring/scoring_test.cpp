@@ -68,5 +68,41 @@ TEST(Scoring, UnmatchedStampsAreCountedAndZonesSplit) {
     EXPECT_EQ(s.frames[50].zone.kind, worlds::Zone::Kind::kSpan);
 }
 
+// Line() runs x = 0..200 m; towers at 0 and 200 m with 20 m zones: T0, S0, T1 in flight order.
+TEST(Scoring, AreasInFlightOrderAndCruiseApartFromTheRamp) {
+    auto gt = Line();
+    // A ramp: the first 20 poses cover half the distance per step (half the cruise speed).
+    for (int i = 0; i < 20; ++i) gt[i].T.translation().x() = 0.5 * i;
+    for (std::size_t i = 20; i < gt.size(); ++i) gt[i].T.translation().x() = 10.0 + (i - 20.0);
+    auto est = gt;
+    for (std::size_t i = 0; i < est.size(); ++i) {
+        est[i].T.translation().y() += i < 20 ? 2.0 : 0.5;  // worse on the ramp
+    }
+    worlds::World w;
+    w.recipe.tower_zone_radius_m = 20.0;
+    w.towers.resize(2);
+    w.towers[0].base = Eigen::Vector3d(0, 0, 0);
+    w.towers[1].id = 1;
+    w.towers[1].base = Eigen::Vector3d(180, 0, 0);
+    ScoreOptions o;
+    o.cruise_speed_mps = 10.0;  // 1 m per 0.1 s
+    const Score s = ScoreTrajectory(gt, est, &w, o);
+    ASSERT_EQ(s.areas.size(), 3u);
+    EXPECT_EQ(s.areas[0].name, "A");
+    EXPECT_EQ(s.areas[0].zone.kind, worlds::Zone::Kind::kTower);
+    EXPECT_EQ(s.areas[1].name, "B");
+    EXPECT_EQ(s.areas[1].zone.kind, worlds::Zone::Kind::kSpan);
+    EXPECT_EQ(s.areas[2].name, "C");
+    EXPECT_EQ(s.areas[2].zone.index, 1);
+    int n = 0;
+    for (const AreaScore& a : s.areas) n += a.ate.count;
+    EXPECT_EQ(n, static_cast<int>(gt.size()));
+    // Cruise: everything after the ramp (the ramp's end pose straddles both speeds).
+    EXPECT_GE(s.ate_cruise.count, static_cast<int>(gt.size()) - 22);
+    EXPECT_LE(s.ate_cruise.count, static_cast<int>(gt.size()) - 19);
+    EXPECT_NEAR(s.ate_cruise.mean, 0.5, 1e-9);
+    EXPECT_GT(s.ate_all.mean, 0.6);
+}
+
 }  // namespace
 }  // namespace spanbench::sim

@@ -49,6 +49,8 @@ ExperimentConfig LoadExperimentConfigFile(const std::string& path) {
     r.Optional("map_noise_deg", &c.map_noise_deg);
     r.Check(c.map_noise_deg >= 0.0, "map_noise_deg", ">= 0");
     r.Optional("snapshot_frame", &c.snapshot_frame);
+    r.Optional("confident_error_m", &c.confident_error_m);
+    r.Check(c.confident_error_m > 0.0, "confident_error_m", "> 0");
     for (config::Reader run : r.ChildList("runs")) {
         RunSpec s;
         run.Required("name", &s.name);

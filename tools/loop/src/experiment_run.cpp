@@ -176,7 +176,10 @@ RunResult RunInspection(const ExperimentConfig& c, const Inputs& in, const RunSp
     for (MethodRun& r : stored) r.estimate = StoredEstimate(r);
     io::WriteTum(dir + "/groundtruth.tum", flight->exact_record().groundtruth);
     WriteEstimates(dir, runs);
-    for (const MethodRun& r : runs) run.methods.push_back(ScoreRun(r, record.groundtruth, world));
+    const ScoreSettings settings{setup.flight.speed_kmh / 3.6, c.confident_error_m};
+    for (const MethodRun& r : runs) {
+        run.methods.push_back(ScoreRun(r, record.groundtruth, world, settings));
+    }
     ErrorPlot(world, record, stored, dir + "/errors.png");
     if (snapshot >= 0) Snapshot(world, record, kept, stored, dir + "/snapshot.png");
     std::fprintf(stderr, "[run] %s: %d frames, %zu methods\n", spec.name.c_str(), record.frames,
@@ -215,11 +218,21 @@ std::string WriteSweep(const ExperimentResult& r, const std::string& out) {
 }  // namespace
 
 MethodResult ScoreRun(const MethodRun& run, const std::vector<io::StampedPose>& groundtruth,
-                      const worlds::World& world) {
+                      const worlds::World& world, const ScoreSettings& settings) {
     MethodResult m;
     m.name = run.name;
-    m.score = sim::ScoreTrajectory(groundtruth, StoredEstimate(run), &world);
+    sim::ScoreOptions options;
+    options.cruise_speed_mps = settings.cruise_speed_mps;
+    m.score = sim::ScoreTrajectory(groundtruth, StoredEstimate(run), &world, options);
     for (const FrameLog& f : run.log) m.frame_ms.push_back(f.wall_ms);
+    // Integrity: frames far off while the method said ok (estimates and log share frame order).
+    for (const sim::FrameError& e : m.score.frames) {
+        const auto it = std::lower_bound(
+            run.log.begin(), run.log.end(), e.t,
+            [](const FrameLog& f, double t) { return f.t < t; });
+        const bool ok = it != run.log.end() && it->t == e.t && it->status == localizer::Status::kOk;
+        m.confidently_wrong_frames += ok && e.trans_m > settings.confident_error_m;
+    }
     m.lost_frames = run.lost_frames;
     m.degraded_frames = run.degraded_frames;
     return m;

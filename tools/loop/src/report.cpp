@@ -38,10 +38,27 @@ void Zones(JsonWriter& j, const char* key, const sim::ErrorStats& all,
     j.EndObject();
 }
 
+std::string ZoneName(const worlds::Zone& z) {
+    return (z.kind == worlds::Zone::Kind::kTower ? "T" : "S") + std::to_string(z.index);
+}
+
 void ScoreFields(JsonWriter& j, const sim::Score& s) {
     Zones(j, "ate_m", s.ate_all, s.ate_tower, s.ate_span);
     Zones(j, "are_deg", s.are_all, s.are_tower, s.are_span);
     Stats(j, "along_span_m", s.along_span);
+    j.Key("areas").BeginObject();
+    for (const sim::AreaScore& a : s.areas) {
+        j.Key(a.name).BeginObject().Key("zone").String(ZoneName(a.zone));
+        j.Key("frames").Integer(a.ate.count);
+        Stats(j, "ate_m", a.ate);
+        Stats(j, "are_deg", a.are);
+        j.EndObject();
+    }
+    j.EndObject();
+    j.Key("cruise").BeginObject().Key("frames").Integer(s.ate_cruise.count);
+    Stats(j, "ate_m", s.ate_cruise);
+    Stats(j, "are_deg", s.are_cruise);
+    j.EndObject();
     j.Key("trans_err_pct").Number(s.trans_err_pct);
     j.Key("rot_err_deg_per_100m").Number(s.rot_err_deg_per_100m);
     j.Key("frames").Integer(static_cast<std::int64_t>(s.frames.size()));
@@ -87,6 +104,7 @@ std::string ReportJson(const ExperimentResult& r) {
             j.EndObject();
             j.Key("lost_frames").Integer(m.lost_frames);
             j.Key("degraded_frames").Integer(m.degraded_frames);
+            j.Key("confidently_wrong_frames").Integer(m.confidently_wrong_frames);
             j.EndObject();
         }
         j.EndObject().EndObject();
@@ -108,19 +126,38 @@ std::string ReportMarkdown(const ExperimentResult& r, const std::vector<std::str
     for (const RunResult& run : r.runs) {
         o << "## " << run.spec.name << Fmt(" (%.0f km/h)\n\n", run.speed_kmh);
         o << "| method | ATE mean [m] | ATE tower | ATE span | along-span [m] | ARE mean [deg] | "
-             "ARE tower | ARE span | drift [%] | drift [deg/100 m] | frame ms mean / p95 | "
-             "lost |\n";
-        o << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+             "ARE tower | ARE span | ATE at cruise | drift [%] | drift [deg/100 m] | "
+             "frame ms mean / p95 | lost | confidently wrong |\n";
+        o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
         for (const MethodResult& m : run.methods) {
             const sim::Score& s = m.score;
             const Timing t = TimingOf(m.frame_ms);
             o << "| " << m.name << Fmt(" | %.3f | %.3f", s.ate_all.mean, s.ate_tower.mean)
               << Fmt(" | %.3f | %.3f", s.ate_span.mean, s.along_span.mean)
               << Fmt(" | %.3f | %.3f | %.3f", s.are_all.mean, s.are_tower.mean, s.are_span.mean)
+              << Fmt(" | %.3f", s.ate_cruise.mean)
               << Fmt(" | %.2f | %.3f", s.trans_err_pct, s.rot_err_deg_per_100m)
-              << Fmt(" | %.1f / %.1f", t.mean, t.p95) << " | " << m.lost_frames << " |\n";
+              << Fmt(" | %.1f / %.1f", t.mean, t.p95) << " | " << m.lost_frames << " | "
+              << m.confidently_wrong_frames << " |\n";
         }
         o << "\n";
+        // The paper's Tables 2–3: ATE / ARE mean per area in flight order.
+        const std::vector<sim::AreaScore>& areas = run.methods.front().score.areas;
+        if (!areas.empty()) {
+            o << "ATE / ARE mean per area (the zones in flight order):\n\n| method |";
+            for (const sim::AreaScore& a : areas) o << " " << a.name << " (" << ZoneName(a.zone) << ") |";
+            o << "\n|---|";
+            for (std::size_t i = 0; i < areas.size(); ++i) o << "---|";
+            o << "\n";
+            for (const MethodResult& m : run.methods) {
+                o << "| " << m.name << " |";
+                for (const sim::AreaScore& a : m.score.areas) {
+                    o << Fmt(" %.2f m / %.2f deg |", a.ate.mean, a.are.mean);
+                }
+                o << "\n";
+            }
+            o << "\n";
+        }
     }
     for (const std::string& f : figures) o << "![" << f << "](" << f << ")\n\n";
     o << "Errors as evo_ape computes them (no alignment; rotation error = angle of R_estᵀR_gt); "

@@ -36,6 +36,8 @@ struct ExperimentConfig {
     double map_noise_m = 0.02;    ///< σ of the mapping poses' translation noise
     double map_noise_deg = 0.05;  ///< σ of their rotation noise
     int snapshot_frame = 60;      ///< frame of each run drawn in snapshot.png (-1: none)
+    /// A frame this far off while its status says ok is "confidently wrong" (integrity).
+    double confident_error_m = 3.0;
 };
 
 /// Throws config::ConfigError (file:line: key) on bad input.
@@ -53,6 +55,12 @@ struct MethodResult {
     std::vector<double> frame_ms;
     int lost_frames = 0;
     int degraded_frames = 0;
+    int confidently_wrong_frames = 0;  ///< error > confident_error_m with status ok
+};
+
+struct ScoreSettings {
+    double cruise_speed_mps = 0.0;   ///< the flight's cruise speed (0: its largest speed)
+    double confident_error_m = 3.0;  ///< integrity threshold
 };
 
 struct RunResult {
@@ -84,7 +92,7 @@ struct ExperimentResult {
 
 /// Scores one method's run against the flight's ground truth (zones from `world`).
 MethodResult ScoreRun(const MethodRun& run, const std::vector<io::StampedPose>& groundtruth,
-                      const worlds::World& world);
+                      const worlds::World& world, const ScoreSettings& settings = {});
 
 /// report.json, schema spanbench.report/1 (DESIGN.md).
 std::string ReportJson(const ExperimentResult& result);
