@@ -145,6 +145,17 @@ TEST(RunCli, BadExperimentExitsTwoAndWritesNothing) {
                         dir / "log.txt"),
               2);
     EXPECT_NE(Slurp(dir / "log.txt").find("typo.yaml:3: speed: unknown key"), std::string::npos);
+    // An inspection run beyond the mapped stretch is refused, not scored.
+    std::ofstream(dir / "unmapped.yaml") << "name: unmapped\nsensor: configs/sensors/vlp16_single.yaml\n"
+                                            "mapping_frames: 10\nframes: 200\nmethods: [csm]\n"
+                                            "runs:\n  - {name: far, speed_kmh: 30}\n";
+    EXPECT_EQ(Spanbench("run --experiment " + (dir / "unmapped.yaml").string() + " --out " +
+                            (dir / "out2").string(),
+                        dir / "log.txt"),
+              2);
+    EXPECT_NE(Slurp(dir / "log.txt").find("outside the mapped"), std::string::npos)
+        << Slurp(dir / "log.txt");
+    EXPECT_FALSE(fs::exists(dir / "out2/report.json"));
     fs::remove_all(dir);
 }
 

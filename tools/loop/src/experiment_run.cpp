@@ -126,7 +126,8 @@ void Snapshot(const worlds::World& world, const sim::FlightRecord& record,
 
 RunResult RunInspection(const ExperimentConfig& c, const Inputs& in, const RunSpec& spec,
                         const worlds::World& world, const localizer::PriorMap& map,
-                        const std::string& out, const RunOptions& o, SimSummary& sim) {
+                        std::pair<double, double> mapped, const std::string& out,
+                        const RunOptions& o, SimSummary& sim) {
     const std::string dir = out + "/" + spec.name;
     fs::create_directories(dir);
     sim::FlightSetup setup{in.lidar, in.imu, in.flight, spec.frames > 0 ? spec.frames : c.frames,
@@ -144,6 +145,17 @@ RunResult RunInspection(const ExperimentConfig& c, const Inputs& in, const RunSp
     }
     const auto flight = Fly(world, setup, c.flight);
     const sim::FlightRecord& record = flight->record();
+    // Localization in a known map: a run that leaves the mapped stretch is refused, not scored.
+    const auto [begin_m, end_m] = ChainageRange(world, record.groundtruth);
+    const auto [mapped_begin_m, mapped_end_m] = mapped;
+    if (begin_m < mapped_begin_m - 1.0 || end_m > mapped_end_m + 1.0) {
+        char why[256];
+        std::snprintf(why, sizeof(why),
+                      "run '%s' flies chainage %.0f..%.0f m, outside the mapped %.0f..%.0f m "
+                      "(extend the mapping flight or shorten the run)",
+                      spec.name.c_str(), begin_m, end_m, mapped_begin_m, mapped_end_m);
+        throw InputError(c.flight + ": " + why);
+    }
     std::optional<sim::FlightWriter> writer;
     if (o.record) writer.emplace(dir + "/flight");
     std::vector<std::unique_ptr<MethodRunner>> runners;
@@ -259,7 +271,8 @@ ExperimentResult RunExperiment(const ExperimentConfig& c, const std::string& out
     result.map.separation_recall = map.stats.separation.recall;
 
     for (const RunSpec& spec : c.runs) {
-        result.runs.push_back(RunInspection(c, in, spec, world, map.map, out, o, result.sim));
+        result.runs.push_back(RunInspection(c, in, spec, world, map.map, map.stats.chainage_m,
+                                            out, o, result.sim));
     }
 
     std::vector<std::string> figures;

@@ -29,6 +29,17 @@ bool IsWireLabel(std::uint16_t label) {
 
 }  // namespace
 
+std::pair<double, double> ChainageRange(const worlds::World& world,
+                                        const std::vector<io::StampedPose>& poses) {
+    std::pair<double, double> range{0.0, 0.0};
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+        const double c = world.Chainage(poses[i].T.translation().head<2>());
+        range.first = i ? std::min(range.first, c) : c;
+        range.second = i ? std::max(range.second, c) : c;
+    }
+    return range;
+}
+
 MapResult BuildMap(sim::FrameSource& mapping, const worlds::World* world, const MapOptions& o) {
     int frames = mapping.frame_count();
     if (o.max_frames >= 0) frames = std::min(frames, o.max_frames);
@@ -60,7 +71,11 @@ MapResult BuildMap(sim::FrameSource& mapping, const worlds::World* world, const 
     for (auto t : truth) s.true_wire_points += t;
     s.tower_points = r.map.towers.size();
     s.separation = localizer::ScoreSeparation(r.is_wire, truth);
-    if (world != nullptr) s.reconstruction = CompareWithWorld(r, points, *world);
+    if (world != nullptr) {
+        s.reconstruction = CompareWithWorld(r, points, *world);
+        const auto& gt = mapping.record().groundtruth;
+        s.chainage_m = ChainageRange(*world, {gt.begin(), gt.begin() + frames});
+    }
     s.noise_m = o.noise_m;
     s.noise_deg = o.noise_deg;
     s.seed = o.seed;
@@ -89,6 +104,8 @@ std::string MapStatsJson(const MapStats& s) {
     j.Key("bridged_length_m").Number(t.bridged_length_m);
     j.Key("bridged_error_mean_m").Number(t.bridged_error_mean_m);
     j.Key("bridged_error_max_m").Number(t.bridged_error_max_m).EndObject();
+    j.Break().Key("chainage_m").BeginArray().Number(s.chainage_m.first, 8);
+    j.Number(s.chainage_m.second, 8).EndArray();
     j.Break().Key("map_noise").BeginObject();
     j.Key("sigma_m").Number(s.noise_m).Key("sigma_deg").Number(s.noise_deg);
     j.Key("seed").Integer(static_cast<std::int64_t>(s.seed)).EndObject();

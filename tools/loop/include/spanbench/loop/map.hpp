@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
 
 #include "spanbench/localizer/map_builder.hpp"
 #include "spanbench/sim/flight_record.hpp"
@@ -45,6 +46,8 @@ struct MapStats {
     WireTruthReport reconstruction;  ///< all zero without a world
     double noise_m = 0.0, noise_deg = 0.0;
     std::uint64_t seed = 0;
+    /// The corridor stretch the mapping flight covered (chainage of its ground truth) [m].
+    std::pair<double, double> chainage_m{0.0, 0.0};
 };
 
 struct MapResult {
@@ -56,6 +59,10 @@ struct MapResult {
 /// the reconstruction.
 MapResult BuildMap(sim::FrameSource& mapping, const worlds::World* world,
                    const MapOptions& options);
+
+/// The stretch of the corridor a flight covers: the chainage range of its poses [m].
+std::pair<double, double> ChainageRange(const worlds::World& world,
+                                        const std::vector<io::StampedPose>& poses);
 
 /// map.yaml, towers.pcd and map_stats.json into `dir`.
 void SaveMapResult(const MapResult& result, const std::string& dir);
