@@ -9,6 +9,7 @@ add_executable(spanbench
   cli/bench_localizer_cmd.cpp
   cli/bench_render_cmd.cpp
   cli/bench_sim_cmd.cpp
+  cli/bound_cmd.cpp
   cli/fly_cmd.cpp
   cli/localize_cmd.cpp
   cli/map_cmd.cpp

@@ -26,6 +26,8 @@ const Command kCommands[] = {
     {"fly", spanbench::cli::RunFly, "record a simulated flight (VLP-16 scans, IMU, ground truth)"},
     {"map", spanbench::cli::RunMap, "build the prior map (tower cloud + parametric wires)"},
     {"localize", spanbench::cli::RunLocalize, "run a localizer over a recorded flight"},
+    {"bound", spanbench::cli::RunBound,
+     "physical limit of a flight (posterior Cramer-Rao bound along, lateral, vertical)"},
     {"bench", spanbench::cli::RunBench, "throughput figures side by side (bench sim|localizer)"},
     {"score", spanbench::cli::RunScore, "score estimates against a flight's ground truth"},
     {"render", spanbench::cli::RunRender,

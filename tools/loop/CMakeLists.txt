@@ -8,6 +8,7 @@ add_library(spanbench_loop
   src/localize.cpp
   src/map.cpp
   src/map_truth.cpp
+  src/bound.cpp
   src/render_scan.cpp
   src/report.cpp
   src/snapshot.cpp

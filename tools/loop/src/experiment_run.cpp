@@ -126,7 +126,8 @@ void Snapshot(const worlds::World& world, const sim::FlightRecord& record,
 
 RunResult RunInspection(const ExperimentConfig& c, const Inputs& in, const RunSpec& spec,
                         const worlds::World& world, const localizer::PriorMap& map,
-                        std::pair<double, double> mapped, const std::string& out,
+                        std::pair<double, double> mapped, double map_error_m,
+                        const std::string& out,
                         const RunOptions& o, SimSummary& sim) {
     const std::string dir = out + "/" + spec.name;
     fs::create_directories(dir);
@@ -163,6 +164,12 @@ RunResult RunInspection(const ExperimentConfig& c, const Inputs& in, const RunSp
         runners.push_back(std::make_unique<MethodRunner>(
             MethodSpec{m, c.localizer_configs + "/" + m + ".yaml"}, map, record));
     }
+    BoundOptions bound_options;
+    bound_options.range_noise_sigma_m = setup.lidar.range_noise_sigma_m;
+    // The map's own error against the truth (its wires' mean deviation from the catenaries,
+    // at least the mapping poses' noise): common to all returns of a wire or tower.
+    bound_options.map_error_m = std::max(c.map_noise_m, map_error_m);
+    BoundRecursion bound(world, record, setup.imu, bound_options);
     const int snapshot = c.snapshot_frame < 0 ? -1 : std::min(c.snapshot_frame, record.frames - 1);
     sim::RecordedFrame kept;
     const auto progress = Progress(o.progress, spec.name);
@@ -170,6 +177,7 @@ RunResult RunInspection(const ExperimentConfig& c, const Inputs& in, const RunSp
         sim::RecordedFrame frame = flight->Next();
         if (writer) writer->Write(frame);
         for (auto& r : runners) r->Process(frame);
+        bound.Add(frame);
         if (k == snapshot) kept = std::move(frame);
         if (progress) progress(k + 1, record.frames);
     }
@@ -187,6 +195,8 @@ RunResult RunInspection(const ExperimentConfig& c, const Inputs& in, const RunSp
     std::vector<MethodRun> stored = runs;
     for (MethodRun& r : stored) r.estimate = StoredEstimate(r);
     io::WriteTum(dir + "/groundtruth.tum", flight->exact_record().groundtruth);
+    run.bound = bound.Summary();
+    io::WriteTextAtomically(dir + "/bound.csv", BoundCsv(bound.frames()));
     WriteEstimates(dir, runs);
     const ScoreSettings settings{setup.flight.speed_kmh / 3.6, c.confident_error_m};
     for (const MethodRun& r : runs) {
@@ -272,7 +282,8 @@ ExperimentResult RunExperiment(const ExperimentConfig& c, const std::string& out
 
     for (const RunSpec& spec : c.runs) {
         result.runs.push_back(RunInspection(c, in, spec, world, map.map, map.stats.chainage_m,
-                                            out, o, result.sim));
+                                            map.stats.reconstruction.error_mean_m, out, o,
+                                            result.sim));
     }
 
     std::vector<std::string> figures;

@@ -94,6 +94,10 @@ std::string ReportJson(const ExperimentResult& r) {
         j.Break().BeginObject().Key("name").String(run.spec.name);
         j.Key("speed_kmh").Number(run.speed_kmh);
         j.Key("missing_fraction").Number(run.missing_fraction);
+        j.Key("bound").BeginObject().Key("along_rms_m").Number(run.bound.along_rms_m);
+        j.Key("lateral_rms_m").Number(run.bound.lateral_rms_m);
+        j.Key("vertical_rms_m").Number(run.bound.vertical_rms_m);
+        j.Key("span_frames").Integer(run.bound.span_frames).EndObject();
         j.Key("methods").BeginObject();
         for (const MethodResult& m : run.methods) {
             const Timing t = TimingOf(m.frame_ms);
@@ -105,6 +109,12 @@ std::string ReportJson(const ExperimentResult& r) {
             j.Key("lost_frames").Integer(m.lost_frames);
             j.Key("degraded_frames").Integer(m.degraded_frames);
             j.Key("confidently_wrong_frames").Integer(m.confidently_wrong_frames);
+            // The method's along-span rms in the span over the bound's (1 = at the limit).
+            if (run.bound.along_rms_m > 0 && m.score.along_span.count > 0) {
+                j.Key("bound_ratio").Number(m.score.along_span.rmse / run.bound.along_rms_m);
+            } else {
+                j.Key("bound_ratio").Null();
+            }
             j.EndObject();
         }
         j.EndObject().EndObject();
@@ -125,10 +135,14 @@ std::string ReportMarkdown(const ExperimentResult& r, const std::vector<std::str
              r.map.separation_precision, r.map.separation_recall);
     for (const RunResult& run : r.runs) {
         o << "## " << run.spec.name << Fmt(" (%.0f km/h)\n\n", run.speed_kmh);
+        o << Fmt("Physical limit (posterior Cramér–Rao bound of a 15-state IMU + returns filter "
+                 "along the true trajectory, span frames, rms): along-span %.3f m, lateral %.3f m, ",
+                 run.bound.along_rms_m, run.bound.lateral_rms_m)
+          << Fmt("vertical %.3f m.\n\n", run.bound.vertical_rms_m);
         o << "| method | ATE mean [m] | ATE tower | ATE span | along-span [m] | ARE mean [deg] | "
              "ARE tower | ARE span | ATE at cruise | drift [%] | drift [deg/100 m] | "
-             "frame ms mean / p95 | lost | confidently wrong |\n";
-        o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+             "frame ms mean / p95 | lost | confidently wrong | along-span rms / bound |\n";
+        o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
         for (const MethodResult& m : run.methods) {
             const sim::Score& s = m.score;
             const Timing t = TimingOf(m.frame_ms);
@@ -138,7 +152,11 @@ std::string ReportMarkdown(const ExperimentResult& r, const std::vector<std::str
               << Fmt(" | %.3f", s.ate_cruise.mean)
               << Fmt(" | %.2f | %.3f", s.trans_err_pct, s.rot_err_deg_per_100m)
               << Fmt(" | %.1f / %.1f", t.mean, t.p95) << " | " << m.lost_frames << " | "
-              << m.confidently_wrong_frames << " |\n";
+              << m.confidently_wrong_frames << " | "
+              << (run.bound.along_rms_m > 0
+                      ? Fmt("%.1f", m.score.along_span.rmse / run.bound.along_rms_m)
+                      : std::string("-"))
+              << " |\n";
         }
         o << "\n";
         // The paper's Tables 2–3: ATE / ARE mean per area in flight order.

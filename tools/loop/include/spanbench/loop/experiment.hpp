@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "spanbench/loop/bound.hpp"
 #include "spanbench/loop/localize.hpp"
 #include "spanbench/loop/map.hpp"
 #include "spanbench/sim/scoring.hpp"
@@ -65,6 +66,7 @@ struct ScoreSettings {
 
 struct RunResult {
     RunSpec spec;
+    BoundSummary bound;  ///< the physical limit of this flight (loop/bound.hpp)
     double speed_kmh = 0.0;         ///< as flown
     double missing_fraction = 0.0;  ///< as flown
     std::vector<MethodResult> methods;
