@@ -13,6 +13,7 @@ function(spanbench_add_test name)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+add_subdirectory(common)
 add_subdirectory(worlds)
 add_subdirectory(sim)
 add_subdirectory(scoring)

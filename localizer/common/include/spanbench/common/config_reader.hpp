@@ -7,9 +7,12 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
+#include <map>
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace spanbench::config {
@@ -44,7 +47,9 @@ class Reader {
 
     static Reader FromFile(const std::string& file) {
         try {
-            return Reader(YAML::LoadFile(file), file);
+            const YAML::Node root = YAML::LoadFile(file);
+            RejectDuplicateKeys(root, file, "");
+            return Reader(root, file);
         } catch (const YAML::BadFile&) {
             throw ConfigError(file, 0, "", "cannot open file");
         } catch (const YAML::ParserException& e) {
@@ -53,7 +58,9 @@ class Reader {
     }
     static Reader FromString(const std::string& text, const std::string& name = "<string>") {
         try {
-            return Reader(YAML::Load(text), name);
+            const YAML::Node root = YAML::Load(text);
+            RejectDuplicateKeys(root, name, "");
+            return Reader(root, name);
         } catch (const YAML::ParserException& e) {
             throw ConfigError(name, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
         }
@@ -72,7 +79,37 @@ class Reader {
         } catch (const YAML::Exception&) {
             Fail(key, std::string("wrong type, expected ") + TypeName<T>());
         }
+        // One validation layer for every number and string: NaN, Inf and invalid UTF-8 are
+        // bad input whatever the key (a key's range check comes on top).
+        if (!Finite(*value)) Fail(key, "not a finite number");
+        if constexpr (std::is_same_v<T, std::string>) {
+            if (!ValidUtf8(*value)) Fail(key, "not valid UTF-8 text");
+        }
         return true;
+    }
+
+    /// Every mapping key of the document once: yaml-cpp would silently keep the first.
+    static void RejectDuplicateKeys(const YAML::Node& node, const std::string& file,
+                                    const std::string& path) {
+        if (node.IsMap()) {
+            std::map<std::string, int> seen;
+            for (const auto& kv : node) {
+                const std::string key = kv.first.Scalar();
+                const std::string qualified = path.empty() ? key : path + "." + key;
+                const int line = kv.first.Mark().line + 1;
+                const auto [it, fresh] = seen.emplace(key, line);
+                if (!fresh) {
+                    throw ConfigError(file, line, qualified,
+                                      "duplicate key (first at line " +
+                                          std::to_string(it->second) + ")");
+                }
+                RejectDuplicateKeys(kv.second, file, qualified);
+            }
+        } else if (node.IsSequence()) {
+            for (std::size_t i = 0; i < node.size(); ++i) {
+                RejectDuplicateKeys(node[i], file, path + "[" + std::to_string(i) + "]");
+            }
+        }
     }
 
     template <class T>
@@ -133,6 +170,37 @@ class Reader {
     }
     std::string Qualify(const std::string& key) const {
         return path_.empty() ? key : path_ + "." + key;
+    }
+    template <class T>
+    static bool Finite(const T& v) {
+        if constexpr (std::is_floating_point_v<T>) {
+            return std::isfinite(v);
+        } else if constexpr (std::is_same_v<T, std::vector<double>> ||
+                             std::is_same_v<T, std::vector<float>>) {
+            for (const auto x : v) {
+                if (!std::isfinite(x)) return false;
+            }
+            return true;
+        } else {
+            return true;
+        }
+    }
+    // Lead bytes C2–F4 with their continuation bytes (overlong 3-/4-byte forms not checked).
+    static bool ValidUtf8(const std::string& s) {
+        for (std::size_t i = 0; i < s.size();) {
+            const auto c = static_cast<unsigned char>(s[i]);
+            const int n = c < 0x80                ? 0
+                          : c >= 0xC2 && c <= 0xDF ? 1
+                          : c >= 0xE0 && c <= 0xEF ? 2
+                          : c >= 0xF0 && c <= 0xF4 ? 3
+                                                   : -1;
+            if (n < 0 || i + n >= s.size()) return false;
+            for (int k = 1; k <= n; ++k) {
+                if ((static_cast<unsigned char>(s[i + k]) >> 6) != 0x2) return false;
+            }
+            i += n + 1;
+        }
+        return true;
     }
     template <class T>
     static const char* TypeName() {

@@ -1,0 +1,1 @@
+spanbench_add_test(common_test SOURCES config_reader_test.cpp LIBS spanbench_common)

@@ -1,0 +1,53 @@
+// The one validation layer of every config loader: non-finite numbers, invalid UTF-8 and
+// duplicate keys are bad input naming file, line and key.
+#include "spanbench/common/config_reader.hpp"
+
+#include <gtest/gtest.h>
+
+namespace spanbench::config {
+namespace {
+
+std::string ErrorOf(const std::string& yaml, const std::string& key) {
+    try {
+        Reader r = Reader::FromString(yaml, "f.yaml");
+        if (key == "name") {
+            std::string s;
+            r.Optional(key, &s);
+        } else if (key == "list") {
+            std::vector<double> v;
+            r.Optional(key, &v);
+        } else {
+            double x = 0;
+            r.Optional(key, &x);
+        }
+    } catch (const ConfigError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(ConfigReader, NonFiniteNumbersAreRefused) {
+    EXPECT_EQ(ErrorOf("a: 1\nheading_deg: .nan\n", "heading_deg"),
+              "f.yaml:2: heading_deg: not a finite number");
+    EXPECT_EQ(ErrorOf("heading_deg: -.inf\n", "heading_deg"),
+              "f.yaml:1: heading_deg: not a finite number");
+    EXPECT_EQ(ErrorOf("list: [1, .nan, 3]\n", "list"), "f.yaml:1: list: not a finite number");
+    EXPECT_EQ(ErrorOf("heading_deg: 1e300\n", "heading_deg"), "");  // finite: ranges are per key
+}
+
+TEST(ConfigReader, InvalidUtf8IsRefused) {
+    EXPECT_EQ(ErrorOf("name: \"caf\xc3\xa9\"\n", "name"), "");
+    EXPECT_EQ(ErrorOf("name: \"bad\xff\"\n", "name"), "f.yaml:1: name: not valid UTF-8 text");
+}
+
+TEST(ConfigReader, DuplicateKeysAreRefusedAtAnyDepth) {
+    EXPECT_EQ(ErrorOf("speed_kmh: 20\nx: 1\nspeed_kmh: 45\n", "speed_kmh"),
+              "f.yaml:3: speed_kmh: duplicate key (first at line 1)");
+    EXPECT_EQ(ErrorOf("faults:\n  rate: 1\n  rate: 2\n", "x"),
+              "f.yaml:3: faults.rate: duplicate key (first at line 2)");
+    EXPECT_EQ(ErrorOf("runs:\n  - {a: 1, a: 2}\n", "x"),
+              "f.yaml:2: runs[0].a: duplicate key (first at line 2)");
+}
+
+}  // namespace
+}  // namespace spanbench::config
