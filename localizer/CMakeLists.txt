@@ -11,8 +11,10 @@ add_library(spanbench_localizer SHARED
   src/csm_refine.cpp
   src/csm_search.cpp
   src/csm_structure.cpp
+  src/eskf.cpp
   src/factory.cpp
   src/gicp_aligner.cpp
+  src/iterated_update.cpp
   src/likelihood_grid.cpp
   src/map_builder.cpp
   src/map_ground_towers.cpp
@@ -26,11 +28,13 @@ add_library(spanbench_localizer SHARED
   src/secant_correction.cpp
   src/secant_localizer.cpp
   src/secant_match.cpp
+  src/secant_plus_localizer.cpp
   src/types.cpp
   src/wire_candidates.cpp
   src/wire_clustering.cpp
   src/wire_fit.cpp
   src/wire_model.cpp
+  src/wire_residuals.cpp
 )
 add_library(spanbench::localizer ALIAS spanbench_localizer)
 target_include_directories(spanbench_localizer PUBLIC

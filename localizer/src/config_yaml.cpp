@@ -56,6 +56,7 @@ MethodConfig LoadMethodConfig(const std::string& name, config::Reader& r) {
     if (name == "secant") return LoadSecantLocalizerConfig(r);
     if (name == "ndt") return LoadNdtLocalizerConfig(r);
     if (name == "gicp") return LoadGicpLocalizerConfig(r);
+    if (name == "secant_plus") return LoadSecantPlusLocalizerConfig(r);
     throw UnknownMethodError(name, r.file());
 }
 
@@ -95,6 +96,82 @@ GicpLocalizerConfig LoadGicpLocalizerConfig(config::Reader& r,
     config::Reader gicp = r.Child("gicp");
     c.gicp = LoadGicpParams(gicp, defaults.gicp);
     LoadScanToMap(r, c);
+    return c;
+}
+
+SecantPlusLocalizerConfig LoadSecantPlusLocalizerConfig(
+    config::Reader& r, const SecantPlusLocalizerConfig& defaults) {
+    SecantPlusLocalizerConfig c = defaults;
+    config::Reader imu = r.Child("imu");
+    c.imu = LoadEskfNoiseConfig(imu, defaults.imu);
+    config::Reader measurement = r.Child("measurement");
+    c.measurement = LoadWireAidConfig(measurement, defaults.measurement);
+    config::Reader scan = r.Child("scan");
+    c.scan = LoadScanConfig(scan, defaults.scan);
+    r.Optional("max_iterations", &c.max_iterations);
+    r.Check(c.max_iterations >= 1 && c.max_iterations <= 50, "max_iterations", "in [1, 50]");
+    r.Optional("convergence_m", &c.convergence_m);
+    r.Check(c.convergence_m > 0.0, "convergence_m", "> 0");
+    r.Optional("convergence_deg", &c.convergence_deg);
+    r.Check(c.convergence_deg > 0.0, "convergence_deg", "> 0");
+    r.Optional("degenerate_eigenvalue", &c.degenerate_eigenvalue);
+    r.Check(c.degenerate_eigenvalue >= 0.0, "degenerate_eigenvalue", ">= 0");
+    r.Optional("lost_after_s", &c.lost_after_s);
+    r.Check(c.lost_after_s >= 0.0, "lost_after_s", ">= 0");
+    r.Finish();
+    return c;
+}
+
+EskfNoiseConfig LoadEskfNoiseConfig(config::Reader& r, const EskfNoiseConfig& defaults) {
+    EskfNoiseConfig c = defaults;
+    const auto positive = [&](const char* key, double* v) {
+        r.Optional(key, v);
+        r.Check(*v > 0.0, key, "> 0");
+    };
+    positive("gyroscope_noise_density", &c.gyroscope_noise_density);
+    positive("gyroscope_random_walk", &c.gyroscope_random_walk);
+    positive("accelerometer_noise_density", &c.accelerometer_noise_density);
+    positive("accelerometer_random_walk", &c.accelerometer_random_walk);
+    positive("gravity_mps2", &c.gravity_mps2);
+    positive("accel_bias_sigma_mps2", &c.accel_bias_sigma_mps2);
+    positive("gyro_bias_sigma_radps", &c.gyro_bias_sigma_radps);
+    positive("position_sigma_m", &c.position_sigma_m);
+    positive("velocity_sigma_mps", &c.velocity_sigma_mps);
+    positive("attitude_sigma_deg", &c.attitude_sigma_deg);
+    r.Finish();
+    return c;
+}
+
+WireAidConfig LoadWireAidConfig(config::Reader& r, const WireAidConfig& defaults) {
+    WireAidConfig c = defaults;
+    const auto positive = [&](const char* key, double* v) {
+        r.Optional(key, v);
+        r.Check(*v > 0.0, key, "> 0");
+    };
+    positive("range_noise_sigma_m", &c.range_noise_sigma_m);
+    r.Optional("beam_divergence_mrad", &c.beam_divergence_mrad);
+    r.Check(c.beam_divergence_mrad >= 0.0 && c.beam_divergence_mrad <= 50.0,
+            "beam_divergence_mrad", "in [0, 50]");
+    r.Optional("wire_end_margin_m", &c.wire_end_margin_m);
+    r.Check(c.wire_end_margin_m >= 0.0, "wire_end_margin_m", ">= 0");
+    positive("wire_gate_chi2", &c.wire_gate_chi2);
+    positive("plane_gate_chi2", &c.plane_gate_chi2);
+    r.Optional("plane_radius_m", &c.plane_radius_m);
+    r.Check(c.plane_radius_m > 0.05 && c.plane_radius_m <= 10.0, "plane_radius_m",
+            "in (0.05, 10]");
+    r.Optional("plane_min_neighbours", &c.plane_min_neighbours);
+    r.Check(c.plane_min_neighbours >= 3, "plane_min_neighbours", ">= 3");
+    r.Optional("plane_max_eigen_ratio", &c.plane_max_eigen_ratio);
+    r.Check(c.plane_max_eigen_ratio > 0.0 && c.plane_max_eigen_ratio <= 1.0,
+            "plane_max_eigen_ratio", "in (0, 1]");
+    r.Optional("max_wire_points", &c.max_wire_points);
+    r.Check(c.max_wire_points >= 0 && c.max_wire_points <= 60000, "max_wire_points",
+            "in [0, 60000]");
+    r.Optional("max_tower_points", &c.max_tower_points);
+    r.Check(c.max_tower_points >= 0 && c.max_tower_points <= 60000, "max_tower_points",
+            "in [0, 60000]");
+    positive("huber_k", &c.huber_k);
+    r.Finish();
     return c;
 }
 

@@ -17,6 +17,9 @@ struct Factory {
     auto operator()(const SecantLocalizerConfig& c) const {
         return MakeSecantLocalizer(c, map, init);
     }
+    auto operator()(const SecantPlusLocalizerConfig& c) const {
+        return MakeSecantPlusLocalizer(c, map, init);
+    }
 };
 
 struct Name {
@@ -25,11 +28,14 @@ struct Name {
     std::string operator()(const NdtLocalizerConfig&) const { return "ndt"; }
     std::string operator()(const GicpLocalizerConfig&) const { return "gicp"; }
     std::string operator()(const SecantLocalizerConfig&) const { return "secant"; }
+    std::string operator()(const SecantPlusLocalizerConfig&) const { return "secant_plus"; }
 };
 
 }  // namespace
 
-std::vector<std::string> LocalizerNames() { return {"csm", "imu_csm", "ndt", "gicp", "secant"}; }
+std::vector<std::string> LocalizerNames() {
+    return {"csm", "imu_csm", "ndt", "gicp", "secant", "secant_plus"};
+}
 
 config::ConfigError UnknownMethodError(const std::string& name, const std::string& file) {
     std::string known;
@@ -44,6 +50,7 @@ MethodConfig DefaultConfig(const std::string& name) {
     if (name == "ndt") return NdtLocalizerConfig{};
     if (name == "gicp") return GicpLocalizerConfig{};
     if (name == "secant") return SecantLocalizerConfig{};
+    if (name == "secant_plus") return SecantPlusLocalizerConfig{};
     throw UnknownMethodError(name, "<defaults>");
 }
 

@@ -36,6 +36,17 @@ auto Fields(const NdtParams& c) {
 auto Fields(const GicpParams& c) {
     return std::tie(c.max_correspondence_m, c.k_correspondences, c.epsilon, c.max_iterations);
 }
+auto Fields(const EskfNoiseConfig& c) {
+    return std::tie(c.gyroscope_noise_density, c.gyroscope_random_walk,
+                    c.accelerometer_noise_density, c.accelerometer_random_walk, c.gravity_mps2,
+                    c.accel_bias_sigma_mps2, c.gyro_bias_sigma_radps, c.position_sigma_m,
+                    c.velocity_sigma_mps, c.attitude_sigma_deg);
+}
+auto Fields(const WireAidConfig& c) {
+    return std::tie(c.range_noise_sigma_m, c.beam_divergence_mrad, c.wire_end_margin_m,
+                    c.wire_gate_chi2, c.plane_gate_chi2, c.plane_radius_m, c.plane_min_neighbours,
+                    c.plane_max_eigen_ratio, c.max_wire_points, c.max_tower_points, c.huber_k);
+}
 
 template <class C>
 bool Same(const C& a, const C& b) {
@@ -70,6 +81,12 @@ bool SameConfig(const NdtLocalizerConfig& a, const NdtLocalizerConfig& b) {
 }
 bool SameConfig(const GicpLocalizerConfig& a, const GicpLocalizerConfig& b) {
     return SameScanToMap(a, b) && Same(a.gicp, b.gicp);
+}
+bool SameConfig(const SecantPlusLocalizerConfig& a, const SecantPlusLocalizerConfig& b) {
+    return Same(a.imu, b.imu) && Same(a.measurement, b.measurement) && Same(a.scan, b.scan) &&
+           a.max_iterations == b.max_iterations && a.convergence_m == b.convergence_m &&
+           a.convergence_deg == b.convergence_deg &&
+           a.degenerate_eigenvalue == b.degenerate_eigenvalue && a.lost_after_s == b.lost_after_s;
 }
 
 bool SameConfig(const MethodConfig& a, const MethodConfig& b) {

@@ -66,6 +66,16 @@ inline ScanConfig SecantScan() {
     return s;
 }
 
+/// secant_plus: the sensor's whole range (wires are sparse far returns), a fine voxel.
+inline ScanConfig SecantPlusScan() {
+    ScanConfig s;
+    s.max_range_m = 100.0;
+    s.voxel_m = 0.1;
+    s.max_points = 60000;
+    s.min_points = 1;
+    return s;
+}
+
 /// ndt, gicp: a 0.5 m scan voxel.
 inline ScanConfig ScanToMapScan() {
     ScanConfig s;
@@ -136,11 +146,55 @@ struct GicpLocalizerConfig : ScanToMapLocalizerConfig {
     GicpParams gicp;
 };
 
+/// IMU noise of the error-state filter, Kalibr continuous-time densities (ADIS16448 defaults,
+/// configs/imus/adis16448.yaml), and the bias priors.
+struct EskfNoiseConfig {
+    double gyroscope_noise_density = 1.6968e-4;   ///< [rad/s/sqrt(Hz)]
+    double gyroscope_random_walk = 1.9393e-5;     ///< [rad/s^2/sqrt(Hz)]
+    double accelerometer_noise_density = 2.0e-3;  ///< [m/s^2/sqrt(Hz)]
+    double accelerometer_random_walk = 3.0e-3;    ///< [m/s^3/sqrt(Hz)]
+    double gravity_mps2 = 9.80665;                ///< along -z (ENU), as the IMU model
+    double accel_bias_sigma_mps2 = 0.03;          ///< prior sigma of the accelerometer bias
+    double gyro_bias_sigma_radps = 5e-4;          ///< prior sigma of the gyro bias
+    double position_sigma_m = 0.02;               ///< start pose: known, not exact
+    double velocity_sigma_mps = 0.05;
+    double attitude_sigma_deg = 0.05;
+};
+
+/// secant_plus's measurement model: wire point-to-curve and tower point-to-plane residuals.
+struct WireAidConfig {
+    double range_noise_sigma_m = 0.03;    ///< VLP-16 range accuracy (1 sigma)
+    double beam_divergence_mrad = 3.0;    ///< footprint sigma = range * divergence / 2
+    double wire_end_margin_m = 10.0;      ///< points this close to a curve end are tower steel
+    double wire_gate_chi2 = 13.8;         ///< 2 dof, 99.9 %
+    double plane_gate_chi2 = 10.8;        ///< 1 dof, 99.9 %
+    double plane_radius_m = 1.0;          ///< neighbours of a tower point for its plane
+    int plane_min_neighbours = 6;
+    double plane_max_eigen_ratio = 0.1;   ///< lambda_min / lambda_mid above: not planar
+    int max_wire_points = 2000;           ///< per scan
+    int max_tower_points = 1000;          ///< per scan
+    double huber_k = 1.345;               ///< Huber threshold on the whitened residual
+};
+
+/// secant_plus: tightly coupled wire-aided error-state Kalman filter (Sola 2017) with an
+/// iterated update per scan (FAST-LIO2).
+struct SecantPlusLocalizerConfig {
+    EskfNoiseConfig imu;
+    WireAidConfig measurement;
+    ScanConfig scan = defaults::SecantPlusScan();
+    int max_iterations = 5;                   ///< IEKF re-linearisations
+    double convergence_m = 1e-3;              ///< stop when the step is below both
+    double convergence_deg = 0.01;
+    double degenerate_eigenvalue = 100.0;     ///< information eigenvalue below: kDegraded
+    double lost_after_s = 2.0;                ///< nothing matched this long: kLost
+};
+
 /// Any method's config; the alternative picks the method.
 using MethodConfig = std::variant<CsmLocalizerConfig, ImuCsmLocalizerConfig, NdtLocalizerConfig,
-                                  GicpLocalizerConfig, SecantLocalizerConfig>;
+                                  GicpLocalizerConfig, SecantLocalizerConfig,
+                                  SecantPlusLocalizerConfig>;
 
-/// Method `name`'s defaults ("csm", "imu_csm", "ndt", "gicp", "secant"); throws
+/// Method `name`'s defaults ("csm", "imu_csm", "ndt", "gicp", "secant", "secant_plus"); throws
 /// config::ConfigError on an unknown name.
 MethodConfig DefaultConfig(const std::string& name);
 

@@ -25,6 +25,10 @@ ImuCsmLocalizerConfig LoadImuCsmLocalizerConfig(config::Reader& reader,
 /// imu_csm's keys plus keyframe_distance_m, secant: and secant_scan:.
 SecantLocalizerConfig LoadSecantLocalizerConfig(config::Reader& reader,
                                                 const SecantLocalizerConfig& defaults = {});
+/// secant_plus: imu:, measurement:, scan:, max_iterations, convergence_m, convergence_deg,
+/// degenerate_eigenvalue, lost_after_s.
+SecantPlusLocalizerConfig LoadSecantPlusLocalizerConfig(
+    config::Reader& reader, const SecantPlusLocalizerConfig& defaults = {});
 /// ndt: / gicp:, motion:, scan:, map_voxel_m, wire_spacing_m, inlier_distance_m,
 /// degraded_inlier_ratio.
 NdtLocalizerConfig LoadNdtLocalizerConfig(config::Reader& reader,
@@ -39,6 +43,8 @@ ScanConfig LoadScanConfig(config::Reader& reader, const ScanConfig& defaults = {
 SecantConfig LoadSecantConfig(config::Reader& reader, const SecantConfig& defaults = {});
 NdtParams LoadNdtParams(config::Reader& reader, const NdtParams& defaults = {});
 GicpParams LoadGicpParams(config::Reader& reader, const GicpParams& defaults = {});
+EskfNoiseConfig LoadEskfNoiseConfig(config::Reader& reader, const EskfNoiseConfig& defaults = {});
+WireAidConfig LoadWireAidConfig(config::Reader& reader, const WireAidConfig& defaults = {});
 
 // Prior-map building (configs/localizer/map.yaml); the structs are in map_builder.hpp and
 // wire_fit.hpp.

@@ -38,6 +38,14 @@ struct FrameResult {
     double score = 0.0;  ///< method-specific match quality, larger is better
     int iterations = 0;
     double wall_ms = 0.0;
+    /// Covariance of T_map_lidar's error, translation [m] first, then rotation [rad] (map-frame
+    /// perturbation: R_true = Exp(dtheta) R). Zero when has_covariance is false.
+    bool has_covariance = false;
+    Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Zero();
+    /// The update's information matrix (same order): its smallest eigenvalue and unit
+    /// eigenvector, the least constrained direction (Zhang, Kaess & Singh 2016). Zero without.
+    Eigen::Matrix<double, 6, 1> weakest_direction = Eigen::Matrix<double, 6, 1>::Zero();
+    double weakest_eigenvalue = 0.0;
 };
 
 /// What every method is started with: the paper assumes the start pose is known.

@@ -1,0 +1,40 @@
+# secant_plus: a tightly coupled wire-aided error-state Kalman filter (Sola 2017). The state is
+# the IMU's position, velocity, attitude, accelerometer and gyro biases in the map frame (15
+# error states), propagated with every IMU sample; each scan is deskewed with that propagation
+# and updated by an iterated EKF (FAST-LIO2) with point-to-curve residuals against every mapped
+# wire and point-to-plane residuals against the tower cloud. Every key is optional; these are
+# the defaults.
+imu:                                  # Kalibr continuous-time units (configs/imus/adis16448.yaml)
+  gyroscope_noise_density: 1.6968e-4    # rad/s/sqrt(Hz)
+  gyroscope_random_walk: 1.9393e-5      # rad/s^2/sqrt(Hz)
+  accelerometer_noise_density: 2.0e-3   # m/s^2/sqrt(Hz)
+  accelerometer_random_walk: 3.0e-3     # m/s^3/sqrt(Hz)
+  gravity_mps2: 9.80665                 # along -z (ENU), the IMU model's value
+  accel_bias_sigma_mps2: 0.03           # prior sigma of the accelerometer bias (starts at 0)
+  gyro_bias_sigma_radps: 5.0e-4         # prior sigma of the gyro bias (starts at 0)
+  position_sigma_m: 0.02                # the start pose is known, not exact
+  velocity_sigma_mps: 0.05
+  attitude_sigma_deg: 0.05
+measurement:
+  range_noise_sigma_m: 0.03     # VLP-16 range accuracy (1 sigma)
+  beam_divergence_mrad: 3.0     # beam footprint: sigma += range * divergence / 2 (in quadrature)
+  wire_end_margin_m: 10.0       # points this close to a curve end are tower steel (as secant)
+  wire_gate_chi2: 13.8          # Mahalanobis gate of a wire residual (2 dof, 99.9 %)
+  plane_gate_chi2: 10.8         # ... of a tower point-to-plane residual (1 dof, 99.9 %)
+  plane_radius_m: 1.0           # map neighbours of a tower point for its plane (PCA)
+  plane_min_neighbours: 6       # fewer: no plane
+  plane_max_eigen_ratio: 0.1    # lambda_min / lambda_mid above this: not planar, skipped
+  max_wire_points: 2000         # point budgets per scan (real time)
+  max_tower_points: 1000
+  huber_k: 1.345                # Huber threshold on the whitened residual (95 % efficiency)
+scan:                           # deskewed points: the sensor's whole range, a fine voxel
+  min_range_m: 1.0
+  max_range_m: 100.0
+  voxel_m: 0.1
+  max_points: 60000
+  min_points: 1
+max_iterations: 5               # IEKF re-linearisations per scan
+convergence_m: 1.0e-3           # stop when the step is below both
+convergence_deg: 0.01
+degenerate_eigenvalue: 100.0    # smallest information eigenvalue below this: degraded
+lost_after_s: 2.0               # nothing matched for longer: lost

@@ -1,0 +1,94 @@
+// Point-to-curve and point-to-plane residuals of secant_plus.
+#include "wire_residuals.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+#include "eskf.hpp"
+
+namespace spanbench::localizer {
+
+WireCurve::WireCurve(const WireModel& wire)
+    : coefficients_(wire.coefficients),
+      yaw_(wire.yaw()),
+      c_(std::cos(yaw_)),
+      s_(std::sin(yaw_)),
+      lateral_(wire.Lateral()),
+      y0_(wire.curve_a.x()),
+      y1_(wire.curve_b.x()),
+      fit_error_(wire.fit_error_m) {}
+
+void WireCurve::Evaluate(double y_rot, double* f, double* df, double* ddf) const {
+    const double du = 2.0 / (y1_ - y0_);  // u = (2 y' - y0 - y1) / (y1 - y0)
+    const double u = (y_rot - 0.5 * (y0_ + y1_)) * du;
+    double p = 0.0, dp = 0.0, ddp = 0.0;  // Horner with derivatives on Eq. (3)
+    for (auto it = coefficients_.rbegin(); it != coefficients_.rend(); ++it) {
+        ddp = ddp * u + 2.0 * dp;
+        dp = dp * u + p;
+        p = p * u + *it;
+    }
+    *f = p;
+    *df = dp * du;
+    *ddf = ddp * du * du;
+}
+
+Eigen::Vector2d WireCurve::ToPlane(const Eigen::Vector3d& p) const {
+    return {c_ * p.x() - s_ * p.y(), s_ * p.x() + c_ * p.y()};  // Eq. (2)
+}
+
+bool PointToCurve(const WireCurve& wire, const Eigen::Vector3d& p, double end_margin_m,
+                  CurveResidual* out) {
+    const Eigen::Vector2d q = wire.ToPlane(p);
+    if (q.y() < wire.y_begin() + end_margin_m || q.y() > wire.y_end() - end_margin_m) {
+        return false;
+    }
+    double f, df, ddf;
+    wire.Evaluate(q.y(), &f, &df, &ddf);
+    const double n = std::sqrt(1.0 + df * df);
+    const double h = p.z() - f;
+    const double c = std::cos(wire.yaw()), s = std::sin(wire.yaw());
+    out->r = {q.x() - wire.lateral(), h / n};
+    const double dr_dy = -df / n - h * df * ddf / (n * n * n);
+    out->J << c, -s, 0.0, dr_dy * s, dr_dy * c, 1.0 / n;
+    return true;
+}
+
+TowerPlanes::TowerPlanes(const std::vector<Eigen::Vector3f>& points, double radius_m,
+                         int min_neighbours, double max_eigen_ratio)
+    : hash_(points, radius_m),
+      radius_(radius_m),
+      min_neighbours_(min_neighbours),
+      max_ratio_(max_eigen_ratio) {}
+
+bool TowerPlanes::PlaneAt(const Eigen::Vector3d& p, LocalPlane* out) const {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d sq = Eigen::Matrix3d::Zero();
+    int n = 0;
+    const auto& pts = hash_.points();
+    hash_.ForEachNear(p.cast<float>(), radius_, [&](int j) {
+        const Eigen::Vector3d q = pts[j].cast<double>();
+        sum += q;
+        sq += q * q.transpose();
+        ++n;
+    });
+    if (n < min_neighbours_) return false;
+    const Eigen::Vector3d c = sum / n;
+    const Eigen::Matrix3d cov = sq / n - c * c.transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+    const Eigen::Vector3d l = es.eigenvalues().cwiseMax(0.0);                        // ascending
+    if (!(l(0) <= max_ratio_ * l(1)) || !(l(1) >= max_ratio_ * l(2))) return false;  // not a line
+    out->n = es.eigenvectors().col(0);
+    out->c = c;
+    out->variance = l(0);
+    return true;
+}
+
+Eigen::Matrix<double, 3, 6> PointPoseJacobian(const Eigen::Matrix3d& R,
+                                              const Eigen::Vector3d& p_body) {
+    Eigen::Matrix<double, 3, 6> J;
+    J.leftCols<3>().setIdentity();
+    J.rightCols<3>() = -R * Skew(p_body);
+    return J;
+}
+
+}  // namespace spanbench::localizer
