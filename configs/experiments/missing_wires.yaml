@@ -1,6 +1,6 @@
 # Stress test: sections of every wire removed from what the sensor sees (0, 20, 40, 60 %).
 name: missing_wires
-methods: [imu_csm, ndt, gicp, secant]
+methods: [imu_csm, ndt, gicp, secant, secant_plus]
 mapping_frames: 1500
 frames: 300
 snapshot_frame: 150

@@ -1,6 +1,6 @@
 # The paper's Sec. V-D sweep: the same inspection pass at 10 to 50 km/h, every method, 30 s each.
 name: speed_sweep
-methods: [csm, imu_csm, ndt, gicp, secant]
+methods: [csm, imu_csm, ndt, gicp, secant, secant_plus]
 mapping_frames: 1500
 frames: 300
 snapshot_frame: -1

@@ -171,6 +171,8 @@ WireAidConfig LoadWireAidConfig(config::Reader& r, const WireAidConfig& defaults
     r.Check(c.max_tower_points >= 0 && c.max_tower_points <= 60000, "max_tower_points",
             "in [0, 60000]");
     positive("huber_k", &c.huber_k);
+    r.Optional("map_sigma_m", &c.map_sigma_m);
+    r.Check(c.map_sigma_m >= 0.0 && c.map_sigma_m <= 10.0, "map_sigma_m", "in [0, 10]");
     r.Finish();
     return c;
 }

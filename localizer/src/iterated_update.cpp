@@ -19,16 +19,56 @@ struct Normal {
     int wires = 0, towers = 0;
 };
 
+// Residuals that share one map error: r_i = H_i dx + N_i m + e_i, m ~ N(0, sigma^2 I) a common
+// 3-D offset of the map feature (a wire's curve, the tower cloud), e_i independent. The group's
+// information follows from the Woodbury identity on D + N sigma^2 N^T, so the points of one
+// wire cannot average its map error away.
+class Group {
+  public:
+    explicit Group(double sigma_m) : sigma2_(sigma_m * sigma_m) {}
+    void Add(const Eigen::MatrixXd& H, const Eigen::MatrixXd& N, const Eigen::VectorXd& r,
+             const Eigen::MatrixXd& W) {
+        HH_ += H.transpose() * W * H;
+        NH_ += N.transpose() * W * H;
+        NN_ += N.transpose() * W * N;
+        Hr_ += H.transpose() * W * r;
+        Nr_ += N.transpose() * W * r;
+        ++count_;
+    }
+    void AddTo(Normal* n) const {
+        if (count_ == 0) return;
+        if (!(sigma2_ > 0.0)) {
+            n->A += HH_;
+            n->b += Hr_;
+            return;
+        }
+        const Eigen::Matrix3d C = Eigen::Matrix3d::Identity() / sigma2_ + NN_;
+        const Eigen::LDLT<Eigen::Matrix3d> ldlt(C);
+        n->A += HH_ - NH_.transpose() * ldlt.solve(NH_);
+        n->b += Hr_ - NH_.transpose() * ldlt.solve(Nr_);
+    }
+
+  private:
+    double sigma2_;
+    Matrix6d HH_ = Matrix6d::Zero();
+    Eigen::Matrix<double, 3, 6> NH_ = Eigen::Matrix<double, 3, 6>::Zero();
+    Eigen::Matrix3d NN_ = Eigen::Matrix3d::Zero();
+    Vector6d Hr_ = Vector6d::Zero();
+    Eigen::Vector3d Nr_ = Eigen::Vector3d::Zero();
+    int count_ = 0;
+};
+
 // Huber weight on the whitened residual norm.
 double Huber(double e, double k) { return e <= k ? 1.0 : k / e; }
 
 // The best gated wire for one point: its residual, Jacobian and noise.
 bool MatchWire(const MapFeatures& map, const WireAidConfig& c, const Eigen::Vector3d& p_w,
                const Eigen::Matrix3d& S_point, double point_var, Eigen::Vector2d* r,
-               Eigen::Matrix<double, 2, 3>* J, Eigen::Matrix2d* noise) {
+               Eigen::Matrix<double, 2, 3>* J, Eigen::Matrix2d* noise, int* wire) {
     double best = c.wire_gate_chi2;
     bool found = false;
-    for (const WireCurve& w : map.wires) {
+    for (std::size_t k = 0; k < map.wires.size(); ++k) {
+        const WireCurve& w = map.wires[k];
         CurveResidual res;
         if (!PointToCurve(w, p_w, c.wire_end_margin_m, &res)) continue;
         if (res.r.cwiseAbs().maxCoeff() > 30.0) continue;  // far: skip the 2x2 solve
@@ -42,18 +82,18 @@ bool MatchWire(const MapFeatures& map, const WireAidConfig& c, const Eigen::Vect
             *r = res.r;
             *J = res.J;
             *noise = Rn;
+            *wire = int(k);
         }
     }
     return found;
 }
 
-void AddResidual(Normal* n, const Eigen::MatrixXd& H, const Eigen::VectorXd& r,
-                 const Eigen::MatrixXd& noise, double huber_k) {
+// One robustly weighted residual with map Jacobian N = dr/d(map offset) = -dr/dp.
+void AddResidual(Group* g, const Eigen::MatrixXd& H, const Eigen::MatrixXd& N,
+                 const Eigen::VectorXd& r, const Eigen::MatrixXd& noise, double huber_k) {
     const Eigen::MatrixXd W = noise.inverse();
     const double e = std::sqrt(std::max(0.0, r.dot(W * r)));
-    const double w = Huber(e, huber_k);
-    n->A += w * H.transpose() * W * H;
-    n->b += w * H.transpose() * W * r;
+    g->Add(H, N, r, Huber(e, huber_k) * W);
 }
 
 Normal Assemble(const NominalState& x, const std::vector<BodyPoint>& pts,
@@ -64,27 +104,30 @@ Normal Assemble(const NominalState& x, const std::vector<BodyPoint>& pts,
     std::vector<Eigen::Vector2d> rs(pts.size());
     std::vector<Eigen::Matrix<double, 2, 3>> Js(pts.size());
     std::vector<Eigen::Matrix2d> noises(pts.size());
-    std::vector<char> on_wire(pts.size(), 0);
+    std::vector<int> wire_of(pts.size(), -1);
     for (std::size_t i = 0; i < pts.size(); ++i) {
         const Eigen::Vector3d p_w = x.R * pts[i].p + x.p;
-        if (MatchWire(map, c, p_w, S_points[i], pts[i].variance, &rs[i], &Js[i], &noises[i])) {
+        if (MatchWire(map, c, p_w, S_points[i], pts[i].variance, &rs[i], &Js[i], &noises[i],
+                      &wire_of[i])) {
             wire_hits.push_back(int(i));
-            on_wire[i] = 1;
         }
     }
-    // Point budget: evenly thinned.
+    // Point budget: evenly thinned; one map-error group per wire.
+    std::vector<Group> wires(map.wires.size(), Group(c.map_sigma_m));
     const std::size_t nw = std::min<std::size_t>(wire_hits.size(), c.max_wire_points);
     for (std::size_t k = 0; k < nw; ++k) {
         const int i = wire_hits[k * wire_hits.size() / std::max<std::size_t>(nw, 1)];
         const Matrix26d H = Js[i] * PointPoseJacobian(x.R, pts[i].p);
-        AddResidual(&n, H, rs[i], noises[i], c.huber_k);
+        AddResidual(&wires[wire_of[i]], H, -Js[i], rs[i], noises[i], c.huber_k);
         ++n.wires;
     }
+    for (const Group& g : wires) g.AddTo(&n);
     if (map.planes.empty() || c.max_tower_points == 0) return n;
+    Group towers(c.map_sigma_m);
     const std::size_t stride = std::max<std::size_t>(1, pts.size() / c.max_tower_points);
     for (std::size_t s = 0; s < stride && n.towers < c.max_tower_points; ++s) {
         for (std::size_t i = s; i < pts.size() && n.towers < c.max_tower_points; i += stride) {
-            if (on_wire[i]) continue;
+            if (wire_of[i] >= 0) continue;
             const Eigen::Vector3d p_w = x.R * pts[i].p + x.p;
             LocalPlane pl;
             if (!map.planes.PlaneAt(p_w, &pl)) continue;
@@ -94,11 +137,12 @@ Normal Assemble(const NominalState& x, const std::vector<BodyPoint>& pts,
             if (r * r > c.plane_gate_chi2 * S) continue;
             const Eigen::Matrix<double, 1, 6> H =
                 pl.n.transpose() * PointPoseJacobian(x.R, pts[i].p);
-            AddResidual(&n, H, Eigen::Matrix<double, 1, 1>(r), Eigen::Matrix<double, 1, 1>(noise),
-                        c.huber_k);
+            AddResidual(&towers, H, -pl.n.transpose(), Eigen::Matrix<double, 1, 1>(r),
+                        Eigen::Matrix<double, 1, 1>(noise), c.huber_k);
             ++n.towers;
         }
     }
+    towers.AddTo(&n);
     return n;
 }
 

@@ -61,7 +61,9 @@ FrameResult SecantPlusLocalizer::process(const LidarFrame& frame,
     const int matched = u.wire_points + u.tower_points;
     if (matched > 0) last_match_t_ = frame.t_start;
     Report(u, &out);
-    if (matched == 0) {
+    if (static_cast<int>(pts.size()) < config_.scan.min_points) {
+        out.status = Status::kLost;  // no usable points, as every method
+    } else if (matched == 0) {
         out.status = frame.t_start - last_match_t_ > config_.lost_after_s ? Status::kLost
                                                                           : Status::kDegraded;
     } else {

@@ -45,7 +45,8 @@ auto Fields(const EskfNoiseConfig& c) {
 auto Fields(const WireAidConfig& c) {
     return std::tie(c.range_noise_sigma_m, c.beam_divergence_mrad, c.wire_end_margin_m,
                     c.wire_gate_chi2, c.plane_gate_chi2, c.plane_radius_m, c.plane_min_neighbours,
-                    c.plane_max_eigen_ratio, c.max_wire_points, c.max_tower_points, c.huber_k);
+                    c.plane_max_eigen_ratio, c.max_wire_points, c.max_tower_points, c.huber_k,
+                    c.map_sigma_m);
 }
 
 template <class C>

@@ -147,5 +147,42 @@ TEST(SecantPlusFilter, WeakestDirectionOfOneWireIsTheParabolasNullDirection) {
     EXPECT_EQ(r.status, Status::kDegraded);
 }
 
+// Nothing matched for longer than lost_after_s: kLost; the wire back: tracked again, from the
+// IMU prediction alone. A frame without usable points is kLost at once, as for every method.
+TEST(SecantPlusFilter, LostWhenNothingMatchesAndRecoversWhenTheWireReturns) {
+    const PriorMap map = CatenaryMap();
+    const Flight flight;
+    const auto config = std::get<SecantPlusLocalizerConfig>(DefaultConfig("secant_plus"));
+    LocalizerInit init;
+    init.T_map_lidar0.translation() = flight.Position(0.0);
+    init.v_map0 = {flight.speed, 0.0, 0.0};
+    auto loc = MakeLocalizer(config, map, init);
+    std::mt19937 rng(4);
+    std::vector<Status> status;
+    double err_back = 0.0;
+    for (int frame = 0; frame < 80; ++frame) {  // wire, 3 s without, wire again
+        const double t0 = 0.1 * frame;
+        const bool gap = frame >= 20 && frame < 50;
+        LidarFrame scan = WireScan(flight, t0, rng);
+        if (gap) {  // points, but none near the wire (50 m down)
+            for (LidarPoint& p : scan.points) p.p.z() -= 50.0f;
+        }
+        const FrameResult r = loc->process(scan, Imu(flight, t0, t0 + 0.1, Eigen::Vector3d::Zero(),
+                                                     config.imu.gravity_mps2, config.imu, rng));
+        status.push_back(r.status);
+        if (frame == 79) {  // across the span: along it, one wire cannot correct the coast
+            err_back = (r.T_map_lidar.translation() - flight.Position(t0)).tail<2>().norm();
+        }
+    }
+    EXPECT_NE(status[19], Status::kLost);
+    EXPECT_EQ(status[25], Status::kDegraded);  // 0.6 s without a match
+    EXPECT_EQ(status[49], Status::kLost);      // 3 s
+    EXPECT_NE(status[50], Status::kLost);
+    EXPECT_NE(status[79], Status::kLost);
+    std::printf("lateral/vertical error after the gap %.3f m\n", err_back);
+    EXPECT_LT(err_back, 0.1);
+    EXPECT_EQ(loc->process(LidarFrame{}, {}).status, Status::kLost);
+}
+
 }  // namespace
 }  // namespace spanbench::localizer

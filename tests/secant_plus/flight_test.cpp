@@ -112,9 +112,15 @@ TEST_F(SecantPlusOnSimulatedFlight, ConsistentAndBetterThanImuCsmInTheSpan) {
     }
     std::printf("secant_plus position NEES (per dof) %.3f over %zu frames\n", nees, gt.size());
     ASSERT_GT(plus.score.ate_span.count, 0) << "the flight must reach the span";
-    EXPECT_GE(nees / 1.0, 0.3);
+    EXPECT_GE(nees, 0.3);  // measured 2.2: over- but not badly overconfident
     EXPECT_LE(nees, 3.0);
+    // Measured: span ATE mean 0.041 m, rms 0.046 m, max 0.11 m; span ARE mean 0.034 deg.
+    EXPECT_LT(plus.score.ate_span.mean, 0.10);
+    EXPECT_LT(plus.score.ate_span.rmse, 0.12);
+    EXPECT_LT(plus.score.ate_span.max, 0.30);
+    EXPECT_LT(plus.score.are_span.mean, 0.10);
     EXPECT_LT(plus.score.ate_span.mean, imu_csm.score.ate_span.mean);
+    EXPECT_LT(plus.score.ate_span.mean, gicp.score.ate_span.mean);
     EXPECT_EQ(plus.lost_frames, 0);
 }
 

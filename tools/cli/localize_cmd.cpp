@@ -23,8 +23,9 @@ int RunLocalize(int argc, char** argv) {
         std::cout
             << "usage: spanbench localize --map DIR --flight DIR --method NAME --out DIR\n"
                "         [--config configs/localizer/NAME.yaml] [--frames N] [--threads N]\n"
-               "methods: csm imu_csm ndt gicp secant. Starts from the flight's first ground-truth\n"
-               "pose (the paper's known start). Writes OUT/estimate_NAME.tum and timing.csv.\n"
+               "methods: csm imu_csm ndt gicp secant secant_plus. Starts from the flight's first\n"
+               "ground-truth pose (the paper's known start). Writes OUT/estimate_NAME.tum and\n"
+               "timing.csv.\n"
                "A missing method config is an error (exit 2).\n";
         return 0;
     }

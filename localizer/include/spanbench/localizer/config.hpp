@@ -163,17 +163,20 @@ struct EskfNoiseConfig {
 
 /// secant_plus's measurement model: wire point-to-curve and tower point-to-plane residuals.
 struct WireAidConfig {
-    double range_noise_sigma_m = 0.03;    ///< VLP-16 range accuracy (1 sigma)
-    double beam_divergence_mrad = 3.0;    ///< footprint sigma = range * divergence / 2
-    double wire_end_margin_m = 10.0;      ///< points this close to a curve end are tower steel
-    double wire_gate_chi2 = 13.8;         ///< 2 dof, 99.9 %
-    double plane_gate_chi2 = 10.8;        ///< 1 dof, 99.9 %
-    double plane_radius_m = 1.0;          ///< neighbours of a tower point for its plane
+    double range_noise_sigma_m = 0.03;  ///< VLP-16 range accuracy (1 sigma)
+    double beam_divergence_mrad = 3.0;  ///< footprint sigma = range * divergence / 2
+    double wire_end_margin_m = 10.0;    ///< points this close to a curve end are tower steel
+    double wire_gate_chi2 = 13.8;       ///< 2 dof, 99.9 %
+    double plane_gate_chi2 = 10.8;      ///< 1 dof, 99.9 %
+    double plane_radius_m = 1.0;        ///< neighbours of a tower point for its plane
     int plane_min_neighbours = 6;
-    double plane_max_eigen_ratio = 0.1;   ///< lambda_min / lambda_mid above: not planar
-    int max_wire_points = 2000;           ///< per scan
-    int max_tower_points = 1000;          ///< per scan
-    double huber_k = 1.345;               ///< Huber threshold on the whitened residual
+    double plane_max_eigen_ratio = 0.1;  ///< lambda_min / lambda_mid above: not planar
+    int max_wire_points = 2000;          ///< per scan
+    int max_tower_points = 1000;         ///< per scan
+    double huber_k = 1.345;              ///< Huber threshold on the whitened residual
+    /// Common map error of each wire and of the tower cloud (a 3-D offset shared by all its
+    /// points in a scan): the README's wire curves are 0.09 m mean off the true catenary.
+    double map_sigma_m = 0.05;
 };
 
 /// secant_plus: tightly coupled wire-aided error-state Kalman filter (Sola 2017) with an
@@ -182,17 +185,17 @@ struct SecantPlusLocalizerConfig {
     EskfNoiseConfig imu;
     WireAidConfig measurement;
     ScanConfig scan = defaults::SecantPlusScan();
-    int max_iterations = 5;                   ///< IEKF re-linearisations
-    double convergence_m = 1e-3;              ///< stop when the step is below both
+    int max_iterations = 5;       ///< IEKF re-linearisations
+    double convergence_m = 1e-3;  ///< stop when the step is below both
     double convergence_deg = 0.01;
-    double degenerate_eigenvalue = 100.0;     ///< information eigenvalue below: kDegraded
-    double lost_after_s = 2.0;                ///< nothing matched this long: kLost
+    double degenerate_eigenvalue = 100.0;  ///< information eigenvalue below: kDegraded
+    double lost_after_s = 2.0;             ///< nothing matched this long: kLost
 };
 
 /// Any method's config; the alternative picks the method.
-using MethodConfig = std::variant<CsmLocalizerConfig, ImuCsmLocalizerConfig, NdtLocalizerConfig,
-                                  GicpLocalizerConfig, SecantLocalizerConfig,
-                                  SecantPlusLocalizerConfig>;
+using MethodConfig =
+    std::variant<CsmLocalizerConfig, ImuCsmLocalizerConfig, NdtLocalizerConfig, GicpLocalizerConfig,
+                 SecantLocalizerConfig, SecantPlusLocalizerConfig>;
 
 /// Method `name`'s defaults ("csm", "imu_csm", "ndt", "gicp", "secant", "secant_plus"); throws
 /// config::ConfigError on an unknown name.
