@@ -10,6 +10,8 @@
 #include <memory>
 #include <optional>
 
+#include <Eigen/Cholesky>
+
 #include "spanbench/common/atomic_file.hpp"
 #include "spanbench/common/config_reader.hpp"
 #include "spanbench/localizer/config_yaml.hpp"
@@ -255,6 +257,24 @@ MethodResult ScoreRun(const MethodRun& run, const std::vector<io::StampedPose>& 
         const bool ok = it != run.log.end() && it->t == e.t && it->status == localizer::Status::kOk;
         m.confidently_wrong_frames += ok && e.trans_m > settings.confident_error_m;
     }
+    // Consistency where the method reports a covariance: the position's NEES per dof.
+    double nees_sum = 0.0;
+    int nees_frames = 0;
+    const std::vector<io::StampedPose> estimate = StoredEstimate(run);
+    for (std::size_t k = 0; k < run.log.size() && k < estimate.size(); ++k) {
+        const FrameLog& f = run.log[k];
+        if (!f.has_covariance) continue;
+        const auto gt = std::lower_bound(
+            groundtruth.begin(), groundtruth.end(), f.t,
+            [](const io::StampedPose& p, double t) { return p.t < t; });
+        if (gt == groundtruth.end() || std::abs(gt->t - f.t) > 1e-6) continue;
+        const Eigen::Vector3d e = estimate[k].T.translation() - gt->T.translation();
+        const Eigen::LDLT<Eigen::Matrix3d> ldlt(f.position_covariance);
+        if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().array() > 0).all()) continue;
+        nees_sum += e.dot(ldlt.solve(e)) / 3.0;
+        ++nees_frames;
+    }
+    if (nees_frames > 0) m.nees = nees_sum / nees_frames;
     m.lost_frames = run.lost_frames;
     m.degraded_frames = run.degraded_frames;
     return m;

@@ -36,8 +36,8 @@ void MethodRunner::Process(const sim::RecordedFrame& frame) {
     const localizer::FrameResult r =
         localizer_->process(ToLidarFrame(frame), ImuSince(flight_, frame.index));
     run_.estimate.push_back({frame.t_start, r.T_map_lidar});
-    run_.log.push_back(
-        {frame.index, frame.t_start, r.wall_ms, r.status, r.score, r.iterations});
+    run_.log.push_back({frame.index, frame.t_start, r.wall_ms, r.status, r.score, r.iterations,
+                        r.has_covariance, r.covariance.topLeftCorner<3, 3>()});
     run_.lost_frames += r.status == localizer::Status::kLost;
     run_.degraded_frames += r.status == localizer::Status::kDegraded;
 }

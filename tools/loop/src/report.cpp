@@ -109,6 +109,11 @@ std::string ReportJson(const ExperimentResult& r) {
             j.Key("lost_frames").Integer(m.lost_frames);
             j.Key("degraded_frames").Integer(m.degraded_frames);
             j.Key("confidently_wrong_frames").Integer(m.confidently_wrong_frames);
+            if (m.nees >= 0) {
+                j.Key("nees").Number(m.nees);
+            } else {
+                j.Key("nees").Null();
+            }
             // The method's along-span rms in the span over the bound's (1 = at the limit).
             if (run.bound.along_rms_m > 0 && m.score.along_span.count > 0) {
                 j.Key("bound_ratio").Number(m.score.along_span.rmse / run.bound.along_rms_m);

@@ -57,6 +57,9 @@ struct MethodResult {
     int lost_frames = 0;
     int degraded_frames = 0;
     int confidently_wrong_frames = 0;  ///< error > confident_error_m with status ok
+    /// Mean position NEES per degree of freedom (eᵀP⁻¹e / 3; 1 = consistent) over the frames
+    /// with a covariance; < 0 when the method reports none.
+    double nees = -1.0;
 };
 
 struct ScoreSettings {

@@ -30,6 +30,8 @@ struct FrameLog {
     localizer::Status status = localizer::Status::kOk;
     double score = 0.0;
     int iterations = 0;
+    bool has_covariance = false;
+    Eigen::Matrix3d position_covariance = Eigen::Matrix3d::Zero();  ///< map frame [m²]
 };
 
 /// One method's run over a flight: its estimate (T_map_lidar at each scan start, as the method
