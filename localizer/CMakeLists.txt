@@ -23,7 +23,9 @@ add_library(spanbench_localizer SHARED
   src/ndt_aligner.cpp
   src/pcd_io.cpp
   src/scan_to_map.cpp
+  src/secant_conductor.cpp
   src/secant_correction.cpp
+  src/secant_towers.cpp
   src/secant_localizer.cpp
   src/secant_match.cpp
   src/types.cpp

@@ -19,7 +19,7 @@ merge_gap_m: 150.0
 min_wire_points: 30
 min_wire_length_m: 20.0
 fit:
-  error_threshold_m: 0.1   # E_T (Sec. V)
+  error_threshold_m: 0.1   # degree stops once S < this; Sec. III-B's E_T: 0.001 (wire_fit.hpp)
   max_degree: 9            # 10 coefficients = 120 bytes
   min_relative_gain: 0.02
 tower_voxel_m: 0.3

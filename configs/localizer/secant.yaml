@@ -1,9 +1,17 @@
 # The paper's combined method (Sec. V): IMU-aided CSM every frame; at key frames (every
-# keyframe_distance_m travelled) the secant-slope match of the scan's wires against the map's
-# reconstructed wires (Sec. IV) corrects position and yaw. Every key is optional; these are the
-# defaults. The imu_csm keys (csm:, motion:, scan:, reference_scans, degraded_score) default to
-# imu_csm's (configs/localizer/imu_csm.yaml) and may be overridden here too.
-keyframe_distance_m: 10.0
+# keyframe_distance_m travelled since the last key frame tried, none near towers) the
+# secant-slope match of the scan's wires against the map's reconstructed wires (Sec. IV)
+# corrects position and yaw. Every key is optional; these are the defaults. The imu_csm keys
+# (csm:, motion:, scan:, reference_scans, degraded_score) default to imu_csm's
+# (configs/localizer/imu_csm.yaml), but for motion.tilt_compensates_acceleration, and may be
+# overridden here too.
+keyframe_distance_m: 10.0     # counted from the last key frame tried, accepted or not
+tower_clearance_m: 40.0       # no key frame this close (horizontally) to a tower:
+tower_steel_radius_m: 8.0     # a wire end with >= tower_steel_min_points map points within
+tower_steel_depth_m: 8.0      # this radius, this depth to twice it below the end (its body)
+tower_steel_min_points: 20
+motion:
+  tilt_compensates_acceleration: true  # tilt reference f - a, a from the velocity's change
 secant:
   gate_m: 3.0                  # scan points this close to a map wire belong to it
   end_margin_m: 10.0           # ... unless within this of the curve's ends (tower steel)
@@ -14,8 +22,11 @@ secant:
   error_threshold_rad: 1.0e-6  # E_T of the bisection on Eq. (11)
   max_iterations: 64
   min_yaw_extent_m: 30.0       # lines this long also correct the yaw
-  max_translation_m: 3.0       # a larger correction counts as a failed match
-  max_yaw_deg: 2.0
+  max_along_m: 3.0             # per-axis gates (wires' frame): a larger part is not applied,
+  max_lateral_m: 3.0           # the other axes are
+  max_vertical_m: 3.0
+  max_yaw_deg: 2.0             # a larger yaw: no correction
+  conductor_link_m: 0.12       # one conductor of a bundle per map wire (sub-conductors >= 0.3 m)
 secant_scan:                   # the key-frame scan: full resolution, the sensor's whole range
   min_range_m: 1.0
   max_range_m: 100.0

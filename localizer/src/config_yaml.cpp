@@ -75,6 +75,14 @@ SecantLocalizerConfig LoadSecantLocalizerConfig(config::Reader& r,
     c.secant = LoadSecantConfig(secant, defaults.secant);
     r.Optional("keyframe_distance_m", &c.keyframe_distance_m);
     r.Check(c.keyframe_distance_m >= 0.0, "keyframe_distance_m", ">= 0");
+    r.Optional("tower_clearance_m", &c.tower_clearance_m);
+    r.Check(c.tower_clearance_m >= 0.0, "tower_clearance_m", ">= 0");
+    r.Optional("tower_steel_radius_m", &c.tower_steel_radius_m);
+    r.Check(c.tower_steel_radius_m > 0.0, "tower_steel_radius_m", "> 0");
+    r.Optional("tower_steel_depth_m", &c.tower_steel_depth_m);
+    r.Check(c.tower_steel_depth_m > 0.0, "tower_steel_depth_m", "> 0");
+    r.Optional("tower_steel_min_points", &c.tower_steel_min_points);
+    r.Check(c.tower_steel_min_points >= 1, "tower_steel_min_points", ">= 1");
     config::Reader scan = r.Child("secant_scan");
     c.secant_scan = LoadScanConfig(scan, defaults.secant_scan);
     static_cast<ImuCsmLocalizerConfig&>(c) = LoadImuCsmLocalizerConfig(r, defaults);  // the rest
@@ -143,6 +151,7 @@ MotionConfig LoadMotionConfig(config::Reader& r, const MotionConfig& defaults) {
     r.Check(c.tilt_gain >= 0.0 && c.tilt_gain < 1.0, "tilt_gain", "in [0, 1)");
     r.Optional("tilt_accel_tolerance_mps2", &c.tilt_accel_tolerance_mps2);
     r.Check(c.tilt_accel_tolerance_mps2 >= 0.0, "tilt_accel_tolerance_mps2", ">= 0");
+    r.Optional("tilt_compensates_acceleration", &c.tilt_compensates_acceleration);
     r.Optional("gravity_mps2", &c.gravity_mps2);
     r.Check(c.gravity_mps2 > 0.0, "gravity_mps2", "> 0");
     r.Optional("accel_velocity", &c.accel_velocity);
@@ -190,8 +199,14 @@ SecantConfig LoadSecantConfig(config::Reader& r, const SecantConfig& defaults) {
     r.Check(c.max_iterations >= 1, "max_iterations", ">= 1");
     r.Optional("min_yaw_extent_m", &c.min_yaw_extent_m);
     r.Check(c.min_yaw_extent_m > 0.0, "min_yaw_extent_m", "> 0");
-    r.Optional("max_translation_m", &c.max_translation_m);
-    r.Check(c.max_translation_m > 0.0, "max_translation_m", "> 0");
+    r.Optional("max_along_m", &c.max_along_m);
+    r.Check(c.max_along_m > 0.0, "max_along_m", "> 0");
+    r.Optional("max_lateral_m", &c.max_lateral_m);
+    r.Check(c.max_lateral_m > 0.0, "max_lateral_m", "> 0");
+    r.Optional("max_vertical_m", &c.max_vertical_m);
+    r.Check(c.max_vertical_m > 0.0, "max_vertical_m", "> 0");
+    r.Optional("conductor_link_m", &c.conductor_link_m);
+    r.Check(c.conductor_link_m > 0.0, "conductor_link_m", "> 0");
     r.Optional("max_yaw_deg", &c.max_yaw_deg);
     r.Check(c.max_yaw_deg > 0.0, "max_yaw_deg", "> 0");
     r.Finish();

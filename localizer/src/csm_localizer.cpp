@@ -37,12 +37,17 @@ class CsmLocalizer : public Localizer {
         } else {
             MatchScan(scan, r);
         }
-        if (keyframes_ && !first_ && r.status != Status::kLost &&
-            keyframes_->Apply(frame, motion_, r)) {
+        // The velocity follows the CSM track; a key-frame correction moves the pose only (a jump
+        // fed into the velocity would drift the estimate until the next key frame).
+        const Eigen::Isometry3d T_tracked = r.T_map_lidar;
+        const bool corrected = keyframes_ && !first_ && r.status != Status::kLost &&
+                               keyframes_->Apply(frame, motion_, r);
+        first_ = false;
+        motion_.Correct(t, T_tracked);
+        if (corrected) {
+            motion_.Jump(r.T_map_lidar);
             refs_.clear();
         }
-        first_ = false;
-        motion_.Correct(t, r.T_map_lidar);
         if (r.status != Status::kLost) UpdateReference(scan, r.T_map_lidar);
         r.wall_ms = watch.ms();
         return r;

@@ -48,8 +48,11 @@ void MotionModel::AddImu(const std::vector<ImuSample>& samples) {
                    Eigen::Vector3d::Zero()};
         // Tilt correction: pull the measured specific force, less the centripetal acceleration
         // w x v of a turn at the current velocity, towards +z when not otherwise accelerating.
+        // With tilt_compensates_acceleration, less the linear acceleration too (f = a - g).
         const Eigen::Vector3d centripetal = (next.q_att * s.gyro).cross(v_map_);
-        const Eigen::Vector3d f_map = next.q_att * s.accel - centripetal;
+        const Eigen::Vector3d linear =
+            config_.tilt_compensates_acceleration ? a_lin_ : Eigen::Vector3d::Zero();
+        const Eigen::Vector3d f_map = next.q_att * s.accel - centripetal - linear;
         const double f = f_map.norm();
         if (std::abs(f - config_.gravity_mps2) < config_.tilt_accel_tolerance_mps2 && f > 0.0) {
             const Eigen::Vector3d up = f_map / f;
@@ -139,6 +142,7 @@ Eigen::Matrix3d MotionModel::Attitude(double t) const {
 
 void MotionModel::Correct(double t, const Eigen::Isometry3d& T_map_lidar) {
     const double dt = t - t_last_;
+    const Eigen::Vector3d v_before = v_map_;
     Eigen::Vector3d dv, dp;
     if (dt > 1e-6 && Integrate(t, &dv, &dp)) {
         // Accelerometer-propagated velocity, nudged by the position residual (alpha-beta).
@@ -158,6 +162,7 @@ void MotionModel::Correct(double t, const Eigen::Isometry3d& T_map_lidar) {
         w_lidar_ = (1.0 - a) * w_lidar_ + a * w;
         has_velocity_ = true;
     }
+    if (dt > 1e-6) a_lin_ = (v_map_ - v_before) / dt;
     t_last_ = t;
     T_last_ = T_map_lidar;
 }

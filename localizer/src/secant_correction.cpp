@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "secant_conductor.hpp"
 #include "spanbench/localizer/secant.hpp"
 
 namespace spanbench::localizer {
@@ -84,13 +85,22 @@ SecantCorrection EstimateSecantCorrection(const PriorMap& map,
     if (std::abs(out.yaw_rad) > config.max_yaw_deg * M_PI / 180.0) return out;
     const Eigen::Matrix3d R = Eigen::AngleAxisd(out.yaw_rad, Eigen::Vector3d::UnitZ()).matrix();
 
-    // Then translation: along the wire from the secant match, across and up from its plane.
-    std::vector<double> dx, dy, dz;
+    // Then translation: along the wire from the secant match, across and up from its plane, in
+    // the frame of the wire with the most points (the span's direction).
+    std::size_t ref = 0;
+    for (std::size_t i = 0; i < assigned.size(); ++i) {
+        if (assigned[i].size() > assigned[ref].size()) ref = i;
+    }
+    const double ref_yaw = map.wires.empty() ? 0.0 : map.wires[ref].yaw();
+    std::vector<double> along, lateral, vertical;
     for (std::size_t i = 0; i < assigned.size(); ++i) {
         const WireModel& w = map.wires[i];
-        std::vector<Eigen::Vector3d> q;
+        std::vector<Eigen::Vector3d> all;
         for (const auto& p : assigned[i])
-            q.push_back(ToPlane(w, sensor_map + R * (p - sensor_map)));
+            all.push_back(ToPlane(w, sensor_map + R * (p - sensor_map)));
+        // One conductor of a bundle, the one this map wire is (not the bundle's average).
+        const std::vector<Eigen::Vector3d> q =
+            NearestConductor(w, all, config.conductor_link_m, config.min_points);
         const std::optional<Secant> found = ExtractSecant(q, config);
         if (!found) continue;
         const Secant& secant = *found;
@@ -102,15 +112,25 @@ SecantCorrection EstimateSecantCorrection(const PriorMap& map,
         const Eigen::Vector2d shift = 0.5 * (match.e0 + match.e1 - secant.t0 - secant.t1);
         const Eigen::Vector2d d_xy =
             RotateFromWirePlane(w.yaw(), Eigen::Vector2d(w.Lateral() - mean_x, shift.x()));
-        dx.push_back(d_xy.x());
-        dy.push_back(d_xy.y());
-        dz.push_back(shift.y());
+        const Eigen::Vector2d d_ref = RotateToWirePlane(ref_yaw, d_xy);
+        lateral.push_back(d_ref.x());
+        along.push_back(d_ref.y());
+        vertical.push_back(shift.y());
         out.error_rad = std::max(out.error_rad, std::abs(match.error_rad));
         ++out.wires_matched;
     }
     if (out.wires_matched == 0) return out;
-    out.translation = Eigen::Vector3d(Median(dx), Median(dy), Median(dz));
-    out.ok = out.translation.norm() <= config.max_translation_m;
+    // Each axis is gated on its own: a pitch-biased along-span part (a·δθ) must not veto a good
+    // lateral or vertical one.
+    out.wire_frame = Eigen::Vector3d(Median(along), Median(lateral), Median(vertical));
+    out.along_ok = std::abs(out.wire_frame.x()) <= config.max_along_m;
+    out.lateral_ok = std::abs(out.wire_frame.y()) <= config.max_lateral_m;
+    out.vertical_ok = std::abs(out.wire_frame.z()) <= config.max_vertical_m;
+    const Eigen::Vector2d d_xy =
+        RotateFromWirePlane(ref_yaw, Eigen::Vector2d(out.lateral_ok ? out.wire_frame.y() : 0.0,
+                                                     out.along_ok ? out.wire_frame.x() : 0.0));
+    out.translation = Eigen::Vector3d(d_xy.x(), d_xy.y(), out.vertical_ok ? out.wire_frame.z() : 0);
+    out.ok = out.along_ok || out.lateral_ok || out.vertical_ok;
     return out;
 }
 

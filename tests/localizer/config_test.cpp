@@ -19,8 +19,8 @@ auto Fields(const CsmConfig& c) {
 }
 auto Fields(const MotionConfig& c) {
     return std::tie(c.use_imu, c.deskew, c.velocity_smoothing, c.tilt_gain,
-                    c.tilt_accel_tolerance_mps2, c.gravity_mps2, c.accel_velocity,
-                    c.accel_velocity_gain);
+                    c.tilt_accel_tolerance_mps2, c.tilt_compensates_acceleration, c.gravity_mps2,
+                    c.accel_velocity, c.accel_velocity_gain);
 }
 auto Fields(const ScanConfig& c) {
     return std::tie(c.min_range_m, c.max_range_m, c.voxel_m, c.max_points, c.min_points);
@@ -28,7 +28,8 @@ auto Fields(const ScanConfig& c) {
 auto Fields(const SecantConfig& c) {
     return std::tie(c.gate_m, c.end_margin_m, c.propagation_distance_m, c.endpoint_radius_m,
                     c.min_points, c.min_length_m, c.error_threshold_rad, c.max_iterations,
-                    c.min_yaw_extent_m, c.max_translation_m, c.max_yaw_deg);
+                    c.min_yaw_extent_m, c.max_along_m, c.max_lateral_m, c.max_vertical_m,
+                    c.max_yaw_deg, c.conductor_link_m);
 }
 auto Fields(const NdtParams& c) {
     return std::tie(c.resolution_m, c.step_size_m, c.epsilon, c.max_iterations);
@@ -63,7 +64,11 @@ bool SameConfig(const ImuCsmLocalizerConfig& a, const ImuCsmLocalizerConfig& b) 
 }
 bool SameConfig(const SecantLocalizerConfig& a, const SecantLocalizerConfig& b) {
     return SameCsmFamily(a, b) && a.keyframe_distance_m == b.keyframe_distance_m &&
-           Same(a.secant, b.secant) && Same(a.secant_scan, b.secant_scan);
+           a.tower_clearance_m == b.tower_clearance_m &&
+           a.tower_steel_radius_m == b.tower_steel_radius_m &&
+           a.tower_steel_depth_m == b.tower_steel_depth_m &&
+           a.tower_steel_min_points == b.tower_steel_min_points && Same(a.secant, b.secant) &&
+           Same(a.secant_scan, b.secant_scan);
 }
 bool SameConfig(const NdtLocalizerConfig& a, const NdtLocalizerConfig& b) {
     return SameScanToMap(a, b) && Same(a.ndt, b.ndt);
@@ -113,7 +118,12 @@ TEST(Config, ImuCsmDiffersFromCsmWhereDocumented) {
     EXPECT_EQ(imu.csm.refine_structure_radius_m, 6.0);
     EXPECT_EQ(imu.scan.voxel_m, imu.csm.resolution_m);
     const auto secant = std::get<SecantLocalizerConfig>(DefaultConfig("secant"));
-    EXPECT_TRUE(SameCsmFamily<ImuCsmLocalizerConfig>(secant, imu));  // inherited, not copied
+    // Inherited, not copied; only the tilt filter's acceleration compensation differs.
+    EXPECT_TRUE(secant.motion.tilt_compensates_acceleration);
+    EXPECT_FALSE(imu.motion.tilt_compensates_acceleration);
+    ImuCsmLocalizerConfig secant_as_imu = secant;
+    secant_as_imu.motion.tilt_compensates_acceleration = false;
+    EXPECT_TRUE(SameCsmFamily<ImuCsmLocalizerConfig>(secant_as_imu, imu));
     EXPECT_EQ(secant.secant_scan.max_range_m, 100.0);
     EXPECT_EQ(secant.secant_scan.voxel_m, 0.0);
 }

@@ -101,7 +101,8 @@ INSTANTIATE_TEST_SUITE_P(
     [](const auto& p) { return std::string(p.param.method); });
 
 TEST(Methods, SecantWithoutWiresIsImuCsm) {
-    // No wire in the map: no key frame can be corrected, so every estimate is imu_csm's.
+    // No wire in the map: no key frame can be corrected, so every estimate is imu_csm's (with
+    // secant's acceleration-compensated tilt filter).
     synthetic::FlightConfig fc;
     fc.frames = 15;
     fc.max_range_m = 32.0;
@@ -111,7 +112,9 @@ TEST(Methods, SecantWithoutWiresIsImuCsm) {
     init.T_map_lidar0 = f.groundtruth[0];
     init.v_map0 = (f.groundtruth[1].translation() - f.groundtruth[0].translation()) / 0.1;
     auto secant = MakeLocalizer(DefaultConfig("secant"), map, init);
-    auto imu_csm = MakeLocalizer(DefaultConfig("imu_csm"), map, init);
+    auto imu_csm_config = std::get<ImuCsmLocalizerConfig>(DefaultConfig("imu_csm"));
+    imu_csm_config.motion.tilt_compensates_acceleration = true;
+    auto imu_csm = MakeLocalizer(imu_csm_config, map, init);
     for (std::size_t k = 0; k < f.frames.size(); ++k) {
         const double t0 = k == 0 ? -1.0 : f.frames[k - 1].t_start + 0.1;
         const auto imu = f.ImuBetween(t0, f.frames[k].t_start + 0.1);

@@ -98,9 +98,10 @@ TEST_F(SecantOnSimulatedScans, KeyFrameCorrectionUndoesAKnownOffset) {
 
 // The whole method (Sec. V) through Localizer::process: imu_csm every frame, secant corrections
 // at key frames. The secant slope is measured in the IMU-levelled frame, so a pitch error δθ
-// reads as an along-span shift of a·δθ (≈ 26 m per degree here); key frames whose correction
-// exceeds max_translation_m are refused. At least one correction must be accepted, and the
-// span error must be no worse than imu_csm's.
+// reads as an along-span shift of a·δθ (≈ 26 m per degree here); an axis whose correction
+// exceeds its gate (max_along_m, max_lateral_m, max_vertical_m) is left out. The map here has
+// no tower points, so no key frame waits for a tower. At least one correction must be
+// accepted, and the span error must be no worse than imu_csm's.
 TEST_F(SecantOnSimulatedScans, SecantMethodCorrectsAndIsNoWorseThanImuCsmInTheSpan) {
     const localizer::PriorMap map = WiresOf(*world_);
     std::vector<loop::MethodSpec> methods;

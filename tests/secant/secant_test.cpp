@@ -131,6 +131,52 @@ TEST_P(SecantCorrectionTest, RecoversAKnownPoseOffset) {
 
 INSTANTIATE_TEST_SUITE_P(Noise, SecantCorrectionTest, ::testing::Values(0.0, 0.01));
 
+// A pitch error reads as a large along-span shift (a·δθ); it must not veto the lateral and
+// vertical corrections, which the along-span gate does not concern.
+TEST(SecantGate, LateralCorrectionAcceptedDespiteALargeAlongSpanPart) {
+    const TrueWire w;
+    PriorMap map;
+    map.wires.push_back(FitTrueWire(w));
+    const Eigen::Vector3d sensor = w.Point(150.0, -15.0) - Eigen::Vector3d(0, 0, 5.0);
+    const Eigen::Vector3d u(std::cos(w.heading), std::sin(w.heading), 0.0);
+    const Eigen::Vector3d n(-u.y(), u.x(), 0.0);
+    const Eigen::Vector3d across = 1.0 * n + 0.3 * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d t_err = 6.0 * u + across;  // 6 m along: beyond the 3 m gate
+    std::vector<Eigen::Vector3d> predicted;
+    for (double s0 : {95.0, 140.0, 205.0})
+        for (int i = 0; i < 6; ++i) predicted.push_back(w.Point(s0 + 0.3 * i) + t_err);
+    SecantConfig cfg;
+    cfg.propagation_distance_m = 80.0;
+    const SecantCorrection c = EstimateSecantCorrection(map, predicted, sensor + t_err, cfg);
+    ASSERT_TRUE(c.ok);
+    EXPECT_NEAR((c.translation + across).norm(), 0.0, 0.02) << c.translation.transpose();
+}
+
+// A twin bundle, 0.4 m apart side by side; the map wire is fitted to one sub-conductor. Each
+// map wire takes its own conductor's points: averaging the two put the pose 0.2 m off.
+TEST(SecantBundle, EachMapWireTakesItsOwnSubConductor) {
+    const TrueWire w;
+    PriorMap map;
+    map.wires.push_back(FitTrueWire(w));
+    const Eigen::Vector3d sensor = w.Point(150.0, -15.0) - Eigen::Vector3d(0, 0, 5.0);
+    const Eigen::Vector3d n(-std::sin(w.heading), std::cos(w.heading), 0.0);
+    const Eigen::Vector3d t_err = 0.1 * n + Eigen::Vector3d(0.5, 0.5, 0.1);
+    std::vector<Eigen::Vector3d> predicted;
+    for (double s0 : {95.0, 140.0, 205.0}) {
+        for (int i = 0; i < 6; ++i) {
+            for (double lateral : {0.0, 0.4}) {
+                predicted.push_back(w.Point(s0 + 0.3 * i, lateral) + t_err);
+            }
+        }
+    }
+    SecantConfig cfg;
+    cfg.propagation_distance_m = 80.0;
+    const SecantCorrection c = EstimateSecantCorrection(map, predicted, sensor + t_err, cfg);
+    ASSERT_TRUE(c.ok);
+    EXPECT_NEAR(n.dot(c.translation + t_err), 0.0, 0.02) << c.translation.transpose();
+    EXPECT_NEAR((c.translation + t_err).norm(), 0.0, 0.05) << c.translation.transpose();
+}
+
 TEST(Secant, NoWireNoCorrection) {
     const TrueWire w;
     PriorMap map;

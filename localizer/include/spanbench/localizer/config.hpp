@@ -94,9 +94,21 @@ struct ImuCsmLocalizerConfig {
 };
 
 /// secant, the paper's combined method (Sec. V): imu_csm every frame; key frames every
-/// keyframe_distance_m travelled get the secant-slope correction against the map's wires.
+/// keyframe_distance_m travelled (since the last attempt) get the secant-slope correction
+/// against the map's wires, except within tower_clearance_m (horizontal) of a tower.
+/// Its tilt filter compensates the linear acceleration (imu_csm's, the baseline, does not).
 struct SecantLocalizerConfig : ImuCsmLocalizerConfig {
+    SecantLocalizerConfig() { motion.tilt_compensates_acceleration = true; }
     double keyframe_distance_m = 10.0;
+    /// Near a tower the wires end in insulators and jumpers and CSM has the tower's steel: the
+    /// paper's key frames serve the span (areas B and D of Sec. V).
+    double tower_clearance_m = 40.0;
+    /// A wire end is on a tower when at least tower_steel_min_points map points lie within
+    /// tower_steel_radius_m of it horizontally, tower_steel_depth_m to twice that below it:
+    /// the tower's body (a fragment's end mid-span has air below, down to the ground clearance).
+    double tower_steel_radius_m = 8.0;
+    double tower_steel_depth_m = 8.0;
+    int tower_steel_min_points = 20;
     SecantConfig secant;
     ScanConfig secant_scan = defaults::SecantScan();
 };

@@ -17,6 +17,9 @@ struct MotionConfig {
     double tilt_gain = 0.0002;  ///< complementary-filter gain per IMU sample (25 s at 200 Hz):
                                 ///< forward acceleration tilts the apparent vertical
     double tilt_accel_tolerance_mps2 = 0.5;  ///< use accel only when |f| is this close to g
+    /// The tilt reference is the specific force less the linear acceleration estimated from
+    /// the velocity estimate's change (f - a = g): speed ramps then do not tilt the vertical.
+    bool tilt_compensates_acceleration = false;
     double gravity_mps2 = 9.80665;
     /// With use_imu: the velocity is propagated by the accelerometer (gravity removed with the
     /// tilt-corrected attitude) and the translation predicted by integrating it twice; each
@@ -43,6 +46,9 @@ class MotionModel {
     Eigen::Matrix3d Attitude(double t) const;
     /// Sets the estimate at time t; updates the velocity.
     void Correct(double t, const Eigen::Isometry3d& T_map_lidar);
+    /// Moves the estimate at last_time() to T_map_lidar (a key-frame correction after Correct):
+    /// the pose jumps, the velocity and angular rate stay as they were.
+    void Jump(const Eigen::Isometry3d& T_map_lidar) { T_last_ = T_map_lidar; }
 
     double last_time() const { return t_last_; }
     const Eigen::Isometry3d& last_pose() const { return T_last_; }
@@ -71,6 +77,7 @@ class MotionModel {
     Eigen::Isometry3d T_last_;
     Eigen::Vector3d v_map_ = Eigen::Vector3d::Zero();    ///< [m/s]
     Eigen::Vector3d w_lidar_ = Eigen::Vector3d::Zero();  ///< [rad/s], lidar frame
+    Eigen::Vector3d a_lin_ = Eigen::Vector3d::Zero();    ///< dv/dt of the last Correct [m/s^2]
     bool has_velocity_;
 };
 

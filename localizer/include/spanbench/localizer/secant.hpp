@@ -22,8 +22,17 @@ struct SecantConfig {
     double error_threshold_rad = 1e-6;     ///< E_T of the bisection on Eq. (11)
     int max_iterations = 64;
     double min_yaw_extent_m = 30.0;  ///< a line this long also corrects the yaw
-    double max_translation_m = 3.0;  ///< larger corrections are taken as a failed match
-    double max_yaw_deg = 2.0;        ///< larger yaw corrections likewise
+    /// Per-axis gates in the wires' frame: an axis whose correction is larger is taken as a
+    /// failed match and left alone; the others apply. Along the span a pitch error δθ reads as
+    /// a·δθ (a = catenary parameter, ≈ 26 m per degree), across and up it does not.
+    double max_along_m = 3.0;
+    double max_lateral_m = 3.0;
+    double max_vertical_m = 3.0;
+    double max_yaw_deg = 2.0;  ///< larger yaw corrections: no correction at all
+    /// Sub-conductors of a bundle are ≥ 0.3 m apart: points of one line whose offsets from the
+    /// map curve lie within this of each other belong to one conductor; each map wire takes the
+    /// conductor nearest to it, not the bundle's average.
+    double conductor_link_m = 0.12;
 };
 
 /// A secant in a wire's vertical plane: end points (y', z) ordered by y', Eq. (8)–(9).
@@ -59,8 +68,13 @@ std::optional<Secant> ExtractSecant(const std::vector<Eigen::Vector3d>& points_p
 
 /// The correction a scan's wires ask of a predicted pose.
 struct SecantCorrection {
+    /// At least one axis passed its gate.
     bool ok = false;
     Eigen::Vector3d translation = Eigen::Vector3d::Zero();  ///< add to the predicted position
+    /// The measured correction (along, lateral, vertical) in the wires' frame, and which axes
+    /// passed their gates (only those are in `translation`).
+    Eigen::Vector3d wire_frame = Eigen::Vector3d::Zero();
+    bool along_ok = false, lateral_ok = false, vertical_ok = false;
     double yaw_rad = 0.0;  ///< rotate the predicted pose by this about the sensor (z axis)
     int wires_matched = 0;
     double error_rad = 0.0;  ///< largest Eq. (11) error of the matched secants

@@ -10,8 +10,14 @@
 namespace spanbench::localizer {
 
 struct WireFitConfig {
-    double error_threshold_m = 0.1;  ///< E_T: stop raising the degree once S < E_T (Sec. V)
-    int max_degree = 9;              ///< 10 coefficients = 120 bytes, the paper's upper bound
+    /// The degree stops rising once the RMS deviation S (Eq. (4)) is below this [m]. It is the
+    /// paper's E_T in role only: Sec. III-B fits with E_T = 0.001; 0.1 is the value Sec. V
+    /// lists among its parameters (without saying which threshold). Scanned wires carry
+    /// centimetres of range noise, so S levels off far above 1 mm: with 0.001 only the
+    /// convergence test below would ever stop the degree. Fits of exact curves (tests) pass
+    /// a smaller value.
+    double error_threshold_m = 0.1;
+    int max_degree = 9;  ///< 10 coefficients = 120 bytes, the paper's upper bound
     /// Also stop when one more degree lowers S by less than this fraction (S has converged:
     /// with sensor noise S levels off at the noise, above a small E_T).
     double min_relative_gain = 0.02;
