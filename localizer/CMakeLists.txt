@@ -27,10 +27,12 @@ add_library(spanbench_localizer SHARED
   src/secant_localizer.cpp
   src/secant_match.cpp
   src/types.cpp
+  src/wire_bundle.cpp
   src/wire_candidates.cpp
   src/wire_clustering.cpp
   src/wire_fit.cpp
   src/wire_model.cpp
+  src/wire_span.cpp
 )
 add_library(spanbench::localizer ALIAS spanbench_localizer)
 target_include_directories(spanbench_localizer PUBLIC

@@ -12,14 +12,23 @@ min_neighbours: 2
 max_neighbours: 1000
 min_linearity: 0.8
 max_inclination_deg: 40.0
-cluster_radius_m: 0.25
-merge_lateral_m: 0.15
+cluster_radius_m: 0.6       # > bundle spacing: one group per phase, split in wire_bundle.cpp
+merge_lateral_m: 0.5
 merge_height_m: 0.1        # RMS of one quadratic through group + fragment
 merge_gap_m: 150.0
+bundle_min_spacing_m: 0.25 # sub-conductor peaks in the cross-section at least this far apart
+bundle_min_peak: 0.25      # with at least this fraction of the highest peak
 min_wire_points: 30
 min_wire_length_m: 20.0
 fit:
   error_threshold_m: 0.1   # E_T (Sec. V)
   max_degree: 9            # 10 coefficients = 120 bytes
   min_relative_gain: 0.02
+tower_reach_m: 15.0        # a conductor hangs from tower to tower: in line within the arms' reach,
+min_span_fraction: 0.5     # covering half the span at least,
+min_sag_ratio: 0.01        # with a = span / (8 sag) for a sag ratio in [min, max]
+max_sag_ratio: 0.06
+min_catenary_m: 500.0      # and a >= this whatever the span (a strung conductor)
 tower_voxel_m: 0.3
+content: full              # paper: tower points + wires (Sec. III); full: + ground, trees, residue
+min_tower_point_height_m: 1.0  # paper: tower points this far above the ground (as the columns)

@@ -269,12 +269,31 @@ MapBuildConfig LoadMapBuildConfig(config::Reader& r) {
     positive("merge_height_m", &c.merge_height_m);
     r.Optional("merge_gap_m", &c.merge_gap_m);
     r.Check(c.merge_gap_m >= 0.0, "merge_gap_m", ">= 0");
+    positive("bundle_min_spacing_m", &c.bundle_min_spacing_m);
+    r.Optional("bundle_min_peak", &c.bundle_min_peak);
+    r.Check(c.bundle_min_peak > 0.0 && c.bundle_min_peak <= 1.0, "bundle_min_peak", "in (0, 1]");
     r.Optional("min_wire_points", &c.min_wire_points);
     r.Check(c.min_wire_points >= 12, "min_wire_points", ">= 12");
     positive("min_wire_length_m", &c.min_wire_length_m);
     config::Reader fit = r.Child("fit");
     c.fit = LoadWireFitConfig(fit);
+    r.Optional("tower_reach_m", &c.tower_reach_m);
+    r.Check(c.tower_reach_m >= 0.0, "tower_reach_m", ">= 0");
+    r.Optional("min_span_fraction", &c.min_span_fraction);
+    r.Check(c.min_span_fraction >= 0.0 && c.min_span_fraction <= 1.0, "min_span_fraction",
+            "in [0, 1]");
+    positive("min_sag_ratio", &c.min_sag_ratio);
+    r.Optional("max_sag_ratio", &c.max_sag_ratio);
+    r.Check(c.max_sag_ratio > c.min_sag_ratio && c.max_sag_ratio < 0.5, "max_sag_ratio",
+            "in (min_sag_ratio, 0.5)");
+    r.Optional("min_catenary_m", &c.min_catenary_m);
+    r.Check(c.min_catenary_m >= 0.0, "min_catenary_m", ">= 0");
     positive("tower_voxel_m", &c.tower_voxel_m);
+    std::string content = MapContentName(c.content);
+    r.Optional("content", &content);
+    r.Check(ParseMapContent(content, &c.content), "content", "paper or full");
+    r.Optional("min_tower_point_height_m", &c.min_tower_point_height_m);
+    r.Check(c.min_tower_point_height_m >= 0.0, "min_tower_point_height_m", ">= 0");
     r.Finish();
     return c;
 }

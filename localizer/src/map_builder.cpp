@@ -5,6 +5,32 @@
 #include "spanbench/localizer/cloud.hpp"
 
 namespace spanbench::localizer {
+namespace {
+
+bool Inside(const TowerBox& b, const Eigen::Vector3f& p) {
+    return (p.array() >= b.min.array()).all() && (p.array() <= b.max.array()).all();
+}
+
+// The cloud beside the wires: every other point (full), or the towers' points above the
+// ground (paper, Sec. III: the tower cloud without ground, trees and residue).
+std::vector<Eigen::Vector3f> MapCloud(const std::vector<Eigen::Vector3f>& points,
+                                      const std::vector<float>& height, const MapBuildResult& r,
+                                      const MapBuildConfig& c) {
+    std::vector<Eigen::Vector3f> rest;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        if (r.is_wire[i]) continue;
+        if (c.content == MapContent::kPaper) {
+            if (height[i] < c.min_tower_point_height_m) continue;
+            bool tower = false;
+            for (const TowerBox& b : r.map.tower_boxes) tower = tower || Inside(b, points[i]);
+            if (!tower) continue;
+        }
+        rest.push_back(points[i]);
+    }
+    return VoxelDownsample(rest, c.tower_voxel_m);
+}
+
+}  // namespace
 
 MapBuildResult BuildPriorMap(const std::vector<Eigen::Vector3f>& points, const MapBuildConfig& c) {
     MapBuildResult out;
@@ -12,33 +38,49 @@ MapBuildResult BuildPriorMap(const std::vector<Eigen::Vector3f>& points, const M
     out.wire_index.assign(points.size(), -1);
     const std::vector<float> height = HeightAboveGround(points, c);
     const TowerMask mask(points, height, c);
+    const std::vector<TowerBox> boxes = mask.Boxes();
+    std::vector<int> box_used(boxes.size(), -1);  // -> index into map.tower_boxes
     const std::vector<std::uint8_t> candidate = WireCandidates(points, height, mask, c);
-    for (const std::vector<int>& group : ClusterWires(points, candidate, mask, c)) {
-        if (int(group.size()) < c.min_wire_points) {
-            ++out.rejected_clusters;
-            continue;
-        }
+    const auto fit = [&](const std::vector<int>& group, WireFitResult* f) {
+        if (int(group.size()) < c.min_wire_points) return false;
         std::vector<Eigen::Vector3d> pts;
         for (int i : group) pts.push_back(points[i].cast<double>());
-        const WireFitResult fit = FitWire(pts, c.fit);  // Eq. (1)-(7)
-        if (!fit.ok || fit.model.curve_b.x() - fit.model.curve_a.x() < c.min_wire_length_m) {
+        *f = FitWire(pts, c.fit);  // Eq. (1)-(7)
+        return f->ok && f->model.curve_b.x() - f->model.curve_a.x() >= c.min_wire_length_m;
+    };
+    for (const std::vector<int>& bundle : ClusterWires(points, candidate, mask, c)) {
+        WireFitResult f;
+        if (!fit(bundle, &f)) {
             ++out.rejected_clusters;
             continue;
         }
-        for (int i : group) {
-            out.is_wire[i] = 1;
-            out.wire_index[i] = int(out.map.wires.size());
+        for (const std::vector<int>& group : SplitBundle(points, bundle, f.model, c)) {
+            if (!fit(group, &f)) {
+                ++out.rejected_clusters;
+                continue;
+            }
+            const std::pair<int, int> towers = SpannedTowers(f.model, boxes, c);
+            if (towers.first < 0 && towers.second < 0) {
+                ++out.rejected_fragments;
+                continue;
+            }
+            for (int b : {towers.first, towers.second}) {
+                if (b < 0 || box_used[b] >= 0) continue;
+                box_used[b] = int(out.map.tower_boxes.size());
+                out.map.tower_boxes.push_back(boxes[b]);
+            }
+            for (int i : group) {
+                out.is_wire[i] = 1;
+                out.wire_index[i] = int(out.map.wires.size());
+            }
+            out.wire_points += group.size();
+            out.map.wires.push_back(f.model);
         }
-        out.wire_points += group.size();
-        out.map.wires.push_back(fit.model);
     }
     out.raw_wire_bytes = 12 * out.wire_points;
-    std::vector<Eigen::Vector3f> rest;
-    for (std::size_t i = 0; i < points.size(); ++i) {
-        if (!out.is_wire[i]) rest.push_back(points[i]);
-    }
-    out.map.towers = VoxelDownsample(rest, c.tower_voxel_m);
+    out.map.towers = MapCloud(points, height, out, c);
     out.map.voxel_m = c.tower_voxel_m;
+    out.map.content = c.content;
     return out;
 }
 

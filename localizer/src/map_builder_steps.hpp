@@ -24,11 +24,14 @@ class TowerMask {
     /// True when the straight XY segment a-b passes through a tower at `height`.
     bool Crosses(const Eigen::Vector2f& a, const Eigen::Vector2f& b, float height) const;
     int towers() const { return static_cast<int>(boxes_.size()); }
+    /// Each box in world coordinates: footprint with the margin, from ground to highest point.
+    std::vector<TowerBox> Boxes() const;
 
   private:
     struct Box {
         Eigen::Vector4f xy;  ///< x_min, y_min, x_max, y_max [m]
         float top;           ///< height above ground [m], with the margin
+        Eigen::Vector2f z;   ///< lowest ground and highest point, world [m]
     };
     std::vector<Box> boxes_;
 };
@@ -42,5 +45,19 @@ std::vector<std::uint8_t> WireCandidates(const std::vector<Eigen::Vector3f>& poi
 std::vector<std::vector<int>> ClusterWires(const std::vector<Eigen::Vector3f>& points,
                                            const std::vector<std::uint8_t>& candidate,
                                            const TowerMask& mask, const MapBuildConfig& config);
+
+/// The sub-conductors of a bundle clustered as one group, each its own group (one group when
+/// the cross-section shows one conductor).
+std::vector<std::vector<int>> SplitBundle(const std::vector<Eigen::Vector3f>& points,
+                                          const std::vector<int>& group, const WireModel& wire,
+                                          const MapBuildConfig& config);
+
+/// Sec. III's physics of a conductor for a fitted wire: it hangs from a tower (a box rising
+/// above its end, in line with it), covers at least `min_span_fraction` of the span (tower to
+/// tower; to the wire's far end when the far tower is outside the data), and its catenary
+/// parameter a = 1 / z'' (Eq. (3) in u: z'' = 8 alpha_2 / L^2) lies within span / (8 sag) for
+/// the allowed sag ratios. Returns the box index at each end (-1: none), or {-1, -1}.
+std::pair<int, int> SpannedTowers(const WireModel& wire, const std::vector<TowerBox>& boxes,
+                                  const MapBuildConfig& config);
 
 }  // namespace spanbench::localizer

@@ -46,9 +46,16 @@ TowerMask::TowerMask(const std::vector<Eigen::Vector3f>& points, const std::vect
                      const MapBuildConfig& c) {
     // Occupied height bins per column, counted from 1 m above ground.
     std::map<Cell, std::vector<bool>> bins;
+    std::map<Cell, Eigen::Vector2f> z_range;  // column -> (ground, highest point) [m]
     for (std::size_t i = 0; i < points.size(); ++i) {
         if (height[i] < 1.0f) continue;
-        auto& b = bins[CellOf(points[i].x(), points[i].y(), c.column_cell_m)];
+        const Cell cell = CellOf(points[i].x(), points[i].y(), c.column_cell_m);
+        const Eigen::Vector2f z(points[i].z() - height[i], points[i].z());
+        const auto [it, fresh] = z_range.emplace(cell, z);
+        if (!fresh)
+            it->second =
+                Eigen::Vector2f(std::min(it->second[0], z[0]), std::max(it->second[1], z[1]));
+        auto& b = bins[cell];
         const std::size_t k = std::size_t((height[i] - 1.0f) / c.column_bin_m);
         if (b.size() <= k) b.resize(k + 1, false);
         b[k] = true;
@@ -73,7 +80,8 @@ TowerMask::TowerMask(const std::vector<Eigen::Vector3f>& points, const std::vect
         if (seen[start]) continue;
         std::vector<Cell> stack{start};
         seen[start] = true;
-        Box box{Eigen::Vector4f(1e30f, 1e30f, -1e30f, -1e30f), 0.0f};
+        Box box{Eigen::Vector4f(1e30f, 1e30f, -1e30f, -1e30f), 0.0f,
+                Eigen::Vector2f(1e30f, -1e30f)};
         while (!stack.empty()) {
             const Cell k = stack.back();
             stack.pop_back();
@@ -83,6 +91,8 @@ TowerMask::TowerMask(const std::vector<Eigen::Vector3f>& points, const std::vect
             r[2] = std::max(r[2], float((k.first + 1) * c.column_cell_m));
             r[3] = std::max(r[3], float((k.second + 1) * c.column_cell_m));
             box.top = std::max(box.top, filled.at(k));
+            box.z[0] = std::min(box.z[0], z_range.at(k)[0]);
+            box.z[1] = std::max(box.z[1], z_range.at(k)[1]);
             for (int dx = -1; dx <= 1; ++dx)
                 for (int dy = -1; dy <= 1; ++dy) {
                     const Cell n{k.first + dx, k.second + dy};
@@ -97,6 +107,15 @@ TowerMask::TowerMask(const std::vector<Eigen::Vector3f>& points, const std::vect
         box.top += m;
         boxes_.push_back(box);
     }
+}
+
+std::vector<TowerBox> TowerMask::Boxes() const {
+    std::vector<TowerBox> out;
+    for (const Box& b : boxes_) {
+        out.push_back(
+            {Eigen::Vector3f(b.xy[0], b.xy[1], b.z[0]), Eigen::Vector3f(b.xy[2], b.xy[3], b.z[1])});
+    }
+    return out;
 }
 
 bool TowerMask::Contains(float x, float y, float height) const {

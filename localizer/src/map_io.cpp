@@ -1,4 +1,6 @@
 // map.yaml + towers.pcd: the prior map on disk (DESIGN.md "Data on disk"), loaded back exactly.
+#include "spanbench/localizer/map_io.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -8,7 +10,6 @@
 #include "spanbench/common/config_reader.hpp"
 #include "spanbench/common/yaml_number.hpp"
 #include "spanbench/localizer/prior_map.hpp"
-#include "spanbench/localizer/map_io.hpp"
 
 namespace spanbench::localizer {
 namespace {
@@ -30,6 +31,15 @@ Eigen::Matrix<float, N, 1> ReadVec(config::Reader& r, const std::string& key) {
     Eigen::Matrix<float, N, 1> out;
     for (int i = 0; i < N; ++i) out[i] = v[i];
     return out;
+}
+
+TowerBox ReadBox(config::Reader& r) {
+    TowerBox b;
+    b.min = ReadVec<3>(r, "min");
+    b.max = ReadVec<3>(r, "max");
+    r.Check((b.max.array() >= b.min.array()).all(), "max", ">= min in x, y and z");
+    r.Finish();
+    return b;
 }
 
 WireModel ReadWire(config::Reader& r) {
@@ -63,10 +73,15 @@ void SaveMap(const PriorMap& map, const std::string& dir) {
     std::ostringstream y;
     y << "# spanbench prior map: parametric wires (Sec. III-B) + voxelized tower/terrain cloud\n"
       << "schema: spanbench.map/1\n"
+      << "content: " << MapContentName(map.content) << "\n"
       << "voxel_m: " << Num(map.voxel_m) << "\n"
       << "towers: towers.pcd\n"
       << "tower_points: " << map.towers.size() << "\n"
-      << "wires:\n";
+      << "tower_boxes:" << (map.tower_boxes.empty() ? " []" : "") << "\n";
+    for (const TowerBox& b : map.tower_boxes) {
+        y << "  - {min: " << List(b.min) << ", max: " << List(b.max) << "}\n";
+    }
+    y << "wires:\n";
     for (const WireModel& w : map.wires) {
         y << "  - coefficients: " << List(w.coefficients) << "\n"
           << "    end_a: " << List(w.end_a) << "\n"
@@ -88,10 +103,14 @@ PriorMap LoadMap(const std::string& dir) {
     std::string schema, towers;
     r.Required("schema", &schema);
     r.Check(schema == "spanbench.map/1", "schema", "spanbench.map/1");
+    std::string content;
+    r.Required("content", &content);
+    r.Check(ParseMapContent(content, &map.content), "content", "paper or full");
     r.Required("voxel_m", &map.voxel_m);
     r.Required("towers", &towers);
     long long tower_points = 0;
     r.Required("tower_points", &tower_points);
+    for (config::Reader& b : r.ChildList("tower_boxes")) map.tower_boxes.push_back(ReadBox(b));
     for (config::Reader& w : r.ChildList("wires")) map.wires.push_back(ReadWire(w));
     r.Finish();
     try {

@@ -48,6 +48,16 @@ std::vector<Eigen::Vector3d> WireModel::Sample(double spacing_m) const {
     return out;
 }
 
+const char* MapContentName(MapContent content) {
+    return content == MapContent::kPaper ? "paper" : "full";
+}
+
+bool ParseMapContent(const std::string& name, MapContent* content) {
+    if (name != "paper" && name != "full") return false;
+    *content = name == "paper" ? MapContent::kPaper : MapContent::kFull;
+    return true;
+}
+
 std::vector<Eigen::Vector3f> PriorMap::Cloud(double wire_spacing_m) const {
     std::vector<Eigen::Vector3f> out = towers;
     for (const WireModel& w : wires) {

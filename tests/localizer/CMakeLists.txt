@@ -14,5 +14,5 @@ add_test(NAME localizer_install_outside_project
 
 # Closed loop on simulated flights (links sim and worlds; the library itself does not).
 spanbench_add_test(localizer_sim_test
-  SOURCES sim_loop_test.cpp
+  SOURCES sim_loop_test.cpp map_worlds_test.cpp
   LIBS spanbench_loop)

@@ -58,10 +58,54 @@ TEST(MapBuilder, ReconstructionBridgesTheMissingSection) {
     EXPECT_LT(max_err, 0.1);  // E_T of Sec. V
 }
 
+// A loose piece of a wire with the wrong sag (a = 300 m, 60 m long) in mid-span: fitted, but
+// it hangs from no tower, so it is a fragment, not a conductor.
+TEST(MapBuilder, RejectsFragmentsThatHangFromNoTower) {
+    test::Corridor c = test::MakeCorridor(4);
+    const std::size_t before = BuildPriorMap(c.points, MapBuildConfig{}).map.wires.size();
+    const test::CorridorWire loose{0.0, 25.0, 170.0, 230.0, 300.0};
+    for (double y = loose.y0; y < loose.y1; y += 0.25) {
+        c.points.emplace_back(float(loose.x), float(y), float(loose.Z(y)));
+        c.is_wire.push_back(1);
+    }
+    const MapBuildResult r = BuildPriorMap(c.points, MapBuildConfig{});
+    EXPECT_EQ(r.map.wires.size(), before);
+    EXPECT_EQ(r.map.wires.size(), c.wires.size());
+    EXPECT_GE(r.rejected_fragments, 1);
+    for (const WireModel& w : r.map.wires) EXPECT_GT(std::abs(w.Lateral()), 3.0);
+}
+
+// paper: the towers' points without ground (Sec. III); full: everything that is not a wire.
+TEST(MapBuilder, PaperContentKeepsTowersOnly) {
+    const test::Corridor c = test::MakeCorridor(5);
+    MapBuildConfig paper;
+    paper.content = MapContent::kPaper;
+    const MapBuildResult full = BuildPriorMap(c.points, MapBuildConfig{});
+    const MapBuildResult r = BuildPriorMap(c.points, paper);
+    EXPECT_EQ(r.map.content, MapContent::kPaper);
+    EXPECT_EQ(r.map.wires.size(), full.map.wires.size());
+    for (float y : {0.0f, 400.0f, 800.0f}) {  // every tower of the corridor in a 40 m box
+        bool boxed = false;
+        for (const TowerBox& b : r.map.tower_boxes) {
+            boxed = boxed || (b.min.y() <= y && b.max.y() >= y && b.max.z() - b.min.z() > 35.0f);
+        }
+        EXPECT_TRUE(boxed) << y;
+    }
+    for (const TowerBox& b : r.map.tower_boxes) EXPECT_LT(b.max.x() - b.min.x(), 20.0f);
+    EXPECT_LT(r.map.towers.size(), full.map.towers.size() / 2);
+    for (const Eigen::Vector3f& p : r.map.towers) {
+        EXPECT_LE(std::abs(p.x()), 10.0f);  // tower body and arms: no ground around them
+        EXPECT_GT(p.z() - 0.01f * p.y() - 0.3f * std::sin(p.x() / 7.0f), 0.2f);
+    }
+}
+
 TEST(MapBuilder, SavesAndLoadsExactly) {
     const test::Corridor c = test::MakeCorridor(3);
-    const MapBuildResult r = BuildPriorMap(c.points, MapBuildConfig{});
+    MapBuildConfig config;
+    config.content = MapContent::kPaper;
+    const MapBuildResult r = BuildPriorMap(c.points, config);
     ASSERT_FALSE(r.map.wires.empty());
+    ASSERT_FALSE(r.map.tower_boxes.empty());
     const std::string dir = testing::TempDir() + "/spanbench_map_roundtrip";
     std::filesystem::remove_all(dir);
     SaveMap(r.map, dir);
@@ -70,6 +114,12 @@ TEST(MapBuilder, SavesAndLoadsExactly) {
     EXPECT_EQ(m.voxel_m, r.map.voxel_m);
     ASSERT_EQ(m.towers.size(), r.map.towers.size());
     for (std::size_t i = 0; i < m.towers.size(); ++i) EXPECT_EQ(m.towers[i], r.map.towers[i]);
+    EXPECT_EQ(m.content, MapContent::kPaper);
+    ASSERT_EQ(m.tower_boxes.size(), r.map.tower_boxes.size());
+    for (std::size_t i = 0; i < m.tower_boxes.size(); ++i) {
+        EXPECT_EQ(m.tower_boxes[i].min, r.map.tower_boxes[i].min);
+        EXPECT_EQ(m.tower_boxes[i].max, r.map.tower_boxes[i].max);
+    }
     for (std::size_t i = 0; i < m.wires.size(); ++i) {
         const WireModel &a = m.wires[i], &b = r.map.wires[i];
         EXPECT_EQ(a.coefficients, b.coefficients);
@@ -104,6 +154,28 @@ TEST(MapBuilder, LoadRejectsBadMapWithFileLineKey) {
         EXPECT_EQ(e.key(), "wires[0].bytes");
         EXPECT_GT(e.line(), 1);
     }
+}
+
+TEST(MapBuilder, LoadRejectsUnknownContent) {
+    const std::string dir = testing::TempDir() + "/spanbench_map_bad_content";
+    std::filesystem::create_directories(dir);
+    SaveMap(PriorMap{}, dir);
+    {
+        std::ifstream in(dir + "/map.yaml");
+        std::string text((std::istreambuf_iterator<char>(in)), {});
+        text.replace(text.find("content: full"), 13, "content: most");
+        std::ofstream(dir + "/map.yaml") << text;
+    }
+    try {
+        LoadMap(dir);
+        FAIL() << "expected a ConfigError";
+    } catch (const config::ConfigError& e) {
+        EXPECT_EQ(e.key(), "content");
+    }
+    config::Reader r = config::Reader::FromString("content: paper\n", "m.yaml");
+    EXPECT_EQ(LoadMapBuildConfig(r).content, MapContent::kPaper);
+    config::Reader bad = config::Reader::FromString("content: towers\n", "m.yaml");
+    EXPECT_THROW(LoadMapBuildConfig(bad), config::ConfigError);
 }
 
 TEST(MapBuilder, UnknownConfigKeyIsAnError) {

@@ -10,12 +10,12 @@
 #include "commands.hpp"
 #include "spanbench/common/config_reader.hpp"
 #include "spanbench/localizer/config_yaml.hpp"
+#include "spanbench/localizer/map_io.hpp"
 #include "spanbench/loop/map.hpp"
 #include "spanbench/sim/recorder.hpp"
 #include "spanbench/sim/recording.hpp"
 #include "spanbench/worlds/generator.hpp"
 #include "spanbench/worlds/world_io.hpp"
-#include "spanbench/localizer/map_io.hpp"
 
 namespace spanbench::cli {
 namespace {
@@ -33,7 +33,7 @@ std::unique_ptr<sim::FlightReader> OpenFlight(const std::string& dir) {
 int RunMap(int argc, char** argv) {
     const Args args(argc, argv,
                     {"world", "flight", "out", "config", "map-noise-m", "map-noise-deg", "seed",
-                     "frames", "threads", "mapping-flight", "sensor", "imu"},
+                     "frames", "threads", "mapping-flight", "sensor", "imu", "content"},
                     {"record"});
     if (args.help()) {
         std::cout
@@ -41,10 +41,11 @@ int RunMap(int argc, char** argv) {
                "         [--config configs/localizer/map.yaml] [--map-noise-m 0.02]\n"
                "         [--map-noise-deg 0.05] [--seed N] [--frames N] [--threads N]\n"
                "         [--mapping-flight configs/flights/mapping.yaml] [--sensor ..] [--imu ..]\n"
-               "         [--record]\n"
+               "         [--content paper|full] [--record]\n"
                "--world flies a mapping flight in memory (--record also writes it to\n"
                "OUT/mapping_flight); --flight uses a recorded one. Writes OUT/map.yaml,\n"
-               "OUT/towers.pcd and OUT/map_stats.json.\n";
+               "OUT/towers.pcd and OUT/map_stats.json. --content (default: the config's)\n"
+               "paper keeps tower points + fitted wires, full also ground, trees, residue.\n";
         return 0;
     }
     if (args.Has("world") == args.Has("flight")) throw UsageError("give one of --world, --flight");
@@ -53,6 +54,10 @@ int RunMap(int argc, char** argv) {
     loop::MapOptions o;
     config::Reader r = config::Reader::FromFile(args.Get("config", "configs/localizer/map.yaml"));
     o.build = localizer::LoadMapBuildConfig(r);
+    if (args.Has("content") &&
+        !localizer::ParseMapContent(args.Get("content", ""), &o.build.content)) {
+        throw UsageError("--content must be paper or full");
+    }
     o.noise_m = args.GetDouble("map-noise-m", o.noise_m);
     o.noise_deg = args.GetDouble("map-noise-deg", o.noise_deg);
     if (o.noise_m < 0 || o.noise_deg < 0) throw UsageError("map noise must be >= 0");
@@ -94,11 +99,13 @@ int RunMap(int argc, char** argv) {
     loop::SaveMapResult(map, out);
     const loop::MapStats& s = map.stats;
     std::printf(
-        "map: %zu wires (<= %d B each) from %zu wire points (%zu B raw); %zu tower/terrain "
-        "points; separation P %.3f R %.3f; bridged %d sections (%.0f m), max error %.3f m\n",
-        s.wires, s.bytes_per_wire_max, s.wire_points, s.raw_wire_cloud_bytes, s.tower_points,
-        s.separation.precision, s.separation.recall, s.reconstruction.bridged_sections,
-        s.reconstruction.bridged_length_m, s.reconstruction.bridged_error_max_m);
+        "map (%s): %zu wires (<= %d B each) from %zu wire points (%zu B raw); %zu tower/terrain "
+        "points; %d fragments rejected; separation P %.3f R %.3f; bridged %d sections (%.0f m), "
+        "max error %.3f m\n",
+        localizer::MapContentName(s.content), s.wires, s.bytes_per_wire_max, s.wire_points,
+        s.raw_wire_cloud_bytes, s.tower_points, s.rejected_fragments, s.separation.precision,
+        s.separation.recall, s.reconstruction.bridged_sections, s.reconstruction.bridged_length_m,
+        s.reconstruction.bridged_error_max_m);
     return 0;
 }
 

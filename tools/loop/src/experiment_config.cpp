@@ -2,8 +2,8 @@
 #include <cctype>
 #include <filesystem>
 
-#include "spanbench/loop/experiment.hpp"
 #include "spanbench/common/config_reader.hpp"
+#include "spanbench/loop/experiment.hpp"
 
 namespace spanbench::loop {
 namespace {
@@ -48,6 +48,9 @@ ExperimentConfig LoadExperimentConfigFile(const std::string& path) {
     r.Check(c.map_noise_m >= 0.0, "map_noise_m", ">= 0");
     r.Optional("map_noise_deg", &c.map_noise_deg);
     r.Check(c.map_noise_deg >= 0.0, "map_noise_deg", ">= 0");
+    std::string content = localizer::MapContentName(c.map_content);
+    r.Optional("map_content", &content);
+    r.Check(localizer::ParseMapContent(content, &c.map_content), "map_content", "paper or full");
     r.Optional("snapshot_frame", &c.snapshot_frame);
     for (config::Reader run : r.ChildList("runs")) {
         RunSpec s;

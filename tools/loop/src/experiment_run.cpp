@@ -69,6 +69,7 @@ MapResult MakeMap(const ExperimentConfig& c, const Inputs& in, const worlds::Wor
     const auto flight = Fly(world, setup, c.mapping_flight);
     MapOptions m;
     m.build = in.map;
+    m.build.content = c.map_content;
     m.noise_m = c.map_noise_m;
     m.noise_deg = c.map_noise_deg;
     m.progress = Progress(o.progress, "mapping flight");

@@ -3,9 +3,9 @@
 #include <filesystem>
 
 #include "spanbench/common/atomic_file.hpp"
-#include "spanbench/worlds/random.hpp"
-#include "spanbench/loop/json.hpp"
 #include "spanbench/localizer/map_io.hpp"
+#include "spanbench/loop/json.hpp"
+#include "spanbench/worlds/random.hpp"
 
 namespace spanbench::loop {
 namespace {
@@ -54,11 +54,15 @@ MapResult BuildMap(sim::FrameSource& mapping, const worlds::World* world, const 
     s.points = points.size();
     s.frames = frames;
     s.wires = r.map.wires.size();
-    for (const auto& w : r.map.wires) s.bytes_per_wire_max = std::max(s.bytes_per_wire_max, w.bytes());
+    for (const auto& w : r.map.wires)
+        s.bytes_per_wire_max = std::max(s.bytes_per_wire_max, w.bytes());
     s.raw_wire_cloud_bytes = r.raw_wire_bytes;
     s.wire_points = r.wire_points;
     for (auto t : truth) s.true_wire_points += t;
     s.tower_points = r.map.towers.size();
+    s.content = r.map.content;
+    s.tower_boxes = r.map.tower_boxes.size();
+    s.rejected_fragments = r.rejected_fragments;
     s.separation = localizer::ScoreSeparation(r.is_wire, truth);
     if (world != nullptr) s.reconstruction = CompareWithWorld(r, points, *world);
     s.noise_m = o.noise_m;
@@ -77,11 +81,16 @@ std::string MapStatsJson(const MapStats& s) {
     j.Break().Key("wire_points").Integer(s.wire_points);
     j.Key("true_wire_points").Integer(s.true_wire_points);
     j.Key("tower_points").Integer(s.tower_points);
+    j.Break().Key("content").String(localizer::MapContentName(s.content));
+    j.Key("tower_boxes").Integer(s.tower_boxes);
+    j.Key("rejected_fragments").Integer(s.rejected_fragments);
     j.Break().Key("separation").BeginObject();
     j.Key("precision").Number(s.separation.precision);
     j.Key("recall").Number(s.separation.recall).EndObject();
     j.Break().Key("reconstruction").BeginObject();
     j.Key("matched_wires").Integer(t.matched);
+    j.Key("matched_shield_wires").Integer(t.matched_shield);
+    j.Key("unmatched_wires").Integer(t.unmatched);
     j.Key("fit_error_max_m").Number(t.fit_error_max_m);
     j.Key("error_vs_truth_mean_m").Number(t.error_mean_m);
     j.Key("error_vs_truth_max_m").Number(t.error_max_m);

@@ -1,9 +1,9 @@
 // Reconstructed wires against the world's exact catenaries, on the whole fitted range and on
 // the bridged sections (stretches the mapping data missed, filled by the fit: Sec. III-B).
-#include "spanbench/loop/map.hpp"
-
 #include <algorithm>
 #include <cmath>
+
+#include "spanbench/loop/map.hpp"
 
 namespace spanbench::loop {
 namespace {
@@ -35,8 +35,12 @@ WireTruthReport CompareWithWorld(const localizer::MapBuildResult& r,
             const double d = DistanceToWire(w, mid, &inside);
             if (inside && d < best_d) best_d = d, best = &w;
         }
-        if (!best) continue;
+        if (!best) {
+            ++out.unmatched;
+            continue;
+        }
         ++out.matched;
+        out.matched_shield += best->label == worlds::Label::kShieldWire;
         // Gaps >= 5 m between consecutive wire points along y' are bridged sections.
         std::vector<double> ys;
         for (std::size_t k = 0; k < points.size(); ++k) {

@@ -28,14 +28,25 @@ struct MapBuildConfig {
     double min_linearity = 0.8;  ///< (l1 - l2) / l1 of the neighbourhood covariance
     double max_inclination_deg = 40.0;
     // Clustering per conductor, then merging fragments that lie on one curve.
-    double cluster_radius_m = 0.25;
-    double merge_lateral_m = 0.15;
+    double cluster_radius_m = 0.6;
+    double merge_lateral_m = 0.5;
     double merge_height_m = 0.1;  ///< RMS of one quadratic through group + fragment
     double merge_gap_m = 150.0;   ///< largest along-span gap a merge may bridge
+    // Bundles: one group per phase, split in its cross-section (wire_bundle.cpp).
+    double bundle_min_spacing_m = 0.25;  ///< sub-conductor peaks at least this far apart
+    double bundle_min_peak = 0.25;       ///< of the highest peak's count
     int min_wire_points = 30;
     double min_wire_length_m = 20.0;
     WireFitConfig fit;
-    double tower_voxel_m = 0.3;  ///< voxel of the stored tower/terrain cloud
+    // A conductor hangs from tower to tower (wire_span.cpp).
+    double tower_reach_m = 15.0;      ///< cross-arm reach: wire line to tower footprint
+    double min_span_fraction = 0.5;   ///< of the tower-to-tower distance the fit must cover
+    double min_sag_ratio = 0.01;      ///< plausible sag / span: a in span / (8 [max, min])
+    double max_sag_ratio = 0.06;
+    double min_catenary_m = 500.0;  ///< a = H / (m g) of a strung conductor, whatever the span
+    double tower_voxel_m = 0.3;  ///< voxel of the stored cloud
+    MapContent content = MapContent::kFull;
+    double min_tower_point_height_m = 1.0;  ///< paper: tower points above the ground only
 };
 
 struct MapBuildResult {
@@ -45,6 +56,7 @@ struct MapBuildResult {
     std::size_t wire_points = 0;
     std::size_t raw_wire_bytes = 0;  ///< 12 B per wire point (x, y, z floats), as the paper
     int rejected_clusters = 0;       ///< wire-like clusters too small to reconstruct
+    int rejected_fragments = 0;      ///< fitted, but not hanging tower to tower (wire_span.cpp)
 };
 
 MapBuildResult BuildPriorMap(const std::vector<Eigen::Vector3f>& points,

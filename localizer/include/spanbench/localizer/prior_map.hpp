@@ -40,10 +40,25 @@ struct WireModel {
 Eigen::Vector2d RotateToWirePlane(double yaw, const Eigen::Vector2d& xy);
 Eigen::Vector2d RotateFromWirePlane(double yaw, const Eigen::Vector2d& xy_rot);
 
+/// What the map's cloud holds besides the wires: `paper` = tower points only (Sec. III: the
+/// tower cloud without ground, trees and residue), `full` = every non-wire point.
+enum class MapContent { kPaper, kFull };
+const char* MapContentName(MapContent content);
+/// "paper" or "full"; false for anything else.
+bool ParseMapContent(const std::string& name, MapContent* content);
+
+/// Axis-aligned box around one tower's points, world [m].
+struct TowerBox {
+    Eigen::Vector3f min = Eigen::Vector3f::Zero();
+    Eigen::Vector3f max = Eigen::Vector3f::Zero();
+};
+
 struct PriorMap {
     std::vector<WireModel> wires;
-    std::vector<Eigen::Vector3f> towers;  ///< voxelized tower + terrain points, world [m]
+    std::vector<Eigen::Vector3f> towers;  ///< voxelized cloud (see `content`), world [m]
     double voxel_m = 0.0;                 ///< voxel size used for `towers`
+    MapContent content = MapContent::kFull;
+    std::vector<TowerBox> tower_boxes;  ///< one per tower that carries a mapped wire
 
     /// Tower points plus wire curves sampled every `wire_spacing_m`: the cloud scan-to-map
     /// registration (NDT, GICP) aligns to.

@@ -35,6 +35,8 @@ struct ExperimentConfig {
     int mapping_frames = -1;      ///< frames of the mapping flight (-1: all)
     double map_noise_m = 0.02;    ///< σ of the mapping poses' translation noise
     double map_noise_deg = 0.05;  ///< σ of their rotation noise
+    /// What the prior map holds beside the wires (overrides map.yaml's `content`).
+    localizer::MapContent map_content = localizer::MapContent::kFull;
     int snapshot_frame = 60;      ///< frame of each run drawn in snapshot.png (-1: none)
 };
 

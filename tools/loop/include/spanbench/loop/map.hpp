@@ -26,6 +26,8 @@ struct MapOptions {
 /// Reconstructed wires against the world's exact catenaries.
 struct WireTruthReport {
     int matched = 0;                               ///< reconstructed wires matched to a true wire
+    int matched_shield = 0;  ///< of them, shield wires
+    int unmatched = 0;       ///< fragments: reconstructed wires no true wire explains
     double fit_error_max_m = 0.0;                  ///< largest stored fit error S
     double error_mean_m = 0.0, error_max_m = 0.0;  ///< curve vs truth over the fitted range
     int bridged_sections = 0;  ///< stretches >= 5 m of the fitted range without wire points
@@ -41,6 +43,9 @@ struct MapStats {
     int bytes_per_wire_max = 0;
     std::size_t raw_wire_cloud_bytes = 0;
     std::size_t wire_points = 0, true_wire_points = 0, tower_points = 0;
+    localizer::MapContent content = localizer::MapContent::kFull;
+    std::size_t tower_boxes = 0;
+    int rejected_fragments = 0;  ///< fitted clusters that do not hang tower to tower
     localizer::SeparationScore separation;
     WireTruthReport reconstruction;  ///< all zero without a world
     double noise_m = 0.0, noise_deg = 0.0;
