@@ -1,6 +1,5 @@
 // Prior map: wire/tower separation on a synthetic corridor, per-wire reconstruction, bridging
 // of a missing section, compact storage, and an exact save/load round trip.
-#include "spanbench/localizer/config_yaml.hpp"
 #include "spanbench/localizer/map_builder.hpp"
 
 #include <gtest/gtest.h>
@@ -10,6 +9,7 @@
 
 #include "corridor.hpp"
 #include "spanbench/common/config_reader.hpp"
+#include "spanbench/localizer/config_yaml.hpp"
 #include "spanbench/localizer/map_io.hpp"
 
 namespace spanbench::localizer {

@@ -27,7 +27,7 @@ struct MapBuildConfig {
     int max_neighbours = 1000;   ///< at most this many nearest within the radius enter the PCA
     double min_linearity = 0.8;  ///< (l1 - l2) / l1 of the neighbourhood covariance
     double max_inclination_deg = 40.0;
-    // Clustering per conductor, then merging fragments that lie on one curve.
+    // Clustering per phase (a bundle within the radius), then merging fragments on one curve.
     double cluster_radius_m = 0.6;
     double merge_lateral_m = 0.5;
     double merge_height_m = 0.1;  ///< RMS of one quadratic through group + fragment
@@ -39,12 +39,12 @@ struct MapBuildConfig {
     double min_wire_length_m = 20.0;
     WireFitConfig fit;
     // A conductor hangs from tower to tower (wire_span.cpp).
-    double tower_reach_m = 15.0;      ///< cross-arm reach: wire line to tower footprint
-    double min_span_fraction = 0.5;   ///< of the tower-to-tower distance the fit must cover
-    double min_sag_ratio = 0.01;      ///< plausible sag / span: a in span / (8 [max, min])
+    double tower_reach_m = 15.0;     ///< cross-arm reach: wire line to tower footprint
+    double min_span_fraction = 0.5;  ///< of the tower-to-tower distance the fit must cover
+    double min_sag_ratio = 0.01;     ///< plausible sag / span: a in span / (8 [max, min])
     double max_sag_ratio = 0.06;
     double min_catenary_m = 500.0;  ///< a = H / (m g) of a strung conductor, whatever the span
-    double tower_voxel_m = 0.3;  ///< voxel of the stored cloud
+    double tower_voxel_m = 0.3;     ///< voxel of the stored cloud
     MapContent content = MapContent::kFull;
     double min_tower_point_height_m = 1.0;  ///< paper: tower points above the ground only
 };
