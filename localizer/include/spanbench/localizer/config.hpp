@@ -187,8 +187,10 @@ struct WireAidConfig {
     int max_tower_points = 1000;         ///< per scan
     double huber_k = 1.345;              ///< Huber threshold on the whitened residual
     /// Common map error of each wire and of the tower cloud (a 3-D offset shared by all its
-    /// points in a scan): the README's wire curves are 0.09 m mean off the true catenary.
-    double map_sigma_m = 0.05;
+    /// points in a scan): the built maps' wire curves are 0.09–0.17 m mean off the true
+    /// catenaries (map_stats.json error_vs_truth_mean_m), and pieces of one conductor count
+    /// once each. 0.05 left the position NEES at 3.7 per dof on the new map builder's maps.
+    double map_sigma_m = 0.1;
 };
 
 /// secant_plus: tightly coupled wire-aided error-state Kalman filter (Sola 2017) with an
