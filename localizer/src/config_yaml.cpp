@@ -107,8 +107,8 @@ GicpLocalizerConfig LoadGicpLocalizerConfig(config::Reader& r,
     return c;
 }
 
-SecantPlusLocalizerConfig LoadSecantPlusLocalizerConfig(
-    config::Reader& r, const SecantPlusLocalizerConfig& defaults) {
+SecantPlusLocalizerConfig LoadSecantPlusLocalizerConfig(config::Reader& r,
+                                                        const SecantPlusLocalizerConfig& defaults) {
     SecantPlusLocalizerConfig c = defaults;
     config::Reader imu = r.Child("imu");
     c.imu = LoadEskfNoiseConfig(imu, defaults.imu);
@@ -158,15 +158,14 @@ WireAidConfig LoadWireAidConfig(config::Reader& r, const WireAidConfig& defaults
     };
     positive("range_noise_sigma_m", &c.range_noise_sigma_m);
     r.Optional("beam_divergence_mrad", &c.beam_divergence_mrad);
-    r.Check(c.beam_divergence_mrad >= 0.0 && c.beam_divergence_mrad <= 50.0,
-            "beam_divergence_mrad", "in [0, 50]");
+    r.Check(c.beam_divergence_mrad >= 0.0 && c.beam_divergence_mrad <= 50.0, "beam_divergence_mrad",
+            "in [0, 50]");
     r.Optional("wire_end_margin_m", &c.wire_end_margin_m);
     r.Check(c.wire_end_margin_m >= 0.0, "wire_end_margin_m", ">= 0");
     positive("wire_gate_chi2", &c.wire_gate_chi2);
     positive("plane_gate_chi2", &c.plane_gate_chi2);
     r.Optional("plane_radius_m", &c.plane_radius_m);
-    r.Check(c.plane_radius_m > 0.05 && c.plane_radius_m <= 10.0, "plane_radius_m",
-            "in (0.05, 10]");
+    r.Check(c.plane_radius_m > 0.05 && c.plane_radius_m <= 10.0, "plane_radius_m", "in (0.05, 10]");
     r.Optional("plane_min_neighbours", &c.plane_min_neighbours);
     r.Check(c.plane_min_neighbours >= 3, "plane_min_neighbours", ">= 3");
     r.Optional("plane_max_eigen_ratio", &c.plane_max_eigen_ratio);

@@ -5,8 +5,8 @@
 #include <stdexcept>
 
 #include "spanbench/common/atomic_file.hpp"
-#include "spanbench/localizer/prior_map.hpp"
 #include "spanbench/localizer/map_io.hpp"
+#include "spanbench/localizer/prior_map.hpp"
 
 namespace spanbench::localizer {
 

@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "spanbench/common/config_reader.hpp"
-#include "spanbench/worlds/random.hpp"
 #include "spanbench/sim/lidar_config.hpp"
+#include "spanbench/worlds/random.hpp"
 #include "yaml_number.hpp"
 
 namespace spanbench::sim {

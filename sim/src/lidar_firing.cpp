@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "spanbench/worlds/random.hpp"
 #include "spanbench/sim/lidar.hpp"
+#include "spanbench/worlds/random.hpp"
 
 namespace spanbench::sim {
 

@@ -6,9 +6,9 @@
 #include <filesystem>
 
 #include "spanbench/common/atomic_file.hpp"
-#include "spanbench/sim/tum.hpp"
 #include "spanbench/sim/lidar.hpp"
 #include "spanbench/sim/recording.hpp"
+#include "spanbench/sim/tum.hpp"
 #include "yaml_number.hpp"
 
 namespace spanbench::sim {
@@ -101,7 +101,8 @@ SimulatedFlight::SimulatedFlight(const worlds::World& world, const FlightSetup& 
     }
     for (const ImuRecord& s :
          SimulateImu(impl_->trajectory, setup.imu, setup.flight.seed, frames * T)) {
-        exact_.trajectory.push_back({s.t, impl_->trajectory.Motion(s.t).T_world_body * T_body_lidar});
+        exact_.trajectory.push_back(
+            {s.t, impl_->trajectory.Motion(s.t).T_world_body * T_body_lidar});
         record_.trajectory.push_back(StoredPose(exact_.trajectory.back()));
         record_.imu.push_back(StoredImu(s));
     }
@@ -118,15 +119,16 @@ RecordedFrame SimulatedFlight::Next() {
     }
     if (batch_.empty()) {
         const auto ts = Clock::now();
-        std::vector<Scan> scans =
-            impl_->lidar.Simulate(impl_->trajectory, next_, std::min(kBatch, record_.frames - next_));
+        std::vector<Scan> scans = impl_->lidar.Simulate(impl_->trajectory, next_,
+                                                        std::min(kBatch, record_.frames - next_));
         stats_.raycast_s += Seconds(ts, Clock::now());
         for (Scan& scan : scans) {
             stats_.firings += scan.stats.firings;
             stats_.rays += scan.stats.rays;
             stats_.points += scan.stats.points;
             if (scan.lost) stats_.lost_frames.push_back(scan.frame);
-            batch_.push_back({scan.frame, record_.groundtruth[scan.frame].t, std::move(scan.points)});
+            batch_.push_back(
+                {scan.frame, record_.groundtruth[scan.frame].t, std::move(scan.points)});
         }
     }
     RecordedFrame f = std::move(batch_.front());

@@ -90,8 +90,8 @@ void Areas(Score& score) {
     std::vector<double> t, r;
     auto close = [&](const worlds::Zone& zone) {
         if (t.empty()) return;
-        score.areas.push_back({AreaName(static_cast<int>(score.areas.size())), zone, Stats(t),
-                               Stats(r)});
+        score.areas.push_back(
+            {AreaName(static_cast<int>(score.areas.size())), zone, Stats(t), Stats(r)});
         t.clear(), r.clear();
     };
     for (std::size_t i = 0; i < score.frames.size(); ++i) {

@@ -110,8 +110,8 @@ TEST(RunCli, TinyExperimentWritesAScoredReport) {
         const std::string name = std::string("estimate_") + m + ".tum";
         EXPECT_EQ(Slurp(dir / "rec/fast" / name), Slurp(dir / "out/fast" / name)) << m;
         ASSERT_EQ(Spanbench("localize --map " + (dir / "rec/map").string() + " --flight " +
-                                (dir / "rec/fast/flight").string() + " --method " + m +
-                                " --out " + (dir / "one").string(),
+                                (dir / "rec/fast/flight").string() + " --method " + m + " --out " +
+                                (dir / "one").string(),
                             dir / "log1.txt"),
                   0)
             << Slurp(dir / "log1.txt");
@@ -146,9 +146,10 @@ TEST(RunCli, BadExperimentExitsTwoAndWritesNothing) {
               2);
     EXPECT_NE(Slurp(dir / "log.txt").find("typo.yaml:3: speed: unknown key"), std::string::npos);
     // An inspection run beyond the mapped stretch is refused, not scored.
-    std::ofstream(dir / "unmapped.yaml") << "name: unmapped\nsensor: configs/sensors/vlp16_single.yaml\n"
-                                            "mapping_frames: 10\nframes: 200\nmethods: [csm]\n"
-                                            "runs:\n  - {name: far, speed_kmh: 30}\n";
+    std::ofstream(dir / "unmapped.yaml")
+        << "name: unmapped\nsensor: configs/sensors/vlp16_single.yaml\n"
+           "mapping_frames: 10\nframes: 200\nmethods: [csm]\n"
+           "runs:\n  - {name: far, speed_kmh: 30}\n";
     EXPECT_EQ(Spanbench("run --experiment " + (dir / "unmapped.yaml").string() + " --out " +
                             (dir / "out2").string(),
                         dir / "log.txt"),

@@ -2,11 +2,11 @@
 // wire fixes lateral and vertical position (and tilt), not the position along it, whose
 // variance grows as the IMU's double integration σ_p0² + σ_v0² t² + σ_a² t³/3; one tower face
 // across the line resets it.
+#include "spanbench/loop/bound.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "spanbench/loop/bound.hpp"
 
 namespace spanbench::loop {
 namespace {
@@ -30,8 +30,12 @@ sim::FlightRecord LevelFlight(double duration_s) {
 }
 
 sim::ScanPoint Point(const Eigen::Vector3d& sensor_frame, worlds::Label label) {
-    return {static_cast<float>(sensor_frame.x()), static_cast<float>(sensor_frame.y()),
-            static_cast<float>(sensor_frame.z()), 50.0f, 0, 0.0f,
+    return {static_cast<float>(sensor_frame.x()),
+            static_cast<float>(sensor_frame.y()),
+            static_cast<float>(sensor_frame.z()),
+            50.0f,
+            0,
+            0.0f,
             static_cast<std::uint16_t>(label)};
 }
 
@@ -47,7 +51,8 @@ sim::RecordedFrame Scan(const sim::FlightRecord& r, int k, double tower_x = -1.0
     if (tower_x > 0.0) {
         for (double y = -10.0; y <= 10.0; y += 1.0) {
             for (double z = 2.0; z <= 30.0; z += 1.0) {
-                f.points.push_back(Point(Eigen::Vector3d(tower_x, y, z) - p, worlds::Label::kTower));
+                f.points.push_back(
+                    Point(Eigen::Vector3d(tower_x, y, z) - p, worlds::Label::kTower));
             }
         }
     }
@@ -93,8 +98,9 @@ TEST(Bound, AlongAStraightWireTheVarianceGrowsAsDoubleIntegration) {
     const double t = last.t;
     const double expected =
         std::sqrt(0.01 * 0.01 + std::pow(0.001 * t, 2) + 4e-6 * t * t * t / 3.0);
-    std::printf("t = %.1f s: along %.4f m (double integration %.4f m), lateral %.4f, vertical %.4f\n",
-                t, last.along_m, expected, last.lateral_m, last.vertical_m);
+    std::printf(
+        "t = %.1f s: along %.4f m (double integration %.4f m), lateral %.4f, vertical %.4f\n", t,
+        last.along_m, expected, last.lateral_m, last.vertical_m);
     EXPECT_NEAR(last.along_m, expected, 0.15 * expected);
     EXPECT_LT(last.lateral_m, 0.005);
     EXPECT_LT(last.vertical_m, 0.005);

@@ -45,7 +45,8 @@ bool SamePose(const io::StampedPose& a, const io::StampedPose& b) {
 
 TEST(FlightSource, StreamedFlightEqualsItsRecordingReadBack) {
     const worlds::World world = SmallWorld();
-    const fs::path dir = fs::temp_directory_path() / ("spanbench_stream_" + std::to_string(getpid()));
+    const fs::path dir =
+        fs::temp_directory_path() / ("spanbench_stream_" + std::to_string(getpid()));
     fs::remove_all(dir);
     sim::RecordOptions o;
     o.out_dir = (dir / "flight").string();
@@ -112,8 +113,7 @@ TEST(FlightSource, MissingMethodConfigIsBadInput) {
     s.max_frames = 2;
     sim::SimulatedFlight flight(world, s);
     const localizer::PriorMap map;
-    EXPECT_THROW(loop::Localize(flight, {{"csm", "/nonexistent/csm.yaml"}}, map),
-                 loop::InputError);
+    EXPECT_THROW(loop::Localize(flight, {{"csm", "/nonexistent/csm.yaml"}}, map), loop::InputError);
 }
 
 // Closest point of triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5).
@@ -146,9 +146,9 @@ double DistanceToMesh(const worlds::Mesh& mesh, worlds::Label label, const Eigen
     for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
         if (mesh.labels[f] != label) continue;
         const Eigen::Vector3i& t = mesh.triangles[f];
-        const Eigen::Vector3d q =
-            ClosestOnTriangle(p, mesh.vertices[t[0]].cast<double>(),
-                              mesh.vertices[t[1]].cast<double>(), mesh.vertices[t[2]].cast<double>());
+        const Eigen::Vector3d q = ClosestOnTriangle(p, mesh.vertices[t[0]].cast<double>(),
+                                                    mesh.vertices[t[1]].cast<double>(),
+                                                    mesh.vertices[t[2]].cast<double>());
         best = std::min(best, (q - p).norm());
     }
     return best;
@@ -188,9 +188,10 @@ TEST(ScanInWorld, NoiseFreeReturnsLieOnTheWorld) {
     }
     ASSERT_GT(wires, 20);
     ASSERT_GT(towers, 50);
-    std::printf("%d conductor returns within %.4f m of their tube, %d tower returns within %.4f m "
-                "of a tower face\n",
-                wires, worst_wire, towers, worst_tower);
+    std::printf(
+        "%d conductor returns within %.4f m of their tube, %d tower returns within %.4f m "
+        "of a tower face\n",
+        wires, worst_wire, towers, worst_tower);
     EXPECT_LT(worst_wire, 0.01);
     EXPECT_LT(worst_tower, 0.01);
 }

@@ -1,5 +1,7 @@
 // The loop's JSON writer and the report pieces built on it: valid JSON (read back by yaml-cpp,
 // a JSON superset), escaping, nesting, misuse refused; the score object's keys; p95; timing.csv.
+#include "spanbench/loop/json.hpp"
+
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -7,7 +9,6 @@
 #include <limits>
 
 #include "spanbench/loop/experiment.hpp"
-#include "spanbench/loop/json.hpp"
 #include "spanbench/loop/localize.hpp"
 
 namespace spanbench::loop {

@@ -13,11 +13,11 @@
 #include <sstream>
 
 #include "spanbench/loop/world_scan.hpp"
-#include "spanbench/sim/tum.hpp"
 #include "spanbench/sim/recorder.hpp"
+#include "spanbench/sim/tum.hpp"
 #include "spanbench/worlds/generator.hpp"
-#include "spanbench/worlds/world_io.hpp"
 #include "spanbench/worlds/recipe.hpp"
+#include "spanbench/worlds/world_io.hpp"
 
 namespace spanbench {
 namespace {

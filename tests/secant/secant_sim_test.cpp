@@ -6,10 +6,10 @@
 #include <algorithm>
 
 #include "spanbench/localizer/localizer.hpp"
-#include "spanbench/loop/experiment.hpp"
-#include "spanbench/loop/localize.hpp"
 #include "spanbench/localizer/secant.hpp"
 #include "spanbench/localizer/wire_fit.hpp"
+#include "spanbench/loop/experiment.hpp"
+#include "spanbench/loop/localize.hpp"
 #include "spanbench/sim/recorder.hpp"
 #include "spanbench/sim/recording.hpp"
 #include "spanbench/worlds/generator.hpp"

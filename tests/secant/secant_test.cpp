@@ -6,8 +6,8 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "spanbench/worlds/random.hpp"
 #include "spanbench/localizer/wire_fit.hpp"
+#include "spanbench/worlds/random.hpp"
 
 namespace spanbench::localizer {
 namespace {

@@ -1,5 +1,4 @@
 #include "spanbench/worlds/generator.hpp"
-#include "spanbench/worlds/world_io.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -9,6 +8,7 @@
 #include <sstream>
 
 #include "spanbench/common/config_reader.hpp"
+#include "spanbench/worlds/world_io.hpp"
 
 namespace spanbench::worlds {
 namespace {

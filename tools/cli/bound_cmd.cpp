@@ -52,7 +52,8 @@ int RunBound(int argc, char** argv) {
         bound.Add(flight->Next());
         if (progress) progress(k + 1, flight->frame_count());
     }
-    if (args.Has("out")) io::WriteTextAtomically(args.Get("out", ""), loop::BoundCsv(bound.frames()));
+    if (args.Has("out"))
+        io::WriteTextAtomically(args.Get("out", ""), loop::BoundCsv(bound.frames()));
     const loop::BoundSummary s = bound.Summary();
     std::printf("bound over %d span frames (rms): along %.3f m, lateral %.3f m, vertical %.3f m\n",
                 s.span_frames, s.along_rms_m, s.lateral_rms_m, s.vertical_rms_m);

@@ -10,9 +10,9 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "spanbench/common/atomic_file.hpp"
+#include "spanbench/localizer/map_io.hpp"
 #include "spanbench/loop/localize.hpp"
 #include "spanbench/sim/recording.hpp"
-#include "spanbench/localizer/map_io.hpp"
 
 namespace spanbench::cli {
 
@@ -43,7 +43,8 @@ int RunLocalize(int argc, char** argv) {
     if (flight->frame_count() < 1) throw UsageError("the flight has no frames");
     int frames = -1;
     if (args.Has("frames")) frames = std::max(1, args.GetInt("frames", 1));
-    const loop::MethodSpec spec{method, args.Get("config", "configs/localizer/" + method + ".yaml")};
+    const loop::MethodSpec spec{method,
+                                args.Get("config", "configs/localizer/" + method + ".yaml")};
     const std::vector<loop::MethodRun> runs =
         loop::Localize(*flight, {spec}, map, frames, ProgressBar(method));
     const loop::MethodRun& run = runs.front();

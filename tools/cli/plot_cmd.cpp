@@ -8,10 +8,10 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "spanbench/loop/world_scan.hpp"
-#include "spanbench/sim/recording.hpp"
 #include "spanbench/plot/error_plot.hpp"
 #include "spanbench/plot/gnuplot.hpp"
 #include "spanbench/plot/series_plot.hpp"
+#include "spanbench/sim/recording.hpp"
 #include "spanbench/worlds/generator.hpp"
 #include "spanbench/worlds/world_io.hpp"
 

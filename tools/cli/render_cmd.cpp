@@ -13,9 +13,9 @@
 #include "commands.hpp"
 #include "render_options.hpp"
 #include "spanbench/loop/snapshot.hpp"
-#include "spanbench/sim/recording.hpp"
 #include "spanbench/render/renderer.hpp"
 #include "spanbench/render/video.hpp"
+#include "spanbench/sim/recording.hpp"
 #include "spanbench/worlds/generator.hpp"
 #include "spanbench/worlds/world_io.hpp"
 

@@ -1,4 +1,6 @@
 // world.yaml (resolved recipe + ground truth) and world.ply (labelled mesh, wires as tubes).
+#include "spanbench/worlds/world_io.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -12,7 +14,6 @@
 #include "spanbench/common/config_reader.hpp"
 #include "spanbench/common/yaml_number.hpp"
 #include "spanbench/worlds/generator.hpp"
-#include "spanbench/worlds/world_io.hpp"
 
 namespace spanbench::worlds {
 namespace {

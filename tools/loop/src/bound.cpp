@@ -51,7 +51,8 @@ struct ElementInformation {
     Mat15 Information(double sigma, double sigma_map) const {
         const double s2 = sigma * sigma;
         if (sigma_map <= 0.0) return HtH / s2;
-        const Eigen::Matrix3d M = (s2 / (sigma_map * sigma_map)) * Eigen::Matrix3d::Identity() + AtA;
+        const Eigen::Matrix3d M =
+            (s2 / (sigma_map * sigma_map)) * Eigen::Matrix3d::Identity() + AtA;
         return (HtH - HtA * M.ldlt().solve(HtA.transpose())) / s2;
     }
 };
@@ -74,7 +75,7 @@ const worlds::Wire* WireNormals(const worlds::World& world, const Eigen::Vector3
     const Eigen::Vector3d tangent =
         Eigen::Vector3d(c.direction().x(), c.direction().y(), c.Slope(s)).normalized();
     *n1 = tangent.cross(Eigen::Vector3d::UnitZ()).normalized();  // horizontal, across
-    *n2 = tangent.cross(*n1).normalized();                         // in the vertical plane
+    *n2 = tangent.cross(*n1).normalized();                       // in the vertical plane
     return nearest;
 }
 
@@ -86,7 +87,8 @@ struct BoundRecursion::Towers {
     std::unordered_map<std::int64_t, std::vector<int>> cells;
     const worlds::Mesh& mesh;
     static std::int64_t Key(int x, int y, int z) {
-        return (static_cast<std::int64_t>(x) * 73856093) ^ (static_cast<std::int64_t>(y) * 19349663) ^
+        return (static_cast<std::int64_t>(x) * 73856093) ^
+               (static_cast<std::int64_t>(y) * 19349663) ^
                (static_cast<std::int64_t>(z) * 83492791);
     }
     explicit Towers(const worlds::Mesh& m) : mesh(m) {
@@ -100,9 +102,10 @@ struct BoundRecursion::Towers {
                 hi = hi.cwiseMax(m.vertices[m.triangles[f][k]]);
             }
             for (int x = int(std::floor(lo.x() / cell)); x <= int(std::floor(hi.x() / cell)); ++x)
-                for (int y = int(std::floor(lo.y() / cell)); y <= int(std::floor(hi.y() / cell)); ++y)
-                    for (int z = int(std::floor(lo.z() / cell)); z <= int(std::floor(hi.z() / cell));
-                         ++z)
+                for (int y = int(std::floor(lo.y() / cell)); y <= int(std::floor(hi.y() / cell));
+                     ++y)
+                    for (int z = int(std::floor(lo.z() / cell));
+                         z <= int(std::floor(hi.z() / cell)); ++z)
                         cells[Key(x, y, z)].push_back(static_cast<int>(f));
         }
     }
@@ -199,8 +202,7 @@ void BoundRecursion::Add(const sim::RecordedFrame& frame) {
     const Eigen::Isometry3d T_world_lidar = io::InterpolatePose(flight_.trajectory, frame.t_start);
     const Eigen::Vector3d p_imu =
         (T_world_lidar * flight_.T_body_lidar.inverse() * flight_.T_body_imu).translation();
-    const std::vector<Eigen::Vector3d> world_points =
-        sim::ScanInWorld(frame, flight_.trajectory);
+    const std::vector<Eigen::Vector3d> world_points = sim::ScanInWorld(frame, flight_.trajectory);
     const std::size_t n = world_points.size();
     const double stride =
         std::max(1.0, static_cast<double>(n) / std::max(1, options_.max_points_per_frame));
@@ -216,8 +218,8 @@ void BoundRecursion::Add(const sim::RecordedFrame& frame) {
             const worlds::Wire* wire = WireNormals(world_, w, &n1, &n2);
             if (wire == nullptr) continue;
             for (const Eigen::Vector3d& nrm : {n1, n2}) {
-                wires[static_cast<int>(wire - world_.wires.data())].Add(
-                    ResidualRow(nrm, w, p_imu), nrm, stride);
+                wires[static_cast<int>(wire - world_.wires.data())].Add(ResidualRow(nrm, w, p_imu),
+                                                                        nrm, stride);
             }
             ++b.wire_returns;
         } else if (label == worlds::Label::kTower || label == worlds::Label::kInsulator) {
@@ -251,8 +253,9 @@ std::string BoundCsv(const std::vector<FrameBound>& frames) {
     char line[200];
     for (const FrameBound& f : frames) {
         std::snprintf(line, sizeof(line), "%.6f,%.6g,%.6g,%.6g,%s%d,%d,%d\n", f.t, f.along_m,
-                      f.lateral_m, f.vertical_m, f.zone.kind == worlds::Zone::Kind::kTower ? "T" : "S",
-                      f.zone.index, f.wire_returns, f.tower_returns);
+                      f.lateral_m, f.vertical_m,
+                      f.zone.kind == worlds::Zone::Kind::kTower ? "T" : "S", f.zone.index,
+                      f.wire_returns, f.tower_returns);
         out += line;
     }
     return out;

@@ -4,13 +4,12 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Cholesky>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
-
-#include <Eigen/Cholesky>
 
 #include "spanbench/common/atomic_file.hpp"
 #include "spanbench/common/config_reader.hpp"
@@ -130,8 +129,7 @@ void Snapshot(const worlds::World& world, const sim::FlightRecord& record,
 RunResult RunInspection(const ExperimentConfig& c, const Inputs& in, const RunSpec& spec,
                         const worlds::World& world, const localizer::PriorMap& map,
                         std::pair<double, double> mapped, double map_error_m,
-                        const std::string& out,
-                        const RunOptions& o, SimSummary& sim) {
+                        const std::string& out, const RunOptions& o, SimSummary& sim) {
     const std::string dir = out + "/" + spec.name;
     fs::create_directories(dir);
     sim::FlightSetup setup{in.lidar, in.imu, in.flight, spec.frames > 0 ? spec.frames : c.frames,
@@ -252,9 +250,8 @@ MethodResult ScoreRun(const MethodRun& run, const std::vector<io::StampedPose>& 
     for (const FrameLog& f : run.log) m.frame_ms.push_back(f.wall_ms);
     // Integrity: frames far off while the method said ok (estimates and log share frame order).
     for (const sim::FrameError& e : m.score.frames) {
-        const auto it = std::lower_bound(
-            run.log.begin(), run.log.end(), e.t,
-            [](const FrameLog& f, double t) { return f.t < t; });
+        const auto it = std::lower_bound(run.log.begin(), run.log.end(), e.t,
+                                         [](const FrameLog& f, double t) { return f.t < t; });
         const bool ok = it != run.log.end() && it->t == e.t && it->status == localizer::Status::kOk;
         m.confidently_wrong_frames += ok && e.trans_m > settings.confident_error_m;
     }
@@ -265,9 +262,9 @@ MethodResult ScoreRun(const MethodRun& run, const std::vector<io::StampedPose>& 
     for (std::size_t k = 0; k < run.log.size() && k < estimate.size(); ++k) {
         const FrameLog& f = run.log[k];
         if (!f.has_covariance) continue;
-        const auto gt = std::lower_bound(
-            groundtruth.begin(), groundtruth.end(), f.t,
-            [](const io::StampedPose& p, double t) { return p.t < t; });
+        const auto gt =
+            std::lower_bound(groundtruth.begin(), groundtruth.end(), f.t,
+                             [](const io::StampedPose& p, double t) { return p.t < t; });
         if (gt == groundtruth.end() || std::abs(gt->t - f.t) > 1e-6) continue;
         const Eigen::Vector3d e = estimate[k].T.translation() - gt->T.translation();
         const Eigen::LDLT<Eigen::Matrix3d> ldlt(f.position_covariance);

@@ -46,8 +46,10 @@ void JsonWriter::BeforeValue() {
         return;
     }
     if (!level.empty) out_ += ",";
-    if (break_) out_ += "\n" + std::string(2 * stack_.size(), ' '), break_ = false;
-    else if (!level.empty) out_ += " ";
+    if (break_)
+        out_ += "\n" + std::string(2 * stack_.size(), ' '), break_ = false;
+    else if (!level.empty)
+        out_ += " ";
     level.empty = false;
 }
 
@@ -57,8 +59,10 @@ JsonWriter& JsonWriter::Key(const std::string& key) {
     }
     Level& level = stack_.back();
     if (!level.empty) out_ += ",";
-    if (break_) out_ += "\n" + std::string(2 * stack_.size() - 1, ' '), break_ = false;
-    else if (!level.empty) out_ += " ";
+    if (break_)
+        out_ += "\n" + std::string(2 * stack_.size() - 1, ' '), break_ = false;
+    else if (!level.empty)
+        out_ += " ";
     out_ += JsonQuote(key) + ": ";
     level.empty = false;
     level.key_pending = true;

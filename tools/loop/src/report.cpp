@@ -29,8 +29,8 @@ void Stats(JsonWriter& j, const char* key, const sim::ErrorStats& s) {
 }
 
 // One object per error kind, with its all / tower / span statistics.
-void Zones(JsonWriter& j, const char* key, const sim::ErrorStats& all,
-           const sim::ErrorStats& tower, const sim::ErrorStats& span) {
+void Zones(JsonWriter& j, const char* key, const sim::ErrorStats& all, const sim::ErrorStats& tower,
+           const sim::ErrorStats& span) {
     j.Key(key).BeginObject();
     Stats(j, "all", all);
     Stats(j, "tower", tower);
@@ -141,7 +141,8 @@ std::string ReportMarkdown(const ExperimentResult& r, const std::vector<std::str
     for (const RunResult& run : r.runs) {
         o << "## " << run.spec.name << Fmt(" (%.0f km/h)\n\n", run.speed_kmh);
         o << Fmt("Physical limit (posterior Cramér–Rao bound of a 15-state IMU + returns filter "
-                 "along the true trajectory, span frames, rms): along-span %.3f m, lateral %.3f m, ",
+                 "along the true trajectory, span frames, rms): along-span %.3f m, lateral %.3f "
+                 "m, ",
                  run.bound.along_rms_m, run.bound.lateral_rms_m)
           << Fmt("vertical %.3f m.\n\n", run.bound.vertical_rms_m);
         o << "| method | ATE mean [m] | ATE tower | ATE span | along-span [m] | ARE mean [deg] | "
@@ -168,7 +169,8 @@ std::string ReportMarkdown(const ExperimentResult& r, const std::vector<std::str
         const std::vector<sim::AreaScore>& areas = run.methods.front().score.areas;
         if (!areas.empty()) {
             o << "ATE / ARE mean per area (the zones in flight order):\n\n| method |";
-            for (const sim::AreaScore& a : areas) o << " " << a.name << " (" << ZoneName(a.zone) << ") |";
+            for (const sim::AreaScore& a : areas)
+                o << " " << a.name << " (" << ZoneName(a.zone) << ") |";
             o << "\n|---|";
             for (std::size_t i = 0; i < areas.size(); ++i) o << "---|";
             o << "\n";

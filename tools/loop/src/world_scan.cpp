@@ -10,13 +10,13 @@ WorldScan MakeWorldScan(const sim::RecordedFrame& frame, const sim::FlightRecord
     s.T_world_lidar = record.groundtruth.empty()
                           ? Eigen::Isometry3d::Identity()
                           : io::InterpolatePose(record.groundtruth, frame.t_start);
-    s.points = record.trajectory.empty()
-                   ? std::vector<Eigen::Vector3d>()
-                   : sim::ScanInWorld(frame, record.trajectory);
+    s.points = record.trajectory.empty() ? std::vector<Eigen::Vector3d>()
+                                         : sim::ScanInWorld(frame, record.trajectory);
     const Eigen::Isometry3d T_lidar0_world = s.T_world_lidar.inverse();
     for (std::size_t i = 0; i < frame.points.size(); ++i) {
         const sim::ScanPoint& p = frame.points[i];
-        if (record.trajectory.empty()) s.points.push_back(s.T_world_lidar * Eigen::Vector3d(p.x, p.y, p.z));
+        if (record.trajectory.empty())
+            s.points.push_back(s.T_world_lidar * Eigen::Vector3d(p.x, p.y, p.z));
         s.points_lidar.push_back(T_lidar0_world * s.points[i]);
         s.labels.push_back(static_cast<worlds::Label>(p.label));
         s.intensity.push_back(p.intensity);

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "spanbench/sim/tum.hpp"
 #include "spanbench/sim/flight_record.hpp"
+#include "spanbench/sim/tum.hpp"
 
 namespace spanbench::sim {
 

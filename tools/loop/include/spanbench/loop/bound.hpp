@@ -3,8 +3,9 @@
 // trajectory: propagated with the IMU's noise model at every sample, updated at every scan with
 // the information its returns would give — each conductor / shield-wire return its 2-D residual
 // across the true catenary, each tower return its residual along the true face normal (range
-// noise σ), less what a common map error per wire and per tower hides. What no estimator of this sensor set-up can beat; reported along the span, lateral
-// and vertical (the secant method's weak axis is along: a·δk, DESIGN.md).
+// noise σ), less what a common map error per wire and per tower hides. What no estimator of this
+// sensor set-up can beat; reported along the span, lateral and vertical (the secant method's weak
+// axis is along: a·δk, DESIGN.md).
 #pragma once
 
 #include <Eigen/Core>
@@ -23,13 +24,13 @@ struct BoundOptions {
     /// σ of the map's error: one common offset per wire and per tower, which averaging returns
     /// cannot remove (0: a perfect map).
     double map_error_m = 0.0;
-    double position_prior_m = 0.01;     ///< the known start pose (Sec. V)
+    double position_prior_m = 0.01;  ///< the known start pose (Sec. V)
     double velocity_prior_mps = 0.05;
     double attitude_prior_deg = 0.01;
-    double accel_bias_prior_mps2 = 0.0;   ///< the simulated biases start at zero
+    double accel_bias_prior_mps2 = 0.0;  ///< the simulated biases start at zero
     double gyro_bias_prior_radps = 0.0;
-    double tower_normal_search_m = 1.0;   ///< a tower return's face must be this close
-    int max_points_per_frame = 4000;      ///< evenly thinned beyond (information is additive)
+    double tower_normal_search_m = 1.0;  ///< a tower return's face must be this close
+    int max_points_per_frame = 4000;     ///< evenly thinned beyond (information is additive)
 };
 
 /// σ of the bound at one scan start, in the span's frame at the UAV (as sim::ScoreTrajectory).

@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "spanbench/sim/tum.hpp"
 #include "spanbench/localizer/config.hpp"
 #include "spanbench/localizer/localizer.hpp"
 #include "spanbench/sim/flight_record.hpp"
+#include "spanbench/sim/tum.hpp"
 
 namespace spanbench::loop {
 

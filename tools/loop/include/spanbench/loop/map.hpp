@@ -26,10 +26,10 @@ struct MapOptions {
 
 /// Reconstructed wires against the world's exact catenaries.
 struct WireTruthReport {
-    int matched = 0;                               ///< reconstructed wires matched to a true wire
-    int matched_shield = 0;  ///< of them, shield wires
-    int unmatched = 0;       ///< fragments: reconstructed wires no true wire explains
-    double fit_error_max_m = 0.0;                  ///< largest stored fit error S
+    int matched = 0;               ///< reconstructed wires matched to a true wire
+    int matched_shield = 0;        ///< of them, shield wires
+    int unmatched = 0;             ///< fragments: reconstructed wires no true wire explains
+    double fit_error_max_m = 0.0;  ///< largest stored fit error S
     double error_mean_m = 0.0, error_max_m = 0.0;  ///< curve vs truth over the fitted range
     int bridged_sections = 0;  ///< stretches >= 5 m of the fitted range without wire points
     double bridged_length_m = 0.0;

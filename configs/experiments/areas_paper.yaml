@@ -1,0 +1,11 @@
+# The paper's areas flown: towers 0-2 at 36 km/h (A tower, B span, C tower, D span, E tower;
+# 10 s ramps scored apart from cruise), every method, on the `paper` map (towers + fitted
+# wires, what the paper stores).
+name: areas_paper
+mapping_flight: configs/flights/mapping_three_towers.yaml
+flight: configs/flights/inspect_three_towers.yaml
+methods: [csm, imu_csm, ndt, gicp, secant, secant_plus]
+map_content: paper
+snapshot_frame: 300
+runs:
+  - {name: 36kmh}
