@@ -10,6 +10,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "flight_input.hpp"
 #include "spanbench/common/atomic_file.hpp"
 #include "spanbench/common/config_reader.hpp"
 #include "spanbench/loop/bound.hpp"
@@ -32,12 +33,7 @@ int RunBound(int argc, char** argv) {
     const ThreadLimit threads(args);
     const worlds::World world = worlds::LoadWorld(args.Require("world"));
     const std::string dir = args.Require("flight");
-    std::unique_ptr<sim::FlightReader> flight;
-    try {
-        flight = std::make_unique<sim::FlightReader>(dir);
-    } catch (const std::runtime_error& e) {
-        throw UsageError(dir + ": not a complete recorded flight (" + e.what() + ")");
-    }
+    const std::unique_ptr<sim::FlightReader> flight = OpenRecordedFlight(dir);
     const std::string meta_path = dir + "/meta.yaml";
     const YAML::Node meta = YAML::LoadFile(meta_path);
     config::Reader imu_reader(meta["imu"], meta_path);

@@ -9,6 +9,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "flight_input.hpp"
 #include "spanbench/common/atomic_file.hpp"
 #include "spanbench/localizer/map_io.hpp"
 #include "spanbench/loop/localize.hpp"
@@ -34,12 +35,7 @@ int RunLocalize(int argc, char** argv) {
     const ThreadLimit threads(args);
     const localizer::PriorMap map = localizer::LoadMap(args.Require("map"));
     const std::string dir = args.Require("flight");
-    std::unique_ptr<sim::FlightReader> flight;
-    try {
-        flight = std::make_unique<sim::FlightReader>(dir);
-    } catch (const std::runtime_error& e) {
-        throw UsageError(dir + ": not a complete recorded flight (" + e.what() + ")");
-    }
+    const std::unique_ptr<sim::FlightReader> flight = OpenRecordedFlight(dir);
     if (flight->frame_count() < 1) throw UsageError("the flight has no frames");
     int frames = -1;
     if (args.Has("frames")) frames = std::max(1, args.GetInt("frames", 1));

@@ -8,6 +8,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "flight_input.hpp"
 #include "spanbench/common/config_reader.hpp"
 #include "spanbench/localizer/config_yaml.hpp"
 #include "spanbench/localizer/map_io.hpp"
@@ -18,17 +19,6 @@
 #include "spanbench/worlds/world_io.hpp"
 
 namespace spanbench::cli {
-namespace {
-
-std::unique_ptr<sim::FlightReader> OpenFlight(const std::string& dir) {
-    try {
-        return std::make_unique<sim::FlightReader>(dir);
-    } catch (const std::runtime_error& e) {
-        throw UsageError(dir + ": not a complete recorded flight (" + e.what() + ")");
-    }
-}
-
-}  // namespace
 
 int RunMap(int argc, char** argv) {
     const Args args(argc, argv,
@@ -89,7 +79,7 @@ int RunMap(int argc, char** argv) {
         }
     } else {
         if (args.Has("record")) throw UsageError("--record needs --world");
-        const auto flight = OpenFlight(args.Get("flight", ""));
+        const auto flight = OpenRecordedFlight(args.Get("flight", ""));
         std::unique_ptr<worlds::World> world;
         if (std::filesystem::exists(flight->world_dir() + "/world.yaml")) {
             world = std::make_unique<worlds::World>(worlds::LoadWorld(flight->world_dir()));

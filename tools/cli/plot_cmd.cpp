@@ -7,6 +7,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "flight_input.hpp"
 #include "spanbench/loop/world_scan.hpp"
 #include "spanbench/plot/error_plot.hpp"
 #include "spanbench/plot/gnuplot.hpp"
@@ -82,12 +83,7 @@ int Errors(const Args& args) {
         const std::string dir = args.Get("flight", "");
         if (!std::filesystem::is_directory(dir))
             throw plot::InputError(dir + ": no such directory");
-        std::unique_ptr<sim::FlightReader> reader;
-        try {
-            reader = std::make_unique<sim::FlightReader>(dir);
-        } catch (const std::runtime_error& e) {
-            throw UsageError(dir + ": not a complete recorded flight (" + e.what() + ")");
-        }
+        const std::unique_ptr<sim::FlightReader> reader = OpenRecordedFlight(dir);
         const sim::FlightReader& flight = *reader;
         in.groundtruth = flight.groundtruth();
         // The flight's own world gives the zones when it is still where the flight was made.
