@@ -133,5 +133,41 @@ TEST(Bound, AMapErrorCommonToAWireIsNotAveragedAway) {
     EXPECT_NEAR(bound.frames().back().lateral_m, 0.2, 0.01);  // one wire: its map error
 }
 
+// With the ground in the map, returns from terrain sloping along the line fix the along-span
+// position that the straight wire leaves free; without the option they count for nothing.
+TEST(Bound, SlopedGroundFixesTheAlongSpanErrorWhenTheMapHoldsIt) {
+    const sim::FlightRecord r = LevelFlight(20.0);
+    worlds::World world = WireWorld(false);
+    worlds::Terrain& t = world.terrain;  // z = 0.1 x, 4 m grid over the flight
+    t.origin = Eigen::Vector2d(-100, -100);
+    t.cell_m = 4.0;
+    t.nx = 151, t.ny = 51;
+    t.z.resize(static_cast<std::size_t>(t.nx) * t.ny);
+    for (int iy = 0; iy < t.ny; ++iy) {
+        for (int ix = 0; ix < t.nx; ++ix) t.z[iy * t.nx + ix] = 0.1 * (t.origin.x() + 4.0 * ix);
+    }
+    auto with_ground = [&](const sim::FlightRecord& flight, int k) {
+        sim::RecordedFrame f = Scan(flight, k);
+        const Eigen::Vector3d p = flight.groundtruth[k].T.translation();
+        for (double x = p.x() - 30.0; x <= p.x() + 30.0; x += 2.0) {
+            for (double y = -40.0; y <= 10.0; y += 5.0) {
+                f.points.push_back(
+                    Point(Eigen::Vector3d(x, y, 0.1 * x) - p, worlds::Label::kTerrain));
+            }
+        }
+        return f;
+    };
+    double along[2];
+    for (const bool terrain : {false, true}) {
+        BoundOptions o = Priors();
+        o.terrain = terrain;
+        BoundRecursion bound(world, r, WhiteAccelOnly(), o);
+        for (int k = 0; k < r.frames; ++k) bound.Add(with_ground(r, k));
+        along[terrain] = bound.frames().back().along_m;
+    }
+    EXPECT_GT(along[0], 0.05);
+    EXPECT_LT(along[1], 0.01);
+}
+
 }  // namespace
 }  // namespace spanbench::loop

@@ -228,6 +228,15 @@ void BoundRecursion::Add(const sim::RecordedFrame& frame) {
             if (tower < 0) continue;
             towers[tower].Add(ResidualRow(nrm, w, p_imu), nrm, stride);
             ++b.tower_returns;
+        } else if (label == worlds::Label::kTerrain && options_.terrain) {
+            const double e = 0.5;  // central differences of the true terrain surface
+            const worlds::Terrain& ground = world_.terrain;
+            const Eigen::Vector3d nrm =
+                Eigen::Vector3d(
+                    -(ground.Height(w.x() + e, w.y()) - ground.Height(w.x() - e, w.y())),
+                    -(ground.Height(w.x(), w.y() + e) - ground.Height(w.x(), w.y() - e)), 2.0 * e)
+                    .normalized();
+            towers[-1].Add(ResidualRow(nrm, w, p_imu), nrm, stride);  // key -1: the terrain
         }
     }
     Mat15 information = Mat15::Zero();

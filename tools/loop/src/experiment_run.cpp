@@ -170,6 +170,7 @@ RunResult RunInspection(const ExperimentConfig& c, const Inputs& in, const RunSp
     // The map's own error against the truth (its wires' mean deviation from the catenaries,
     // at least the mapping poses' noise): common to all returns of a wire or tower.
     bound_options.map_error_m = std::max(c.map_noise_m, map_error_m);
+    bound_options.terrain = c.map_content == localizer::MapContent::kFull;
     BoundRecursion bound(world, record, setup.imu, bound_options);
     const int snapshot = c.snapshot_frame < 0 ? -1 : std::min(c.snapshot_frame, record.frames - 1);
     sim::RecordedFrame kept;

@@ -30,7 +30,10 @@ struct BoundOptions {
     double accel_bias_prior_mps2 = 0.0;  ///< the simulated biases start at zero
     double gyro_bias_prior_radps = 0.0;
     double tower_normal_search_m = 1.0;  ///< a tower return's face must be this close
-    int max_points_per_frame = 4000;     ///< evenly thinned beyond (information is additive)
+    /// Ground returns count too (along the terrain's normal), as for a map that holds the
+    /// ground (`content: full`); the terrain shares one common map error.
+    bool terrain = false;
+    int max_points_per_frame = 4000;  ///< evenly thinned beyond (information is additive)
 };
 
 /// σ of the bound at one scan start, in the span's frame at the UAV (as sim::ScoreTrajectory).
