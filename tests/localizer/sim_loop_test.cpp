@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "../fixtures/default_corridor.hpp"
 #include "spanbench/localizer/localizer.hpp"
 #include "spanbench/localizer/map_builder.hpp"
 #include "spanbench/loop/localize.hpp"
@@ -16,28 +17,16 @@
 namespace spanbench {
 namespace {
 
-std::string Src(const std::string& rel) { return std::string(SPANBENCH_SOURCE_DIR) + "/" + rel; }
+using fixtures::Src;
 
 // Everything in memory: the map from a mapping pass with ground-truth poses (no map noise),
 // then the inspection frames.
 class LocalizerOnSimulatedFlight : public ::testing::Test {
   protected:
     static void SetUpTestSuite() {
-        const worlds::World world =
-            worlds::GenerateWorld(worlds::LoadWorldRecipeFile(Src("worlds/presets/default.yaml")));
-        sim::FlightSetup s;
-        s.lidar = sim::LoadLidarConfigFile(Src("configs/sensors/vlp16.yaml"));
-        s.lidar.beam_mode = sim::BeamMode::kSingle;
-        s.imu = sim::LoadImuConfigFile(Src("configs/imus/adis16448.yaml"));
-        s.flight = sim::LoadFlightConfigFile(Src("configs/flights/mapping.yaml"));
-        s.max_frames = 900;  // 90 s at 10 km/h: the first span end to end
-        sim::SimulatedFlight mapping(world, s);
-        loop::MapOptions o;
-        o.noise_m = o.noise_deg = 0.0;
-        map_ = new loop::MapResult(loop::BuildMap(mapping, &world, o));
-        s.flight = sim::LoadFlightConfigFile(Src("configs/flights/inspect.yaml"));
-        s.max_frames = 40;
-        sim::SimulatedFlight inspection(world, s);
+        const worlds::World world = fixtures::DefaultWorld();
+        map_ = new loop::MapResult(fixtures::NoiseFreeMap(world));
+        sim::SimulatedFlight inspection(world, fixtures::SingleRayFlight("inspect", 40));
         inspection_ = new sim::FrameList(inspection);
     }
     static void TearDownTestSuite() {

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 
+#include "../fixtures/default_corridor.hpp"
 #include "spanbench/localizer/localizer.hpp"
 #include "spanbench/localizer/secant.hpp"
 #include "spanbench/localizer/wire_fit.hpp"
@@ -17,7 +18,7 @@
 namespace spanbench {
 namespace {
 
-std::string Src(const std::string& rel) { return std::string(SPANBENCH_SOURCE_DIR) + "/" + rel; }
+using fixtures::Src;
 
 // The map's wires straight from the world's catenaries (the mapping step is tested elsewhere).
 localizer::PriorMap WiresOf(const worlds::World& world) {
@@ -36,15 +37,10 @@ localizer::PriorMap WiresOf(const worlds::World& world) {
 class SecantOnSimulatedScans : public ::testing::Test {
   protected:
     static void SetUpTestSuite() {
-        world_ = new worlds::World(
-            worlds::GenerateWorld(worlds::LoadWorldRecipeFile(Src("worlds/presets/default.yaml"))));
-        sim::FlightSetup s;
-        s.lidar = sim::LoadLidarConfigFile(Src("configs/sensors/vlp16.yaml"));
-        s.lidar.beam_mode = sim::BeamMode::kSingle;
-        s.imu = sim::LoadImuConfigFile(Src("configs/imus/adis16448.yaml"));
-        s.flight = sim::LoadFlightConfigFile(Src("configs/flights/inspect.yaml"));
+        world_ = new worlds::World(fixtures::DefaultWorld());
+        // 30 s: through the first tower zone, 250 m into the span.
+        sim::FlightSetup s = fixtures::SingleRayFlight("inspect", 300);
         s.flight.speed_kmh = 30.0;
-        s.max_frames = 300;  // 30 s: through the first tower zone, 250 m into the span
         sim::SimulatedFlight flight(*world_, s);
         flight_ = new sim::FrameList(flight);
     }

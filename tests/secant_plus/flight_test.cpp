@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "../fixtures/default_corridor.hpp"
 #include "spanbench/localizer/localizer.hpp"
 #include "spanbench/loop/experiment.hpp"
 #include "spanbench/loop/frames.hpp"
@@ -19,26 +20,16 @@
 namespace spanbench {
 namespace {
 
-std::string Src(const std::string& rel) { return std::string(SPANBENCH_SOURCE_DIR) + "/" + rel; }
+using fixtures::Src;
 
 class SecantPlusOnSimulatedFlight : public ::testing::Test {
   protected:
     static void SetUpTestSuite() {
-        world_ = new worlds::World(
-            worlds::GenerateWorld(worlds::LoadWorldRecipeFile(Src("worlds/presets/default.yaml"))));
-        sim::FlightSetup s;
-        s.lidar = sim::LoadLidarConfigFile(Src("configs/sensors/vlp16.yaml"));
-        s.lidar.beam_mode = sim::BeamMode::kSingle;
-        s.imu = sim::LoadImuConfigFile(Src("configs/imus/adis16448.yaml"));
-        s.flight = sim::LoadFlightConfigFile(Src("configs/flights/mapping.yaml"));
-        s.max_frames = 900;  // 90 s at 10 km/h: the first span end to end
-        sim::SimulatedFlight mapping(*world_, s);
-        loop::MapOptions o;
-        o.noise_m = o.noise_deg = 0.0;
-        map_ = new loop::MapResult(loop::BuildMap(mapping, world_, o));
-        s.flight = sim::LoadFlightConfigFile(Src("configs/flights/inspect.yaml"));
+        world_ = new worlds::World(fixtures::DefaultWorld());
+        map_ = new loop::MapResult(fixtures::NoiseFreeMap(*world_));
+        // 30 s: the first tower zone and 250 m into the span.
+        sim::FlightSetup s = fixtures::SingleRayFlight("inspect", 300);
         s.flight.speed_kmh = 30.0;
-        s.max_frames = 300;  // 30 s: the first tower zone and 250 m into the span
         sim::SimulatedFlight inspection(*world_, s);
         flight_ = new sim::FrameList(inspection);
     }
