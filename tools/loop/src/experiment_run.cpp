@@ -247,7 +247,8 @@ MethodResult ScoreRun(const MethodRun& run, const std::vector<io::StampedPose>& 
     m.name = run.name;
     sim::ScoreOptions options;
     options.cruise_speed_mps = settings.cruise_speed_mps;
-    m.score = sim::ScoreTrajectory(groundtruth, StoredEstimate(run), &world, options);
+    const std::vector<io::StampedPose> estimate = StoredEstimate(run);
+    m.score = sim::ScoreTrajectory(groundtruth, estimate, &world, options);
     for (const FrameLog& f : run.log) m.frame_ms.push_back(f.wall_ms);
     // Integrity: frames far off while the method said ok (estimates and log share frame order).
     for (const sim::FrameError& e : m.score.frames) {
@@ -259,7 +260,6 @@ MethodResult ScoreRun(const MethodRun& run, const std::vector<io::StampedPose>& 
     // Consistency where the method reports a covariance: the position's NEES per dof.
     double nees_sum = 0.0;
     int nees_frames = 0;
-    const std::vector<io::StampedPose> estimate = StoredEstimate(run);
     for (std::size_t k = 0; k < run.log.size() && k < estimate.size(); ++k) {
         const FrameLog& f = run.log[k];
         if (!f.has_covariance) continue;
