@@ -186,6 +186,20 @@ WireAidConfig LoadWireAidConfig(config::Reader& r, const WireAidConfig& defaults
     r.Check(c.cloud_sigma_m >= 0.0 && c.cloud_sigma_m <= 10.0, "cloud_sigma_m", "in [0, 10]");
     r.Optional("map_error_persists", &c.map_error_persists);
     positive("map_error_length_m", &c.map_error_length_m);
+    r.Optional("sag_temperature_sigma_k", &c.sag_temperature_sigma_k);
+    r.Check(c.sag_temperature_sigma_k >= 0.0 && c.sag_temperature_sigma_k <= 100.0,
+            "sag_temperature_sigma_k", "in [0, 100]");
+    r.Optional("expansion_per_k", &c.expansion_per_k);
+    r.Check(c.expansion_per_k > 0.0 && c.expansion_per_k <= 1e-4, "expansion_per_k",
+            "in (0, 1e-4]");
+    r.Optional("swing_sigma_deg", &c.swing_sigma_deg);
+    r.Check(c.swing_sigma_deg >= 0.0 && c.swing_sigma_deg <= 45.0, "swing_sigma_deg", "in [0, 45]");
+    r.Optional("shape_walk_m_per_sqrt_s", &c.shape_walk_m_per_sqrt_s);
+    r.Check(c.shape_walk_m_per_sqrt_s >= 0.0 && c.shape_walk_m_per_sqrt_s <= 1.0,
+            "shape_walk_m_per_sqrt_s", "in [0, 1]");
+    r.Optional("shape_correlation", &c.shape_correlation);
+    r.Check(c.shape_correlation >= 0.0 && c.shape_correlation < 1.0, "shape_correlation",
+            "in [0, 1)");
     r.Finish();
     return c;
 }

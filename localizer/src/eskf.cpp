@@ -92,11 +92,12 @@ Matrix15d ProcessNoise(const EskfNoiseConfig& n, double dt) {
 }
 
 Eskf::Eskf(const EskfNoiseConfig& noise, const NominalState& x0, double t0, int consider_dims,
-           double consider_length_m)
+           double consider_length_m, int estimated_dims)
     : noise_(noise),
       x_(x0),
-      C_(Matrix15Xd::Zero(15, consider_dims)),
+      C_(Matrix15Xd::Zero(15, consider_dims + estimated_dims)),
       consider_length_(consider_length_m),
+      consider_dims_(consider_dims),
       t_(t0) {
     using namespace eskf;
     const double att = noise.attitude_sigma_deg * M_PI / 180.0;
@@ -115,7 +116,8 @@ void Eskf::Propagate(const ImuSample& last, double t) {
     x_ = IntegrateNominal(x_, last.gyro, last.accel, gravity(), dt);
     P_ = F * P_ * F.transpose() + ProcessNoise(noise_, dt);  // eq. (268)
     if (C_.cols() > 0) {  // m <- phi m + w: E[dx m^T] <- phi F E[dx m^T]
-        C_ = std::exp(-x_.v.norm() * dt / consider_length_) * F * C_;
+        C_ = F * C_;
+        C_.leftCols(consider_dims_) *= std::exp(-x_.v.norm() * dt / consider_length_);
     }
     t_ = t;
 }

@@ -56,10 +56,11 @@ Matrix15d ProcessNoise(const EskfNoiseConfig& noise, double dt);
 /// distance travelled (correlation length `consider_length_m`, Simon Sec. 7.2 for coloured
 /// noise); only their cross-covariance C with the error state is kept,
 /// C <- exp(-|v| dt / length) F C at each step (their own covariance is the caller's).
+/// `estimated_dims` more columns of C follow: the caller's own persistent states (C <- F C).
 class Eskf {
   public:
     Eskf(const EskfNoiseConfig& noise, const NominalState& x0, double t0, int consider_dims = 0,
-         double consider_length_m = 1e300);
+         double consider_length_m = 1e300, int estimated_dims = 0);
 
     /// Propagates to time t with the held reading `last` (zero-order hold from the current time).
     void Propagate(const ImuSample& last, double t);
@@ -80,6 +81,7 @@ class Eskf {
     Matrix15d P_;
     Matrix15Xd C_;  ///< cross-covariance with the consider parameters
     double consider_length_;
+    int consider_dims_;
     double t_;
 };
 

@@ -13,16 +13,22 @@ namespace {
 
 using Matrix26d = Eigen::Matrix<double, 2, 6>;
 using Vector6d = Eigen::Matrix<double, 6, 1>;
+using Matrix56d = Eigen::Matrix<double, 5, 6>;
+using Matrix5d = Eigen::Matrix<double, 5, 5>;
+using Vector5d = Eigen::Matrix<double, 5, 1>;
 
-// One map-error group's blocks of the normal equations: N^T W H, N^T W N, N^T W z.
+// One map-error group's blocks of the normal equations over its map columns: 0-2 the offset
+// (a consider parameter, when its sigma > 0), 3-4 a wire's shape (estimated, when the map has
+// shape states); [first, first + count) are in play. N^T W H, N^T W N, N^T W z, the prior.
 struct GroupBlock {
-    int id = 0;
-    Eigen::Matrix<double, 3, 6> NH = Eigen::Matrix<double, 3, 6>::Zero();
-    Eigen::Matrix3d NN = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d Nr = Eigen::Vector3d::Zero();
+    int id = 0, first = 0, count = 0;
+    Matrix56d NH = Matrix56d::Zero();
+    Matrix5d NN = Matrix5d::Zero();
+    Vector5d Nr = Vector5d::Zero();
+    Matrix5d prior = Matrix5d::Zero();
 };
 
-// Normal equations over the pose columns (dp, dtheta) and the groups' map offsets.
+// Normal equations over the pose columns (dp, dtheta) and the groups' map columns.
 struct Normal {
     Matrix6d A = Matrix6d::Zero();       // H^T W H
     Vector6d b = Vector6d::Zero();       // H^T W z
@@ -31,18 +37,25 @@ struct Normal {
     int wires = 0, towers = 0;
 };
 
-// Residuals that share one map error: r_i = H_i dx + N_i m + e_i, m ~ N(0, sigma^2 I) a common
-// 3-D offset of the map feature (a wire's curve, a tower's cloud), e_i independent. The scan's
-// pose information (degeneracy grading) follows from the Woodbury identity on
-// D + N sigma^2 N^T, so the points of one feature cannot average its map error away.
+// Residuals that share one map error: r_i = H_i dx + N_i m + e_i, m ~ N(0, prior) the map
+// columns of the feature (a wire's curve, a tower's cloud), e_i independent. The scan's pose
+// information (degeneracy grading) follows from the Woodbury identity on D + N prior N^T, so
+// the points of one feature cannot average its map error away.
 class Group {
   public:
-    Group(int id, double sigma_m) : sigma2_(sigma_m * sigma_m) { blk_.id = id; }
+    Group(int id, double sigma_m, const Eigen::Matrix2d* shape_cov) {
+        blk_.id = id;
+        const bool offset = sigma_m > 0.0;
+        blk_.first = offset ? 0 : 3;
+        blk_.count = (offset ? 3 : 0) + (shape_cov ? 2 : 0);
+        blk_.prior.topLeftCorner<3, 3>() = Eigen::Matrix3d::Identity() * sigma_m * sigma_m;
+        if (shape_cov) blk_.prior.bottomRightCorner<2, 2>() = *shape_cov;
+    }
     template <int R>  // R residual rows, fixed sizes (no allocation)
-    void Add(const Eigen::Matrix<double, R, 6>& H, const Eigen::Matrix<double, R, 3>& N,
+    void Add(const Eigen::Matrix<double, R, 6>& H, const Eigen::Matrix<double, R, 5>& N,
              const Eigen::Matrix<double, R, 1>& r, const Eigen::Matrix<double, R, R>& W) {
         const Eigen::Matrix<double, 6, R> HtW = H.transpose() * W;
-        const Eigen::Matrix<double, 3, R> NtW = N.transpose() * W;
+        const Eigen::Matrix<double, 5, R> NtW = N.transpose() * W;
         HH_.noalias() += HtW * H;
         blk_.NH.noalias() += NtW * H;
         blk_.NN.noalias() += NtW * N;
@@ -54,17 +67,21 @@ class Group {
         if (count_ == 0) return;
         n->A += HH_;
         n->b += Hr_;
-        if (!(sigma2_ > 0.0)) {
+        if (blk_.count == 0) {  // exact
             n->A_scan += HH_;
             return;
         }
-        const Eigen::Matrix3d C = Eigen::Matrix3d::Identity() / sigma2_ + blk_.NN;
-        n->A_scan += HH_ - blk_.NH.transpose() * C.ldlt().solve(blk_.NH);
+        const int f = blk_.first, k = blk_.count;
+        const Eigen::MatrixXd NH = blk_.NH.middleRows(f, k);
+        const Eigen::MatrixXd C = Eigen::MatrixXd(blk_.prior.block(f, f, k, k))
+                                      .ldlt()
+                                      .solve(Eigen::MatrixXd::Identity(k, k)) +
+                                  blk_.NN.block(f, f, k, k);
+        n->A_scan += HH_ - NH.transpose() * C.ldlt().solve(NH);
         n->groups.push_back(blk_);
     }
 
   private:
-    double sigma2_;
     GroupBlock blk_;
     Matrix6d HH_ = Matrix6d::Zero();
     Vector6d Hr_ = Vector6d::Zero();
@@ -75,27 +92,31 @@ class Group {
 double Huber(double e, double k) { return e <= k ? 1.0 : k / e; }
 
 // The best gated wire for one point among its candidates (ascending, as the full loop): its
-// residual, Jacobian and noise.
-bool MatchWire(const MapFeatures& map, const std::vector<int>& candidates, const WireAidConfig& c,
+// residual with Jacobians and noise. The gate adds the shape's covariance.
+bool MatchWire(const MapFeatures& map, const ShapeStates& shapes,
+               const std::vector<int>& candidates, const WireAidConfig& c,
                const Eigen::Vector3d& p_w, const Eigen::Matrix3d& S_point, double point_var,
-               Eigen::Vector2d* r, Eigen::Matrix<double, 2, 3>* J, Eigen::Matrix2d* noise,
-               int* wire) {
+               CurveResidual* best_res, Eigen::Matrix2d* noise, int* wire) {
     double best = c.wire_gate_chi2;
     bool found = false;
     for (const int k : candidates) {
         const WireCurve& w = map.wires[std::size_t(k)];
+        const bool shaped = !shapes.mean.empty();
         CurveResidual res;
-        if (!PointToCurve(w, p_w, c.wire_end_margin_m, &res)) continue;
+        if (!PointToCurve(w, p_w, c.wire_end_margin_m,
+                          shaped ? shapes.mean[std::size_t(k)] : WireShape::Zero(), &res)) {
+            continue;
+        }
         if (res.r.cwiseAbs().maxCoeff() > 30.0) continue;  // far: skip the 2x2 solve
         const Eigen::Matrix2d Rn = res.J * res.J.transpose() * point_var +
                                    Eigen::Matrix2d::Identity() * w.fit_error_m() * w.fit_error_m();
-        const Eigen::Matrix2d S = res.J * S_point * res.J.transpose() + Rn;
+        Eigen::Matrix2d S = res.J * S_point * res.J.transpose() + Rn;
+        if (shaped) S += res.N * shapes.Cov(std::size_t(k)) * res.N.transpose();
         const double m = res.r.dot(S.ldlt().solve(res.r));  // Mahalanobis on the prediction
         if (m < best) {
             best = m;
             found = true;
-            *r = res.r;
-            *J = res.J;
+            *best_res = res;
             *noise = Rn;
             *wire = k;
         }
@@ -103,11 +124,11 @@ bool MatchWire(const MapFeatures& map, const std::vector<int>& candidates, const
     return found;
 }
 
-// One robustly weighted residual with map Jacobian N = dr/d(map offset) = -dr/dp.
+// One robustly weighted residual with map Jacobian N = (dr/d(map offset) = -dr/dp, dr/d(shape)).
 // W = noise^-1 by partial-pivoting LU, as Eigen inverts a dynamic-size matrix.
 template <int R>
 void AddResidual(Group* g, const Eigen::Matrix<double, R, 6>& H,
-                 const Eigen::Matrix<double, R, 3>& N, const Eigen::Matrix<double, R, 1>& r,
+                 const Eigen::Matrix<double, R, 5>& N, const Eigen::Matrix<double, R, 1>& r,
                  const Eigen::Matrix<double, R, R>& noise, double huber_k) {
     const Eigen::Matrix<double, R, R> W =
         Eigen::PartialPivLU<Eigen::Matrix<double, R, R>>(noise).solve(
@@ -118,30 +139,35 @@ void AddResidual(Group* g, const Eigen::Matrix<double, R, 6>& H,
 
 Normal Assemble(const NominalState& x, const std::vector<BodyPoint>& pts,
                 const std::vector<Eigen::Matrix3d>& S_points, const std::vector<double>& radii,
-                const MapFeatures& map, const WireAidConfig& c) {
+                const MapFeatures& map, const ShapeStates& shapes, const WireAidConfig& c) {
     Normal n;
     std::vector<int> wire_hits;
-    std::vector<Eigen::Vector2d> rs(pts.size());
-    std::vector<Eigen::Matrix<double, 2, 3>> Js(pts.size());
+    std::vector<CurveResidual> res(pts.size());
     std::vector<Eigen::Matrix2d> noises(pts.size());
     std::vector<int> wire_of(pts.size(), -1);
     for (std::size_t i = 0; i < pts.size(); ++i) {
         const Eigen::Vector3d p_w = x.R * pts[i].p + x.p;
         const std::vector<int>& near = map.index.Near(p_w, radii[i]);
         if (near.empty()) continue;
-        if (MatchWire(map, near, c, p_w, S_points[i], pts[i].variance, &rs[i], &Js[i], &noises[i],
+        if (MatchWire(map, shapes, near, c, p_w, S_points[i], pts[i].variance, &res[i], &noises[i],
                       &wire_of[i])) {
             wire_hits.push_back(int(i));
         }
     }
     // Point budget: evenly thinned; one map-error group per wire.
     std::vector<Group> groups;
-    for (int g = 0; g < map.groups(); ++g) groups.emplace_back(g, map.Sigma(g, c));
+    for (int g = 0; g < map.groups(); ++g) {
+        const bool shaped = g < int(shapes.mean.size());
+        const Eigen::Matrix2d cov = shaped ? shapes.Cov(std::size_t(g)) : Eigen::Matrix2d::Zero();
+        groups.emplace_back(g, map.Sigma(g, c), shaped ? &cov : nullptr);
+    }
     const std::size_t nw = std::min<std::size_t>(wire_hits.size(), c.max_wire_points);
     for (std::size_t k = 0; k < nw; ++k) {
         const int i = wire_hits[k * wire_hits.size() / std::max<std::size_t>(nw, 1)];
-        const Matrix26d H = Js[i] * PointPoseJacobian(x.R, pts[i].p);
-        AddResidual<2>(&groups[wire_of[i]], H, -Js[i], rs[i], noises[i], c.huber_k);
+        const Matrix26d H = res[i].J * PointPoseJacobian(x.R, pts[i].p);
+        Eigen::Matrix<double, 2, 5> N;
+        N << -res[i].J, res[i].N;
+        AddResidual<2>(&groups[wire_of[i]], H, N, res[i].r, noises[i], c.huber_k);
         ++n.wires;
     }
     const int budget = map.planes.empty() ? 0 : c.max_tower_points;
@@ -158,9 +184,10 @@ Normal Assemble(const NominalState& x, const std::vector<BodyPoint>& pts,
             if (r * r > c.plane_gate_chi2 * S) continue;
             const Eigen::Matrix<double, 1, 6> H =
                 pl.n.transpose() * PointPoseJacobian(x.R, pts[i].p);
-            AddResidual<1>(&groups[map.CloudGroup(p_w)], H, -pl.n.transpose(),
-                           Eigen::Matrix<double, 1, 1>(r), Eigen::Matrix<double, 1, 1>(noise),
-                           c.huber_k);
+            Eigen::Matrix<double, 1, 5> N = Eigen::Matrix<double, 1, 5>::Zero();
+            N.leftCols<3>() = -pl.n.transpose();
+            AddResidual<1>(&groups[map.CloudGroup(p_w)], H, N, Eigen::Matrix<double, 1, 1>(r),
+                           Eigen::Matrix<double, 1, 1>(noise), c.huber_k);
             ++n.towers;
         }
     }
@@ -168,83 +195,101 @@ Normal Assemble(const NominalState& x, const std::vector<BodyPoint>& pts,
     return n;
 }
 
-// One iteration's linear system: the groups seen, the prior P_aug of z, M = H^T W H and the
-// factorised P_aug^-1 + M.
-struct Linearisation {
+// z = (15 error states, the map columns of the groups seen); each map column's place among
+// the filter's map columns (C's column), or -1 for a fresh offset (uncorrelated with all).
+struct Layout {
     std::vector<int> ids;
-    Eigen::MatrixXd P_aug, M;
-    Eigen::LDLT<Eigen::MatrixXd> ldlt;
+    std::vector<int> col;       // per map column of z
+    std::vector<double> fresh;  // per map column: a fresh offset's prior variance
+    int dim = 15;
 };
 
-// The posterior covariance of the last iteration. Schmidt: the state takes the optimal gain's
-// rows K_x; the offsets are not updated (K_m = 0), so their covariance stays sigma^2 I and the
-// Joseph form gives P+ = T P_aug T^T + K_x R K_x^T, T = [I 0] - K_x H, with K H = P_opt M and
-// K R K^T = P_opt M P_opt (R = W^-1, the robust weights included).
-void Posterior(const Linearisation& l, const Matrix15Xd& C_pred, UpdateResult* out) {
-    const Eigen::Index dim = l.P_aug.rows();
+Layout LayoutOf(const Normal& n, int consider_cols) {
+    Layout l;
+    for (const GroupBlock& gb : n.groups) {
+        l.ids.push_back(gb.id);
+        for (int j = gb.first; j < gb.first + gb.count; ++j) {
+            const bool fresh = j < 3 && consider_cols == 0;
+            l.col.push_back(fresh ? -1 : j < 3 ? 3 * gb.id + j : consider_cols + 2 * gb.id + j - 3);
+            l.fresh.push_back(fresh ? gb.prior(j, j) : 0.0);
+            ++l.dim;
+        }
+    }
+    return l;
+}
+
+// One iteration's linear system: its layout, the joint prior of everything the filter carries
+// (all = 15 states, its map columns) against z, Q = P_all[:, z], and P_zz^-1, M = H^T W H,
+// the factorised P_zz^-1 + M and the step dz.
+struct Linearisation {
+    Layout layout;
+    Eigen::MatrixXd Q, P_inv, M;
+    Eigen::LDLT<Eigen::MatrixXd> ldlt;
+    Eigen::VectorXd dz;
+};
+
+// Q = P_all[:, z] and P_zz.
+void PriorOf(const Layout& l, const Matrix15d& P, const Matrix15Xd& C, const ShapeStates& s,
+             Eigen::MatrixXd* Q, Eigen::MatrixXd* P_zz) {
+    const Eigen::Index cols = C.cols(), n = 15 + cols;
+    *Q = Eigen::MatrixXd::Zero(n, l.dim);
+    Q->topLeftCorner(15, 15) = P;
+    Q->bottomLeftCorner(cols, 15) = C.transpose();
+    for (int i = 15; i < l.dim; ++i) {
+        const int c = l.col[std::size_t(i - 15)];
+        if (c < 0) continue;
+        Q->col(i).head<15>() = C.col(c);
+        Q->col(i).tail(cols) = s.P.col(c);
+    }
+    *P_zz = Eigen::MatrixXd::Zero(l.dim, l.dim);
+    for (int i = 0; i < l.dim; ++i) {
+        const int c = i < 15 ? i : l.col[std::size_t(i - 15)];
+        if (c < 0) {
+            (*P_zz)(i, i) = l.fresh[std::size_t(i - 15)];
+        } else {
+            P_zz->row(i) = Q->row(i < 15 ? i : 15 + c);
+        }
+    }
+}
+
+// The posterior of the last iteration. Every estimated column (the 15 states, the shapes) takes
+// the optimal gain; the consider offsets take none (Schmidt), so their block stays sigma^2 I,
+// and for the rest P_all+ = P_all - Q G Q^T with G = M - M P_opt M (Woodbury: H^T S^-1 H),
+// the means move by Q P_zz^-1 dz (Gaussian conditioning on z).
+void Posterior(const Linearisation& l, const Matrix15d& P, const Matrix15Xd& C,
+               const ShapeStates& s, UpdateResult* out) {
+    const Eigen::Index dim = l.M.rows(), cols = C.cols(), cc = s.consider_cols;
     const Eigen::MatrixXd P_opt = l.ldlt.solve(Eigen::MatrixXd::Identity(dim, dim));
-    const Eigen::MatrixXd KH = (P_opt * l.M).topRows<15>();
-    Eigen::MatrixXd T = -KH;
-    T.leftCols<15>() += Matrix15d::Identity();
-    const Eigen::MatrixXd TP = T * l.P_aug;
-    out->P = TP * T.transpose() + (KH * P_opt).leftCols<15>();
-    if (C_pred.cols() > 0) {
-        out->C = T.leftCols<15>() * C_pred;  // groups not seen: (I - K_x H_x) C
-        for (std::size_t g = 0; g < l.ids.size(); ++g) {
-            out->C.middleCols<3>(3 * l.ids[g]) = TP.middleCols<3>(15 + 3 * Eigen::Index(g));
-        }
+    const Eigen::MatrixXd G = l.M - l.M * P_opt * l.M;
+    const Eigen::MatrixXd QG = l.Q * G;
+    out->P = P - QG.topRows<15>() * l.Q.topRows<15>().transpose();
+    out->P = 0.5 * (out->P + out->P.transpose());
+    out->shapes = s;
+    if (cols == 0) return;
+    out->C = C - QG.topRows<15>() * l.Q.bottomRows(cols).transpose();
+    Eigen::MatrixXd& Pm = out->shapes.P;
+    Pm -= QG.bottomRows(cols) * l.Q.bottomRows(cols).transpose();
+    Pm.topLeftCorner(cc, cc) = s.P.topLeftCorner(cc, cc);
+    Pm = 0.5 * (Pm + Pm.transpose());
+    const Eigen::VectorXd d = l.Q.bottomRows(cols) * (l.P_inv * l.dz);
+    for (std::size_t k = 0; k < s.mean.size(); ++k) {
+        out->shapes.mean[k] += d.segment<2>(cc + 2 * Eigen::Index(k));
     }
 }
 
 }  // namespace
-
-namespace {
-
-std::vector<WireCurve> CurvesOf(const PriorMap& map) {
-    std::vector<WireCurve> wires;
-    for (const WireModel& w : map.wires) {
-        if (w.coefficients.empty() || !(w.curve_b.x() > w.curve_a.x())) continue;
-        wires.emplace_back(w);
-    }
-    return wires;
-}
-
-// The index is complete for gate radii up to this (the gate radius is ~0.5-1 m while the
-// filter tracks; beyond it a point is tried against every wire).
-constexpr double kIndexReachM = 2.0;
-
-}  // namespace
-
-MapFeatures::MapFeatures(const PriorMap& map, const WireAidConfig& c)
-    : wires(CurvesOf(map)),
-      planes(map.towers, c.plane_radius_m, c.plane_min_neighbours, c.plane_max_eigen_ratio),
-      boxes(map.tower_boxes),
-      index(wires, c.wire_end_margin_m, kIndexReachM) {}
-
-double MapFeatures::Sigma(int group, const WireAidConfig& c) const {
-    return group < int(wires.size()) ? c.map_sigma_m : c.cloud_sigma_m;
-}
-
-int MapFeatures::CloudGroup(const Eigen::Vector3d& p) const {
-    const Eigen::Vector3f q = p.cast<float>(), grow = Eigen::Vector3f::Constant(2.0f);
-    for (std::size_t b = 0; b < boxes.size(); ++b) {
-        if ((q.array() >= (boxes[b].min - grow).array()).all() &&
-            (q.array() <= (boxes[b].max + grow).array()).all()) {
-            return int(wires.size() + b);
-        }
-    }
-    return groups() - 1;
-}
-
-double PointVariance(const WireAidConfig& c, double range_m) {
-    const double footprint = 0.5 * c.beam_divergence_mrad * 1e-3 * range_m;
-    return c.range_noise_sigma_m * c.range_noise_sigma_m + footprint * footprint;
-}
 
 UpdateResult IteratedUpdate(const NominalState& x_pred, const Matrix15d& P_pred,
-                            const Matrix15Xd& C_pred, const std::vector<BodyPoint>& pts,
-                            const MapFeatures& map, const UpdateConfig& config) {
-    // Each point's predicted world covariance, for the gates (prior, as FAST-LIO2).
+                            const Matrix15Xd& C_pred, const ShapeStates& shapes,
+                            const std::vector<BodyPoint>& pts, const MapFeatures& map,
+                            const UpdateConfig& config) {
+    // Each point's predicted world covariance, for the gates (prior, as FAST-LIO2). A shape
+    // moves its wire sideways by up to |mean| + 3 sigma: the index radius grows by that.
+    double shape_reach = 0.0;
+    for (std::size_t k = 0; k < shapes.mean.size(); ++k) {
+        shape_reach = std::max(shape_reach,
+                               std::abs(shapes.mean[k].x()) + 3.0 * std::sqrt(shapes.Cov(k)(0, 0)));
+    }
     Matrix6d P_pose;  // the (dp, dtheta) blocks of the 15 states
     P_pose << P_pred.block<3, 3>(eskf::kP, eskf::kP), P_pred.block<3, 3>(eskf::kP, eskf::kTheta),
         P_pred.block<3, 3>(eskf::kTheta, eskf::kP), P_pred.block<3, 3>(eskf::kTheta, eskf::kTheta);
@@ -254,26 +299,24 @@ UpdateResult IteratedUpdate(const NominalState& x_pred, const Matrix15d& P_pred,
         const Eigen::Matrix<double, 3, 6> J = PointPoseJacobian(x_pred.R, pts[i].p);
         S_points[i] = J * P_pose * J.transpose() + Eigen::Matrix3d::Identity() * pts[i].variance;
         radii[i] = WireIndex::GateRadius(config.measurement.wire_gate_chi2, S_points[i].trace(),
-                                         pts[i].variance, map.index.max_fit_error_m());
+                                         pts[i].variance, map.index.max_fit_error_m()) +
+                   shape_reach;
     }
     UpdateResult out;
     out.x = x_pred;
     out.P = P_pred;
     out.C = C_pred;
+    out.shapes = shapes;
     NominalState x = x_pred;
     std::optional<Linearisation> last;  // the last iteration that updated
-    Eigen::MatrixXd P_inv;
     for (int it = 0; it < config.max_iterations; ++it) {
-        const Normal n = Assemble(x, pts, S_points, radii, map, config.measurement);
+        const Normal n = Assemble(x, pts, S_points, radii, map, shapes, config.measurement);
         out.wire_points = n.wires;
         out.tower_points = n.towers;
         out.iterations = it + 1;
         if (n.wires + n.towers == 0) break;
-        // The augmented state z = (15 error states, offsets of the groups seen) and its prior:
-        // [[P, C_g], [C_g^T, sigma^2 I]] (consider parameters are mutually independent).
-        const int ng = int(n.groups.size()), dim = 15 + 3 * ng;
-        Eigen::MatrixXd P_aug = Eigen::MatrixXd::Zero(dim, dim);
-        P_aug.topLeftCorner<15, 15>() = P_pred;
+        Layout layout = LayoutOf(n, shapes.consider_cols);
+        const int dim = layout.dim;
         Eigen::MatrixXd M = Eigen::MatrixXd::Zero(dim, dim);  // H^T W H
         Eigen::VectorXd b = Eigen::VectorXd::Zero(dim);       // H^T W z
         const int pose_at[2] = {eskf::kP, eskf::kTheta};      // the 6 pose columns in 15
@@ -283,36 +326,36 @@ UpdateResult IteratedUpdate(const NominalState& x_pred, const Matrix15d& P_pred,
                 M.block<3, 3>(pose_at[u], pose_at[v]) = n.A.block<3, 3>(3 * u, 3 * v);
             }
         }
-        for (int g = 0; g < ng; ++g) {
-            const GroupBlock& gb = n.groups[g];
-            const int at = 15 + 3 * g;
-            if (C_pred.cols() > 0) {
-                P_aug.block(0, at, 15, 3) = C_pred.middleCols<3>(3 * gb.id);
-                P_aug.block(at, 0, 3, 15) = C_pred.middleCols<3>(3 * gb.id).transpose();
-            }
-            const double sigma = map.Sigma(gb.id, config.measurement);
-            P_aug.block<3, 3>(at, at) = Eigen::Matrix3d::Identity() * sigma * sigma;
-            M.block<3, 3>(at, at) = gb.NN;
-            b.segment<3>(at) = gb.Nr;
+        int at = 15;
+        for (const GroupBlock& gb : n.groups) {
+            const int f = gb.first, k = gb.count;
+            M.block(at, at, k, k) = gb.NN.block(f, f, k, k);
+            b.segment(at, k) = gb.Nr.segment(f, k);
             for (int u = 0; u < 2; ++u) {
-                M.block<3, 3>(at, pose_at[u]) = gb.NH.middleCols<3>(3 * u);
-                M.block<3, 3>(pose_at[u], at) = gb.NH.middleCols<3>(3 * u).transpose();
+                M.block(at, pose_at[u], k, 3) = gb.NH.block(f, 3 * u, k, 3);
+                M.block(pose_at[u], at, 3, k) = gb.NH.block(f, 3 * u, k, 3).transpose();
             }
+            at += k;
         }
-        // FAST-LIO2 eq. (18) in information form on z, the map offsets linearised at zero
-        // (the residuals are linear in them): (P^-1 + M) dz = M dz_j - b. P_aug^-1 depends only
-        // on the groups seen: kept while they stay the same.
+        // FAST-LIO2 eq. (18) in information form on z, the map columns linearised at their
+        // means (the residuals are linear in them): (P_zz^-1 + M) dz = M dz_j - b. The prior
+        // depends only on the groups seen: kept while they stay the same.
         Eigen::VectorXd dz_j = Eigen::VectorXd::Zero(dim);
         dz_j.head<15>() = x_pred.Minus(x);
-        std::vector<int> ids;
-        for (const GroupBlock& gb : n.groups) ids.push_back(gb.id);
-        if (!last || ids != last->ids) {
-            P_inv = P_aug.ldlt().solve(Eigen::MatrixXd::Identity(dim, dim));
+        Eigen::MatrixXd Q, P_inv;
+        if (last && layout.ids == last->layout.ids) {
+            Q = std::move(last->Q);
+            P_inv = std::move(last->P_inv);
+        } else {
+            Eigen::MatrixXd P_zz;
+            PriorOf(layout, P_pred, C_pred, shapes, &Q, &P_zz);
+            P_inv = P_zz.ldlt().solve(Eigen::MatrixXd::Identity(dim, dim));
         }
-        last = Linearisation{std::move(ids), std::move(P_aug), M,
-                             Eigen::LDLT<Eigen::MatrixXd>(P_inv + M)};
-        const Eigen::VectorXd dz = last->ldlt.solve(M * dz_j - b);
-        const NominalState x_next = x_pred.Plus(dz.head<15>());
+        Eigen::LDLT<Eigen::MatrixXd> ldlt(P_inv + M);
+        Eigen::VectorXd dz = ldlt.solve(M * dz_j - b);
+        last = Linearisation{std::move(layout), std::move(Q), std::move(P_inv), M,
+                             std::move(ldlt),   std::move(dz)};
+        const NominalState x_next = x_pred.Plus(last->dz.head<15>());
         const Vector15d step = x.Minus(x_next);
         x = x_next;
         out.x = x;
@@ -322,7 +365,7 @@ UpdateResult IteratedUpdate(const NominalState& x_pred, const Matrix15d& P_pred,
             break;
         }
     }
-    if (last) Posterior(*last, C_pred, &out);
+    if (last) Posterior(*last, P_pred, C_pred, shapes, &out);
     return out;
 }
 

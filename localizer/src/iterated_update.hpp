@@ -15,12 +15,16 @@ using Matrix6d = Eigen::Matrix<double, 6, 6>;
 /// What the update matches against, built once per map. Its map-error groups (each a 3-D
 /// offset of the map, Schmidt consider parameters 3g..3g+2): wire k is group k, the tower
 /// cloud inside tower box b (grown by 2 m) group wires + b, the rest of the cloud the last.
+/// Each wire also has two estimated shape states (WireShape) when shape_prior is not empty.
 struct MapFeatures {
     MapFeatures(const PriorMap& map, const WireAidConfig& config);
     std::vector<WireCurve> wires;
     TowerPlanes planes;
     std::vector<TowerBox> boxes;
     WireIndex index;  ///< which wires a point can gate against (exact, for speed)
+    /// Per wire, the prior covariance of its shape (WireAidConfig::sag_temperature_sigma_k);
+    /// empty when the config has none.
+    std::vector<Eigen::Matrix2d> shape_prior;
 
     int groups() const { return int(wires.size() + boxes.size()) + 1; }
     /// The group of a tower-cloud point at p.
@@ -38,10 +42,27 @@ struct BodyPoint {
 /// Range noise plus the footprint of the beam at `range_m`.
 double PointVariance(const WireAidConfig& config, double range_m);
 
+/// The map columns the filter carries beside its 15 states, in the order of its C: the consider
+/// offsets (3 per group, when they persist), then the wires' shapes (2 per wire, estimated).
+/// P is their joint covariance; its consider block stays sigma^2 I (never updated).
+struct ShapeStates {
+    int consider_cols = 0;
+    std::vector<WireShape> mean;  ///< per wire (empty: no shape states)
+    Eigen::MatrixXd P;            ///< (consider_cols + 2 wires)^2
+    Eigen::Matrix2d Cov(std::size_t wire) const {
+        const Eigen::Index at = consider_cols + 2 * Eigen::Index(wire);
+        return P.block<2, 2>(at, at);
+    }
+    /// The prior: zero shapes with the map's prior covariance, independent of the offsets.
+    static ShapeStates Prior(const MapFeatures& map, const WireAidConfig& config,
+                             int consider_cols);
+};
+
 struct UpdateResult {
     NominalState x;
     Matrix15d P = Matrix15d::Zero();
-    Matrix15Xd C;  ///< cross-covariance with the map-error groups' offsets
+    Matrix15Xd C;        ///< cross-covariance with the consider offsets, then the shapes
+    ShapeStates shapes;  ///< the shapes' posterior
     Matrix6d information = Matrix6d::Zero();  ///< H^T W H over (dp, dtheta), last iteration
     int wire_points = 0, tower_points = 0, iterations = 0;
 };
@@ -57,9 +78,12 @@ struct UpdateConfig {
 /// groups seen are Schmidt consider parameters, each ~ N(0, sigma^2 I) (MapFeatures::Sigma): C_pred
 /// (15 x 3 groups, or 15 x 0 for none) is their cross-covariance with the error state, zero
 /// for a map error drawn afresh in this scan; the result's C is the posterior one. A group
-/// with sigma 0 is exact and its columns of C stay as they are.
+/// with sigma 0 is exact and its columns of C stay as they are. The shapes are estimated with
+/// the state (every estimated column takes the optimal gain, the consider ones none); the
+/// curves are moved by their means, and a shape's covariance widens the gate.
 UpdateResult IteratedUpdate(const NominalState& x_pred, const Matrix15d& P_pred,
-                            const Matrix15Xd& C_pred, const std::vector<BodyPoint>& points,
-                            const MapFeatures& map, const UpdateConfig& config);
+                            const Matrix15Xd& C_pred, const ShapeStates& shapes,
+                            const std::vector<BodyPoint>& points, const MapFeatures& map,
+                            const UpdateConfig& config);
 
 }  // namespace spanbench::localizer

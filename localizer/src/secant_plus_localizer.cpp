@@ -45,7 +45,8 @@ SecantPlusLocalizer::SecantPlusLocalizer(const SecantPlusLocalizerConfig& config
       features_(map, config.measurement),
       T_imu_lidar_(init.T_imu_lidar),
       eskf_(config.imu, StartState(init), init.t0, ConsiderDims(config, features_),
-            config.measurement.map_error_length_m),
+            config.measurement.map_error_length_m, 2 * int(features_.shape_prior.size())),
+      shapes_(ShapeStates::Prior(features_, config.measurement, ConsiderDims(config, features_))),
       last_match_t_(init.t0) {
     held_.t = init.t0;
     held_.accel = eskf_.x().R.transpose() * Eigen::Vector3d(0, 0, config.imu.gravity_mps2);
@@ -55,6 +56,7 @@ FrameResult SecantPlusLocalizer::process(const LidarFrame& frame,
                                          const std::vector<ImuSample>& imu) {
     const Stopwatch watch;
     for (const ImuSample& s : imu) buffer_.push_back(s);
+    DriftShapes(frame.t_start);
     PropagateTo(frame.t_start);
     const std::vector<BodyPoint> pts = PrepareBody(frame);
     FrameResult out;
@@ -62,10 +64,11 @@ FrameResult SecantPlusLocalizer::process(const LidarFrame& frame,
     u.x = eskf_.x();
     u.P = eskf_.P();
     if (static_cast<int>(pts.size()) >= config_.scan.min_points) {
-        u = IteratedUpdate(eskf_.x(), eskf_.P(), eskf_.C(), pts, features_,
+        u = IteratedUpdate(eskf_.x(), eskf_.P(), eskf_.C(), shapes_, pts, features_,
                            {config_.measurement, config_.max_iterations, config_.convergence_m,
                             config_.convergence_deg * M_PI / 180.0});
         eskf_.Set(u.x, u.P, u.C);
+        shapes_ = std::move(u.shapes);
     }
     const int matched = u.wire_points + u.tower_points;
     if (matched > 0) last_match_t_ = frame.t_start;
@@ -83,6 +86,20 @@ FrameResult SecantPlusLocalizer::process(const LidarFrame& frame,
     out.iterations = u.iterations;
     out.wall_ms = watch.ms();
     return out;
+}
+
+// The shapes' random walk to time t, and the decay of their cross-covariance with the consider
+// offsets (first-order Gauss-Markov in the distance flown, as the filter's C).
+void SecantPlusLocalizer::DriftShapes(double t) {
+    const double dt = std::max(0.0, t - eskf_.t());
+    const double walk = config_.measurement.shape_walk_m_per_sqrt_s;
+    const Eigen::Index cc = shapes_.consider_cols, n = shapes_.P.rows() - cc;
+    if (n == 0) return;
+    shapes_.P.bottomRightCorner(n, n).diagonal().array() += walk * walk * dt;
+    const double decay =
+        std::exp(-eskf_.x().v.norm() * dt / config_.measurement.map_error_length_m);
+    shapes_.P.topRightCorner(cc, n) *= decay;
+    shapes_.P.bottomLeftCorner(n, cc) *= decay;
 }
 
 // Consumes the buffered samples up to t.

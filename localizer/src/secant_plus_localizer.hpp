@@ -22,6 +22,8 @@ class SecantPlusLocalizer : public Localizer {
 
     /// The filter at the last frame's start.
     const Eskf& filter() const { return eskf_; }
+    /// The wires' estimated shapes (none when the config has no shape states).
+    const ShapeStates& shapes() const { return shapes_; }
 
   private:
     struct StampedImuPose {
@@ -29,6 +31,7 @@ class SecantPlusLocalizer : public Localizer {
         Eigen::Matrix3d R;
         Eigen::Vector3d p;
     };
+    void DriftShapes(double t);
     void PropagateTo(double t);
     std::vector<StampedImuPose> Revolution(double t_start) const;
     std::vector<BodyPoint> PrepareBody(const LidarFrame& frame) const;
@@ -38,6 +41,7 @@ class SecantPlusLocalizer : public Localizer {
     MapFeatures features_;
     Eigen::Isometry3d T_imu_lidar_;
     Eskf eskf_;
+    ShapeStates shapes_;
     ImuSample held_;  ///< the last reading used; at rest until the first one
     bool has_held_ = false;
     std::deque<ImuSample> buffer_;  ///< samples after the last frame's start

@@ -32,24 +32,45 @@ void WireCurve::Evaluate(double y_rot, double* f, double* df, double* ddf) const
     *ddf = ddp * du * du;
 }
 
+double WireCurve::Bump(double y_rot, double* dg) const {
+    const double du = 2.0 / (y1_ - y0_);
+    const double u = (y_rot - 0.5 * (y0_ + y1_)) * du;
+    *dg = -2.0 * u * du;
+    return 1.0 - u * u;
+}
+
+double WireCurve::MidCurvature() const {
+    double f, df, ddf;
+    Evaluate(0.5 * (y0_ + y1_), &f, &df, &ddf);
+    return ddf;
+}
+
 Eigen::Vector2d WireCurve::ToPlane(const Eigen::Vector3d& p) const {
     return {c_ * p.x() - s_ * p.y(), s_ * p.x() + c_ * p.y()};  // Eq. (2)
 }
 
 bool PointToCurve(const WireCurve& wire, const Eigen::Vector3d& p, double end_margin_m,
-                  CurveResidual* out) {
+                  const WireShape& shape, CurveResidual* out) {
     const Eigen::Vector2d q = wire.ToPlane(p);
     if (q.y() < wire.y_begin() + end_margin_m || q.y() > wire.y_end() - end_margin_m) {
         return false;
     }
-    double f, df, ddf;
+    double f, df, ddf, dg;
     wire.Evaluate(q.y(), &f, &df, &ddf);
+    const double g = wire.Bump(q.y(), &dg);
+    const double ddg = -8.0 / ((wire.y_end() - wire.y_begin()) * (wire.y_end() - wire.y_begin()));
+    f += shape.y() * g;  // the moved curve: height f + s_v g, plane x' = lateral + s_l g
+    df += shape.y() * dg;
+    ddf += shape.y() * ddg;
     const double n = std::sqrt(1.0 + df * df);
     const double h = p.z() - f;
     const double c = wire.cos_yaw(), s = wire.sin_yaw();
-    out->r = {q.x() - wire.lateral(), h / n};
+    out->r = {q.x() - wire.lateral() - shape.x() * g, h / n};
     const double dr_dy = -df / n - h * df * ddf / (n * n * n);
-    out->J << c, -s, 0.0, dr_dy * s, dr_dy * c, 1.0 / n;
+    const double dl_dy = -shape.x() * dg;  // dy'/dp = (s, c, 0)
+    out->J << c + dl_dy * s, -s + dl_dy * c, 0.0, dr_dy * s, dr_dy * c, 1.0 / n;
+    // dr/ds: -g for the lateral; the height's also tilts the normal (h df dg / n^3).
+    out->N << -g, 0.0, 0.0, -g / n - h * df * dg / (n * n * n);
     return true;
 }
 

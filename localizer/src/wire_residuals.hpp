@@ -26,21 +26,36 @@ class WireCurve {
     double cos_yaw() const { return c_; }
     double sin_yaw() const { return s_; }
     double fit_error_m() const { return fit_error_; }
+    /// The shape-change basis g = 1 - u^2 (u in [-1, 1] over the curve, Eq. (3)'s abscissa):
+    /// 1 at mid-curve, 0 at its ends; dg/dy' in *dg.
+    double Bump(double y_rot, double* dg) const;
+    /// f'' at mid-curve: 1 / a for a catenary of parameter a.
+    double MidCurvature() const;
 
   private:
     std::vector<double> coefficients_;
     double yaw_, c_, s_, lateral_, y0_, y1_, fit_error_;
 };
 
+/// A wire's change of shape since mapping: the curve moves by g(y') (lateral, vertical) [m],
+/// g = WireCurve::Bump (a swing about the chord and a sag change, both zero at the ends).
+using WireShape = Eigen::Vector2d;
+
 /// r = (lateral offset from the wire's vertical plane, height offset over sqrt(1 + f'^2), the
-/// perpendicular distance in the vertical plane) and J = dr/dp (p a world point).
+/// perpendicular distance in the vertical plane), J = dr/dp (p a world point) and
+/// N = dr/d(shape) for the curve moved by a shape (see WireShape).
 struct CurveResidual {
     Eigen::Vector2d r = Eigen::Vector2d::Zero();
     Eigen::Matrix<double, 2, 3> J = Eigen::Matrix<double, 2, 3>::Zero();
+    Eigen::Matrix2d N = Eigen::Matrix2d::Zero();
 };
 /// False when p's abscissa lies outside the curve shortened by `end_margin_m` at both ends.
 bool PointToCurve(const WireCurve& wire, const Eigen::Vector3d& p, double end_margin_m,
-                  CurveResidual* out);
+                  const WireShape& shape, CurveResidual* out);
+inline bool PointToCurve(const WireCurve& wire, const Eigen::Vector3d& p, double end_margin_m,
+                         CurveResidual* out) {
+    return PointToCurve(wire, p, end_margin_m, WireShape::Zero(), out);
+}
 
 /// A local plane of the tower cloud: n . (p - c) = 0, thickness variance lambda_min.
 struct LocalPlane {

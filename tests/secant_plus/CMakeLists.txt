@@ -5,5 +5,6 @@ spanbench_add_test(secant_plus_test
 target_include_directories(secant_plus_test PRIVATE ${PROJECT_SOURCE_DIR}/localizer/src)
 # Closed loop and consistency on simulated flights.
 spanbench_add_test(secant_plus_sim_test
-  SOURCES flight_test.cpp map_offset_test.cpp
+  SOURCES flight_test.cpp map_offset_test.cpp shape_test.cpp
   LIBS spanbench_loop)
+target_include_directories(secant_plus_sim_test PRIVATE ${PROJECT_SOURCE_DIR}/localizer/src)

@@ -137,6 +137,8 @@ TEST(SecantPlusFilter, ConstantMapOffsetStaysInTheCovariance) {
         auto config = std::get<SecantPlusLocalizerConfig>(DefaultConfig("secant_plus"));
         config.measurement.map_error_persists = persists;
         config.measurement.map_error_length_m = 1e9;  // constant, as here
+        // The offset alone: persistent shape states would carry it too (g ~ 1 mid-curve).
+        config.measurement.sag_temperature_sigma_k = config.measurement.swing_sigma_deg = 0.0;
         const double sigma_map = config.measurement.map_sigma_m;
         LocalizerInit init;
         init.T_map_lidar0.translation() = flight.Position(0.0);

@@ -142,6 +142,57 @@ TEST(SecantPlusResiduals, PointToCurveJacobianMatchesNumericDifferentiation) {
     EXPECT_EQ(tested, 20);
 }
 
+// The curve moved by a shape (a swing and a sag change): dr/dp and dr/d(shape) against central
+// differences, and the shape's displacement is g = 1 - u^2: zero at the ends, full at mid-curve.
+TEST(SecantPlusResiduals, ShapedCurveJacobiansMatchNumericDifferentiation) {
+    const WireCurve wire(CubicWire(0.7));
+    const WireShape shape(0.6, -0.8);
+    std::mt19937 rng(9);
+    std::normal_distribution<double> n(0.0, 1.0);
+    for (int trial = 0; trial < 20; ++trial) {
+        const double y = 150.0 * (2.0 * std::uniform_real_distribution<double>(0, 1)(rng) - 1);
+        const Eigen::Vector2d xy = RotateFromWirePlane(wire.yaw(), {wire.lateral() + n(rng), y});
+        double f, df, ddf;
+        wire.Evaluate(y, &f, &df, &ddf);
+        const Eigen::Vector3d p(xy.x(), xy.y(), f + 2.0 * n(rng));
+        CurveResidual r;
+        ASSERT_TRUE(PointToCurve(wire, p, 10.0, shape, &r));
+        Eigen::Matrix<double, 2, 3> Jn;
+        Eigen::Matrix2d Nn;
+        const double h = 1e-5;
+        for (int j = 0; j < 3; ++j) {
+            CurveResidual a, b;
+            ASSERT_TRUE(PointToCurve(wire, p + h * Eigen::Vector3d::Unit(j), 10.0, shape, &a));
+            ASSERT_TRUE(PointToCurve(wire, p - h * Eigen::Vector3d::Unit(j), 10.0, shape, &b));
+            Jn.col(j) = (a.r - b.r) / (2 * h);
+        }
+        for (int j = 0; j < 2; ++j) {
+            CurveResidual a, b;
+            ASSERT_TRUE(PointToCurve(wire, p, 10.0, shape + h * Eigen::Vector2d::Unit(j), &a));
+            ASSERT_TRUE(PointToCurve(wire, p, 10.0, shape - h * Eigen::Vector2d::Unit(j), &b));
+            Nn.col(j) = (a.r - b.r) / (2 * h);
+        }
+        EXPECT_LT((r.J - Jn).cwiseAbs().maxCoeff(), 1e-7) << r.J << "\n" << Jn;
+        EXPECT_LT((r.N - Nn).cwiseAbs().maxCoeff(), 1e-7) << r.N << "\n" << Nn;
+    }
+    // On the moved curve the residual vanishes; the move is full at mid-curve, 0 at the ends.
+    const double mid = 0.5 * (wire.y_begin() + wire.y_end());
+    for (const double y : {mid, wire.y_begin() + 20.0}) {
+        double f, df, ddf, dg;
+        wire.Evaluate(y, &f, &df, &ddf);
+        const double g = wire.Bump(y, &dg);
+        const Eigen::Vector2d xy =
+            RotateFromWirePlane(wire.yaw(), {wire.lateral() + shape.x() * g, y});
+        CurveResidual r;
+        ASSERT_TRUE(PointToCurve(wire, {xy.x(), xy.y(), f + shape.y() * g}, 10.0, shape, &r));
+        EXPECT_LT(r.r.norm(), 1e-9);
+    }
+    double dg;
+    EXPECT_DOUBLE_EQ(wire.Bump(mid, &dg), 1.0);
+    EXPECT_NEAR(wire.Bump(wire.y_begin(), &dg), 0.0, 1e-12);
+    EXPECT_NEAR(wire.Bump(wire.y_end(), &dg), 0.0, 1e-12);
+}
+
 TEST(SecantPlusResiduals, PointToCurveIsThePerpendicularDistanceAndSkipsTheEnds) {
     const WireCurve wire(CubicWire(-0.3));
     double f, df, ddf;

@@ -232,6 +232,24 @@ struct WireAidConfig {
     /// Correlation length of a persisting offset along the path flown (first-order
     /// Gauss-Markov in distance; 1e9: constant over the flight).
     double map_error_length_m = 50.0;
+    /// A wire's change of shape since mapping, estimated per wire (two states: the mid-curve
+    /// amplitudes of a lateral swing and a sag change, zero at the curve's ends). Its prior:
+    /// the sag change of a parabola whose conductor is sigma_T warmer, dS = 1.5 a alpha dT
+    /// (dS = 3 L dL / (16 S), dL = alpha dT L, S = L^2 / (8 a); no elastic relief, an upper
+    /// bound), and a swing (blow-out) of swing_sigma_deg about the chord, S sin(phi) sideways.
+    /// Conductor temperatures of two flights on different days differ by load and sun: 15 K
+    /// (1 sigma); 0 with swing 0: no shape states (the map's curves are exact in shape).
+    double sag_temperature_sigma_k = 15.0;
+    double expansion_per_k = 19.3e-6;  ///< ACSR (steel shield wires: 11.5e-6, covered)
+    /// Blow-out sigma: 10 m/s across ACSR 240/40 swings it by ~8 deg (atan(drag / weight)).
+    double swing_sigma_deg = 5.0;
+    /// Random walk of the shape states [m/sqrt(s)]: temperature drift and slow sway.
+    double shape_walk_m_per_sqrt_s = 0.01;
+    /// Prior correlation of the wires' shapes: one line's conductors share the weather and,
+    /// per circuit, the current (phase temperatures within ~3 K of each other against a 15 K
+    /// spread: 0.96); 0.9 leaves room for shield wires (no current, steel). The swings
+    /// correlate as cos(yaw_k - yaw_j) of the wires' planes (one wind).
+    double shape_correlation = 0.9;
 };
 
 /// secant_plus: tightly coupled wire-aided error-state Kalman filter (Sola 2017) with an

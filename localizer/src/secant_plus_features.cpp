@@ -1,0 +1,100 @@
+// What secant_plus's update matches against: wire curves with their shape priors, tower
+// planes and boxes (the map-error groups), the wire index.
+#include <algorithm>
+#include <cmath>
+
+#include "iterated_update.hpp"
+
+namespace spanbench::localizer {
+namespace {
+
+std::vector<WireCurve> CurvesOf(const PriorMap& map) {
+    std::vector<WireCurve> wires;
+    for (const WireModel& w : map.wires) {
+        if (w.coefficients.empty() || !(w.curve_b.x() > w.curve_a.x())) continue;
+        wires.emplace_back(w);
+    }
+    return wires;
+}
+
+// The index is complete for gate radii up to this (the gate radius is ~0.5-1 m while the
+// filter tracks; beyond it a point is tried against every wire).
+constexpr double kIndexReachM = 2.0;
+
+// A wire's shape prior, diag(lateral^2, vertical^2): a = 1 / f''(mid) clamped to
+// [200, 5000] m (fragments, taut pieces), the sag change dS = 1.5 a alpha sigma_T, the swing
+// S sin(phi) with S = L^2 / (8 a) over the curve's length L. Floor 1 mm: a prior with a zero
+// sigma is an exact state, not a shape state.
+Eigen::Matrix2d ShapePrior(const WireCurve& w, const WireAidConfig& c) {
+    const double a = std::clamp(1.0 / std::max(w.MidCurvature(), 1e-6), 200.0, 5000.0);
+    const double length = w.y_end() - w.y_begin();
+    const double sag = length * length / (8.0 * a);
+    const double vertical = 1.5 * a * c.expansion_per_k * c.sag_temperature_sigma_k;
+    const double lateral = sag * std::sin(c.swing_sigma_deg * M_PI / 180.0);
+    const Eigen::Vector2d sigma = Eigen::Vector2d(lateral, vertical).cwiseMax(1e-3);
+    return sigma.cwiseAbs2().asDiagonal();
+}
+
+}  // namespace
+
+MapFeatures::MapFeatures(const PriorMap& map, const WireAidConfig& c)
+    : wires(CurvesOf(map)),
+      planes(map.towers, c.plane_radius_m, c.plane_min_neighbours, c.plane_max_eigen_ratio),
+      boxes(map.tower_boxes),
+      index(wires, c.wire_end_margin_m, kIndexReachM) {
+    if (c.sag_temperature_sigma_k > 0.0 || c.swing_sigma_deg > 0.0) {
+        for (const WireCurve& w : wires) shape_prior.push_back(ShapePrior(w, c));
+    }
+}
+
+double MapFeatures::Sigma(int group, const WireAidConfig& c) const {
+    return group < int(wires.size()) ? c.map_sigma_m : c.cloud_sigma_m;
+}
+
+int MapFeatures::CloudGroup(const Eigen::Vector3d& p) const {
+    const Eigen::Vector3f q = p.cast<float>(), grow = Eigen::Vector3f::Constant(2.0f);
+    for (std::size_t b = 0; b < boxes.size(); ++b) {
+        if ((q.array() >= (boxes[b].min - grow).array()).all() &&
+            (q.array() <= (boxes[b].max + grow).array()).all()) {
+            return int(wires.size() + b);
+        }
+    }
+    return groups() - 1;
+}
+
+ShapeStates ShapeStates::Prior(const MapFeatures& map, const WireAidConfig& c, int consider_cols) {
+    ShapeStates s;
+    s.consider_cols = consider_cols;
+    s.mean.assign(map.shape_prior.size(), WireShape::Zero());
+    const Eigen::Index dim = consider_cols + 2 * Eigen::Index(s.mean.size());
+    s.P = Eigen::MatrixXd::Zero(dim, dim);
+    for (int g = 0; g < consider_cols / 3; ++g) {
+        const double sigma = map.Sigma(g, c);
+        s.P.block<3, 3>(3 * g, 3 * g) = Eigen::Matrix3d::Identity() * sigma * sigma;
+    }
+    // Correlated across wires (WireAidConfig::shape_correlation): vertical rho s_k s_j, lateral
+    // rho cos(yaw_k - yaw_j) s_k s_j (one wind across planes of different headings).
+    const double rho = c.shape_correlation;
+    for (std::size_t k = 0; k < s.mean.size(); ++k) {
+        const Eigen::Index at = consider_cols + 2 * Eigen::Index(k);
+        s.P.block<2, 2>(at, at) = map.shape_prior[k];
+        for (std::size_t j = 0; j < k; ++j) {
+            const Eigen::Index bt = consider_cols + 2 * Eigen::Index(j);
+            const Eigen::Vector2d sk = map.shape_prior[k].diagonal().cwiseSqrt();
+            const Eigen::Vector2d sj = map.shape_prior[j].diagonal().cwiseSqrt();
+            const double cos_yaw = std::cos(map.wires[k].yaw() - map.wires[j].yaw());
+            const Eigen::Matrix2d cross =
+                rho * Eigen::Vector2d(cos_yaw * sk.x() * sj.x(), sk.y() * sj.y()).asDiagonal();
+            s.P.block<2, 2>(at, bt) = cross;
+            s.P.block<2, 2>(bt, at) = cross;
+        }
+    }
+    return s;
+}
+
+double PointVariance(const WireAidConfig& c, double range_m) {
+    const double footprint = 0.5 * c.beam_divergence_mrad * 1e-3 * range_m;
+    return c.range_noise_sigma_m * c.range_noise_sigma_m + footprint * footprint;
+}
+
+}  // namespace spanbench::localizer
