@@ -21,6 +21,7 @@ add_library(spanbench_sim
   src/lidar_culling.cpp
   src/lidar_effects.cpp
   src/lidar_firing.cpp
+  src/kitti_export.cpp
   src/pcd_io.cpp
   src/recorder.cpp
   src/recording.cpp
@@ -36,3 +37,14 @@ target_include_directories(spanbench_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 target_link_libraries(spanbench_sim PUBLIC spanbench_worlds spanbench_common embree TBB::tbb
                                             Eigen3::Eigen yaml-cpp)
 spanbench_configure_target(spanbench_sim)
+
+# spanbench_rosbag: flights as ROS 1 bags (export, and a reader of anyone's bags as a
+# FrameSource). Debian's librosbag-storage-dev (tools/run installs it); ROS headers only in
+# src/rosbag_*.cpp. Not in the cheap (sanitizer/fuzz) builds.
+if(NOT SPANBENCH_CHEAP_ROOMS_ONLY)
+  find_package(RosbagStorage REQUIRED)
+  add_library(spanbench_rosbag src/rosbag_write.cpp src/rosbag_read.cpp src/rosbag_cloud.cpp)
+  add_library(spanbench::rosbag ALIAS spanbench_rosbag)
+  target_link_libraries(spanbench_rosbag PUBLIC spanbench_sim PRIVATE RosbagStorage::RosbagStorage)
+  spanbench_configure_target(spanbench_rosbag)
+endif()

@@ -10,6 +10,7 @@ add_executable(spanbench
   cli/bench_render_cmd.cpp
   cli/bench_sim_cmd.cpp
   cli/bound_cmd.cpp
+  cli/export_cmd.cpp
   cli/flight_input.cpp
   cli/fly_cmd.cpp
   cli/localize_cmd.cpp
@@ -22,5 +23,5 @@ add_executable(spanbench
   cli/world_cmd.cpp
 )
 target_include_directories(spanbench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(spanbench PRIVATE spanbench_loop)
+target_link_libraries(spanbench PRIVATE spanbench_loop spanbench_rosbag)
 spanbench_configure_target(spanbench)

@@ -18,3 +18,23 @@ spanbench_add_test(sim_conditions_test SOURCES imu_errors_test.cpp ideal_conditi
 add_dependencies(sim_conditions_test spanbench)
 spanbench_add_test(sim_flight_control_test SOURCES turbulence_test.cpp flight_control_test.cpp
                    flight_policy_test.cpp LIBS spanbench_sim)
+# Flights as ROS bags and KITTI folders (issue 13); the independent reader is python3-rosbag,
+# found here (Debian's /usr/bin/python3 has it; a pyenv python on PATH usually does not).
+find_package(RosbagStorage REQUIRED)
+set(SPANBENCH_ROSBAG_PYTHON "")
+foreach(_py /usr/bin/python3 python3)
+  execute_process(COMMAND ${_py} -c "import rosbag" RESULT_VARIABLE _rc OUTPUT_QUIET ERROR_QUIET)
+  if(_rc EQUAL 0)
+    set(SPANBENCH_ROSBAG_PYTHON ${_py})
+    break()
+  endif()
+endforeach()
+if(NOT SPANBENCH_ROSBAG_PYTHON)
+  message(WARNING "no python3 with the rosbag module (python3-rosbag): the bag test that reads "
+                  "the export with it will skip")
+endif()
+spanbench_add_test(sim_rosbag_test SOURCES rosbag_test.cpp bag_formats_test.cpp
+                   LIBS spanbench_rosbag spanbench_loop RosbagStorage::RosbagStorage)
+target_compile_definitions(sim_rosbag_test PRIVATE
+                           SPANBENCH_ROSBAG_PYTHON="${SPANBENCH_ROSBAG_PYTHON}")
+add_dependencies(sim_rosbag_test spanbench)

@@ -17,6 +17,7 @@ int RunPlot(int argc, char** argv);
 int RunBenchRender(int argc, char** argv);
 int RunMap(int argc, char** argv);
 int RunLocalize(int argc, char** argv);
+int RunExport(int argc, char** argv);
 int RunBound(int argc, char** argv);
 int RunBenchLocalizer(int argc, char** argv);
 

@@ -1,6 +1,6 @@
-// spanbench localize --map M --flight F --method NAME --out DIR [--config YAML] [--frames N]
-// A thin shell over loop::Localize: writes estimate_NAME.tum (one pose per frame, at the scan
-// start) and timing.csv (keeping other methods' rows).
+// spanbench localize --map M --flight F|--bag B --method NAME --out DIR [--config YAML]
+// [--frames N]. A thin shell over loop::Localize: writes estimate_NAME.tum (one pose per frame, at
+// the scan start) and timing.csv (keeping other methods' rows).
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -14,16 +14,25 @@
 #include "spanbench/localizer/map_io.hpp"
 #include "spanbench/loop/localize.hpp"
 #include "spanbench/sim/recording.hpp"
+#include "spanbench/sim/rosbag.hpp"
 
 namespace spanbench::cli {
 
 int RunLocalize(int argc, char** argv) {
-    const Args args(argc, argv, {"map", "flight", "method", "out", "config", "frames", "threads"},
+    const Args args(argc, argv,
+                    {"map", "flight", "bag", "lidar-topic", "imu-topic", "gt-topic", "method",
+                     "out", "config", "frames", "threads"},
                     {});
     if (args.help()) {
         std::cout
-            << "usage: spanbench localize --map DIR --flight DIR --method NAME --out DIR\n"
-               "         [--config configs/localizer/NAME.yaml] [--frames N] [--threads N]\n"
+            << "usage: spanbench localize --map DIR (--flight DIR | --bag FILE.bag) --method NAME\n"
+               "         --out DIR [--config configs/localizer/NAME.yaml] [--frames N] [--threads "
+               "N]\n"
+               "         [--lidar-topic /velodyne_points] [--imu-topic /imu]\n"
+               "         [--gt-topic /ground_truth]\n"
+               "--bag: a ROS 1 bag: sensor_msgs/PointCloud2 scans (x y z, and intensity, ring,\n"
+               "time/t/timestamp when present), sensor_msgs/Imu, and the ground truth\n"
+               "(nav_msgs/Odometry or geometry_msgs/PoseStamped) for the known start.\n"
                "methods: csm imu_csm ndt gicp secant secant_plus. Starts from the flight's first\n"
                "ground-truth pose (the paper's known start). Writes OUT/estimate_NAME.tum and\n"
                "timing.csv.\n"
@@ -34,8 +43,22 @@ int RunLocalize(int argc, char** argv) {
     const std::string out = args.Require("out");
     const ThreadLimit threads(args);
     const localizer::PriorMap map = localizer::LoadMap(args.Require("map"));
-    const std::string dir = args.Require("flight");
-    const std::unique_ptr<sim::FlightReader> flight = OpenRecordedFlight(dir);
+    if (args.Has("flight") == args.Has("bag")) throw UsageError("give one of --flight and --bag");
+    if (!args.Has("bag")) {
+        for (const char* o : {"lidar-topic", "imu-topic", "gt-topic"}) {
+            if (args.Has(o)) throw UsageError(std::string("--") + o + " needs --bag");
+        }
+    }
+    std::unique_ptr<sim::FrameSource> flight;
+    if (args.Has("bag")) {
+        sim::BagTopics topics;
+        topics.lidar = args.Get("lidar-topic", topics.lidar);
+        topics.imu = args.Get("imu-topic", topics.imu);
+        topics.ground_truth = args.Get("gt-topic", topics.ground_truth);
+        flight = std::make_unique<sim::BagReader>(args.Require("bag"), topics);
+    } else {
+        flight = OpenRecordedFlight(args.Require("flight"));
+    }
     if (flight->frame_count() < 1) throw UsageError("the flight has no frames");
     int frames = -1;
     frames = args.GetInt("frames", -1, 1);

@@ -1,0 +1,46 @@
+// spanbench export --flight DIR --format rosbag|kitti --out PATH: a recorded flight as the field
+// exchanges flights (a ROS 1 bag, or a KITTI odometry folder).
+#include <cstdio>
+#include <iostream>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "flight_input.hpp"
+#include "spanbench/sim/kitti.hpp"
+#include "spanbench/sim/rosbag.hpp"
+
+namespace spanbench::cli {
+
+int RunExport(int argc, char** argv) {
+    const Args args(argc, argv, {"flight", "format", "out"}, {});
+    if (args.help()) {
+        std::cout
+            << "usage: spanbench export --flight DIR --format rosbag|kitti --out PATH\n"
+               "rosbag: a ROS 1 bag with /velodyne_points (sensor_msgs/PointCloud2, the Velodyne\n"
+               "  driver's x y z intensity ring time, frame velodyne), /imu (sensor_msgs/Imu,\n"
+               "  every sample, frame imu), /ground_truth (nav_msgs/Odometry map -> velodyne),\n"
+               "  /tf (map -> base_link), /tf_static (base_link -> velodyne, imu) and\n"
+               "  /spanbench/meta (meta.yaml); the flight's stamps. `spanbench localize --bag`\n"
+               "  reads it back.\n"
+               "kitti: PATH/velodyne/%06d.bin (float32 x y z reflectance), poses.txt (3x4, camera\n"
+               "  0 in the first scan's frame), times.txt, calib.txt (P0-P3, Tr), as the KITTI\n"
+               "  odometry devkit reads them.\n";
+        return 0;
+    }
+    const std::string format = args.Require("format");
+    if (format != "rosbag" && format != "kitti") {
+        throw UsageError("--format '" + format + "': expected rosbag or kitti");
+    }
+    const std::string out = args.Require("out");
+    const std::unique_ptr<sim::FlightReader> flight = OpenRecordedFlight(args.Require("flight"));
+    if (format == "rosbag") {
+        sim::ExportRosbag(*flight, out);
+    } else {
+        sim::ExportKitti(*flight, out);
+    }
+    std::printf("export: %d scans, %zu IMU samples -> %s (%s)\n", flight->frame_count(),
+                flight->imu().size(), out.c_str(), format.c_str());
+    return 0;
+}
+
+}  // namespace spanbench::cli
