@@ -20,8 +20,9 @@ struct CliRun {
     std::string output;
 };
 
-inline CliRun Cli(const std::string& args) {
-    const std::string cmd = std::string(SPANBENCH_CLI) + " " + args + " 2>&1";
+/// Runs a shell command, stdout and stderr together.
+inline CliRun Shell(const std::string& command) {
+    const std::string cmd = command + " 2>&1";
     CliRun r;
     FILE* p = popen(cmd.c_str(), "r");
     char buf[512];
@@ -29,6 +30,11 @@ inline CliRun Cli(const std::string& args) {
     const int status = p ? pclose(p) : -1;
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return r;
+}
+
+/// The built spanbench binary with `args`.
+inline CliRun Cli(const std::string& args) {
+    return Shell(std::string(SPANBENCH_CLI) + " " + args);
 }
 
 inline void Write(const fs::path& path, const std::string& text) {

@@ -3,44 +3,22 @@
 #pragma once
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
+
+#include "../bad_input/cli.hpp"
 
 namespace spanbench::bag_test {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-    int code = -1;
-    std::string output;
-};
-
-inline CliRun Shell(const std::string& command) {
-    CliRun r;
-    FILE* p = popen((command + " 2>&1").c_str(), "r");
-    char buf[512];
-    while (p && fgets(buf, sizeof(buf), p)) r.output += buf;
-    const int status = p ? pclose(p) : -1;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
-
-inline CliRun Cli(const std::string& args) {
-    return Shell(std::string(SPANBENCH_CLI) + " " + args);
-}
-
-inline std::string Read(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using bad_input::Cli;
+using bad_input::CliRun;
+using bad_input::Read;
+using bad_input::Shell;
 
 /// A 3-tower world, a 20-scan single-ray inspection flight, a map from 40 mapping scans and the
 /// flight exported to flight.bag: made once per build of the binary (under build/), shared by
