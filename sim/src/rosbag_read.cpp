@@ -317,9 +317,14 @@ RecordedFrame BagReader::Next() {
     f.t_start = d.record.groundtruth[d.next].t;
     try {
         const auto cloud = d.scans[d.next].instantiate<sensor_msgs::PointCloud2>();
+        if (!cloud)
+            d.Fail("topic '" + d.topics.lidar + "': scan " + std::to_string(d.next) +
+                   " is no PointCloud2");
         f.points = rosbag_io::ToScanPoints(*cloud, d.layouts[d.next], f.t_start);
     } catch (const rosbag::BagException& e) {
         d.Fail(std::string("not a readable ROS 1 bag, truncated or corrupt (") + e.what() + ")");
+    } catch (const ros::Exception& e) {
+        d.Fail(std::string("a message does not deserialize (") + e.what() + ")");
     }
     ++d.next;
     return f;
