@@ -4,8 +4,10 @@
 // missing.
 #include "spanbench/sim/rosbag.hpp"
 
+#include <nav_msgs/Odometry.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
+#include <tf2_msgs/TFMessage.h>
 
 #include "bag_fixture.hpp"
 #include "spanbench/localizer/map_io.hpp"
@@ -98,13 +100,25 @@ TEST_F(BagRoundTrip, LocalizeCommandGivesByteIdenticalTum) {
 }
 
 // A bag as others record it: no /spanbench/meta, so the extrinsic comes from /tf_static and the
-// scan period from the stamps; the estimates agree with the folder's to rounding.
+// scan period from the stamps; the estimates agree with the folder's to rounding. Its ground
+// truth of the body (/tf's map -> base_link as Odometry) is moved to the lidar by /tf_static.
 TEST_F(BagRoundTrip, ForeignBagTakesTheExtrinsicFromTfStatic) {
     {
         rosbag::Bag in(Shared("flight.bag"));
         rosbag::Bag out(Path("foreign.bag"), rosbag::bagmode::Write);
         for (const rosbag::MessageInstance& m : rosbag::View(in)) {
             if (m.getTopic() != "/spanbench/meta") out.write(m.getTopic(), m.getTime(), m);
+            if (m.getTopic() != "/tf") continue;
+            const auto tf = m.instantiate<tf2_msgs::TFMessage>();
+            const geometry_msgs::TransformStamped& t = tf->transforms.at(0);
+            nav_msgs::Odometry o;
+            o.header = t.header;
+            o.child_frame_id = t.child_frame_id;  // base_link
+            o.pose.pose.position.x = t.transform.translation.x;
+            o.pose.pose.position.y = t.transform.translation.y;
+            o.pose.pose.position.z = t.transform.translation.z;
+            o.pose.pose.orientation = t.transform.rotation;
+            out.write("/gt_body", m.getTime(), o);
         }
     }
     sim::FlightReader folder(Shared("flight"));
@@ -125,6 +139,13 @@ TEST_F(BagRoundTrip, ForeignBagTakesTheExtrinsicFromTfStatic) {
         const auto &p = ra[0].estimate[k], &q = rb[0].estimate[k];
         EXPECT_EQ(q.t, p.t);
         EXPECT_LT((p.T.translation() - q.T.translation()).norm(), 1e-6) << k;
+    }
+    sim::BagReader body(Path("foreign.bag"), {"/velodyne_points", "/imu", "/gt_body"});
+    ASSERT_EQ(body.record().groundtruth.size(), a.groundtruth.size());
+    for (std::size_t k = 0; k < a.groundtruth.size(); ++k) {
+        const io::StampedPose &p = a.groundtruth[k], &q = body.record().groundtruth[k];
+        EXPECT_EQ(q.t, p.t);
+        EXPECT_LT((p.T.matrix() - q.T.matrix()).norm(), 1e-8) << k;
     }
 }
 
