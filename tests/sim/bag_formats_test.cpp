@@ -131,6 +131,12 @@ TEST_F(BadBag, MissingTopicIsExit2NamingIt) {
     r = Cli("localize --bag " + Shared("flight.bag") + " --gt-topic /imu" + common);
     EXPECT_EQ(r.code, 2) << r.output;
     EXPECT_NE(r.output.find("topic '/imu' is sensor_msgs/Imu"), std::string::npos) << r.output;
+    r = Cli("localize --bag " + Shared("flight.bag") + " --flight " + Shared("flight") + common);
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("give one of --flight and --bag"), std::string::npos) << r.output;
+    r = Cli("localize --flight " + Shared("flight") + " --imu-topic /imu" + common);
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("--imu-topic needs --bag"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(dir_ / "est"));
 }
 
