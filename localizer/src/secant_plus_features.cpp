@@ -21,13 +21,34 @@ std::vector<WireCurve> CurvesOf(const PriorMap& map) {
 // filter tracks; beyond it a point is tried against every wire).
 constexpr double kIndexReachM = 2.0;
 
+// Where the wire hangs: the tower box its plane passes through within 60 m beyond each curve
+// end (its centre's abscissa: a suspension string hangs at the tower's axis, a tension string
+// within a few metres of it); the curve's end when there is none. The sag and swing change
+// vanish there, not at the curve's ends: between the two lies a tilt of the change.
+void Attach(const std::vector<TowerBox>& boxes, WireCurve* w) {
+    double ya = w->y_begin(), yb = w->y_end();
+    for (const TowerBox& b : boxes) {
+        const Eigen::Vector3d centre = 0.5 * (b.min + b.max).cast<double>();
+        const double y = w->ToPlane(centre).y();
+        const Eigen::Vector2d xy = RotateFromWirePlane(w->yaw(), {w->lateral(), y});
+        const Eigen::Vector2f q = xy.cast<float>(), grow = Eigen::Vector2f::Constant(2.0f);
+        if (!((q.array() >= (b.min.head<2>() - grow).array()).all() &&
+              (q.array() <= (b.max.head<2>() + grow).array()).all())) {
+            continue;  // the wire's plane misses this tower
+        }
+        if (y < w->y_begin() && w->y_begin() - y < 60.0 && (ya == w->y_begin() || y > ya)) ya = y;
+        if (y > w->y_end() && y - w->y_end() < 60.0 && (yb == w->y_end() || y < yb)) yb = y;
+    }
+    w->SetAttachments(ya, yb);
+}
+
 // A wire's shape prior, diag(lateral^2, vertical^2): a = 1 / f''(mid) clamped to
 // [200, 5000] m (fragments, taut pieces), the sag change dS = 1.5 a alpha sigma_T, the swing
-// S sin(phi) with S = L^2 / (8 a) over the curve's length L. Floor 1 mm: a prior with a zero
-// sigma is an exact state, not a shape state.
+// S sin(phi) with S = L^2 / (8 a) over the span L between its attachments. Floor 1 mm: a
+// prior with a zero sigma is an exact state, not a shape state.
 Eigen::Matrix2d ShapePrior(const WireCurve& w, const WireAidConfig& c) {
     const double a = std::clamp(1.0 / std::max(w.MidCurvature(), 1e-6), 200.0, 5000.0);
-    const double length = w.y_end() - w.y_begin();
+    const double length = w.attachment_b() - w.attachment_a();
     const double sag = length * length / (8.0 * a);
     const double vertical = 1.5 * a * c.expansion_per_k * c.sag_temperature_sigma_k;
     const double lateral = sag * std::sin(c.swing_sigma_deg * M_PI / 180.0);
@@ -43,7 +64,10 @@ MapFeatures::MapFeatures(const PriorMap& map, const WireAidConfig& c)
       boxes(map.tower_boxes),
       index(wires, c.wire_end_margin_m, kIndexReachM) {
     if (c.sag_temperature_sigma_k > 0.0 || c.swing_sigma_deg > 0.0) {
-        for (const WireCurve& w : wires) shape_prior.push_back(ShapePrior(w, c));
+        for (WireCurve& w : wires) {
+            Attach(boxes, &w);
+            shape_prior.push_back(ShapePrior(w, c));
+        }
     }
 }
 

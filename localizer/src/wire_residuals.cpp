@@ -2,6 +2,7 @@
 #include "wire_residuals.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 
 #include "eskf.hpp"
@@ -16,7 +17,14 @@ WireCurve::WireCurve(const WireModel& wire)
       lateral_(wire.Lateral()),
       y0_(wire.curve_a.x()),
       y1_(wire.curve_b.x()),
-      fit_error_(wire.fit_error_m) {}
+      fit_error_(wire.fit_error_m),
+      ya_(y0_),
+      yb_(y1_) {}
+
+void WireCurve::SetAttachments(double y_a, double y_b) {
+    ya_ = std::min(y_a, y0_);
+    yb_ = std::max(y_b, y1_);
+}
 
 void WireCurve::Evaluate(double y_rot, double* f, double* df, double* ddf) const {
     const double du = 2.0 / (y1_ - y0_);  // u = (2 y' - y0 - y1) / (y1 - y0)
@@ -33,8 +41,8 @@ void WireCurve::Evaluate(double y_rot, double* f, double* df, double* ddf) const
 }
 
 double WireCurve::Bump(double y_rot, double* dg) const {
-    const double du = 2.0 / (y1_ - y0_);
-    const double u = (y_rot - 0.5 * (y0_ + y1_)) * du;
+    const double du = 2.0 / (yb_ - ya_);
+    const double u = (y_rot - 0.5 * (ya_ + yb_)) * du;
     *dg = -2.0 * u * du;
     return 1.0 - u * u;
 }
@@ -58,7 +66,8 @@ bool PointToCurve(const WireCurve& wire, const Eigen::Vector3d& p, double end_ma
     double f, df, ddf, dg;
     wire.Evaluate(q.y(), &f, &df, &ddf);
     const double g = wire.Bump(q.y(), &dg);
-    const double ddg = -8.0 / ((wire.y_end() - wire.y_begin()) * (wire.y_end() - wire.y_begin()));
+    const double span = wire.attachment_b() - wire.attachment_a();
+    const double ddg = -8.0 / (span * span);
     f += shape.y() * g;  // the moved curve: height f + s_v g, plane x' = lateral + s_l g
     df += shape.y() * dg;
     ddf += shape.y() * ddg;

@@ -26,19 +26,23 @@ class WireCurve {
     double cos_yaw() const { return c_; }
     double sin_yaw() const { return s_; }
     double fit_error_m() const { return fit_error_; }
-    /// The shape-change basis g = 1 - u^2 (u in [-1, 1] over the curve, Eq. (3)'s abscissa):
-    /// 1 at mid-curve, 0 at its ends; dg/dy' in *dg.
+    /// The shape-change basis g = 4 (y' - y_a)(y_b - y') / (y_b - y_a)^2 between the wire's
+    /// attachments y_a <= y_begin, y_b >= y_end (the curve's ends until SetAttachments): 1 at
+    /// mid-span, 0 where the wire hangs; dg/dy' in *dg.
     double Bump(double y_rot, double* dg) const;
+    void SetAttachments(double y_a, double y_b);
+    double attachment_a() const { return ya_; }
+    double attachment_b() const { return yb_; }
     /// f'' at mid-curve: 1 / a for a catenary of parameter a.
     double MidCurvature() const;
 
   private:
     std::vector<double> coefficients_;
-    double yaw_, c_, s_, lateral_, y0_, y1_, fit_error_;
+    double yaw_, c_, s_, lateral_, y0_, y1_, fit_error_, ya_, yb_;
 };
 
 /// A wire's change of shape since mapping: the curve moves by g(y') (lateral, vertical) [m],
-/// g = WireCurve::Bump (a swing about the chord and a sag change, both zero at the ends).
+/// g = WireCurve::Bump (a swing about the chord and a sag change, both zero where it hangs).
 using WireShape = Eigen::Vector2d;
 
 /// r = (lateral offset from the wire's vertical plane, height offset over sqrt(1 + f'^2), the

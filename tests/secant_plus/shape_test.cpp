@@ -34,9 +34,13 @@ class SecantPlusShape : public ::testing::Test {
     static void SetUpTestSuite() {
         world_ = new worlds::World(fixtures::DefaultWorld());
         warm_ = new worlds::World(worlds::WorldUnder(*world_, WarmWindy()));
-        map_ = new localizer::PriorMap(fixtures::NoiseFreeMap(*world_).map);
-        // 40 s at 30 km/h: the first tower zone and 330 m into the span.
-        sim::FlightSetup s = fixtures::SingleRayFlight("inspect", 400);
+        // A mapping pass over the whole first span (its far tower too: where the wires hang).
+        sim::SimulatedFlight mapping(*world_, fixtures::SingleRayFlight("mapping", 1500));
+        loop::MapOptions o;
+        o.noise_m = o.noise_deg = 0.0;
+        map_ = new localizer::PriorMap(loop::BuildMap(mapping, world_, o).map);
+        // 44 s at 30 km/h: the first tower zone, the span and the second tower.
+        sim::FlightSetup s = fixtures::SingleRayFlight("inspect", 440);
         s.flight.speed_kmh = 30.0;
         sim::SimulatedFlight warm(*warm_, s), calm(*world_, s);
         warm_flight_ = new sim::FrameList(warm);
@@ -51,8 +55,9 @@ class SecantPlusShape : public ::testing::Test {
     }
 
     struct Outcome {
-        double along_rms = 0.0;  ///< span frames (100 m past the first tower on)
-        double cross_rms = 0.0;  ///< lateral and vertical
+        double along_rms = 0.0;   ///< span frames (100 m past the first tower on)
+        double cross_rms = 0.0;   ///< lateral and vertical
+        double along_nees = 0.0;  ///< mean along-span e^2 / sigma^2
         localizer::ShapeStates shapes;
     };
     static Outcome Run(const sim::FrameList& flight, bool shapes) {
@@ -76,10 +81,12 @@ class SecantPlusShape : public ::testing::Test {
             const double a = e.dot(along);
             o.along_rms += a * a;
             o.cross_rms += e.squaredNorm() - a * a;
+            o.along_nees += a * a / along.dot(r.covariance.topLeftCorner<3, 3>() * along);
             ++n;
         }
         o.along_rms = std::sqrt(o.along_rms / n);
         o.cross_rms = std::sqrt(o.cross_rms / (2 * n));
+        o.along_nees /= n;
         o.shapes = dynamic_cast<const localizer::SecantPlusLocalizer&>(*loc).shapes();
         return o;
     }
@@ -97,11 +104,10 @@ sim::FrameList* SecantPlusShape::warm_flight_ = nullptr;
 sim::FrameList* SecantPlusShape::calm_flight_ = nullptr;
 
 // The true change of map wire k's shape, as the filter models it: the flown minus the mapped
-// conductor at mid-curve, less the mean of the change at the curve's ends (an offset).
-localizer::WireShape TrueShape(const localizer::WireModel& w, const worlds::World& calm,
-                               const worlds::World& warm) {
-    const double y0 = w.curve_a.x(), y1 = w.curve_b.x();
-    const Eigen::Vector3d mid = w.PointAt(0.5 * (y0 + y1));
+// conductor at mid-span between the wire's attachments (where the change vanishes).
+localizer::WireShape TrueShape(const localizer::WireCurve& w, const localizer::WireModel& model,
+                               const worlds::World& calm, const worlds::World& warm) {
+    const Eigen::Vector3d mid = model.PointAt(0.5 * (model.curve_a.x() + model.curve_b.x()));
     std::size_t best = 0;
     for (std::size_t i = 1; i < calm.wires.size(); ++i) {
         if (calm.wires[i].curve.Distance(mid) < calm.wires[best].curve.Distance(mid)) best = i;
@@ -109,15 +115,13 @@ localizer::WireShape TrueShape(const localizer::WireModel& w, const worlds::Worl
     const worlds::Catenary& a = calm.wires[best].curve;
     const worlds::Catenary& b = warm.wires[best].curve;
     const Eigen::Vector2d x_axis = localizer::RotateFromWirePlane(w.yaw(), {1.0, 0.0});
-    const auto change = [&](double y) -> Eigen::Vector2d {
-        const double s = a.HorizontalPosition(w.PointAt(y));
-        const Eigen::Vector3d d = b.Point(s) - a.Point(s);
-        return {d.head<2>().dot(x_axis), d.z()};
-    };
-    return change(0.5 * (y0 + y1)) - 0.5 * (change(y0) + change(y1));
+    const double s =
+        a.HorizontalPosition(model.PointAt(0.5 * (w.attachment_a() + w.attachment_b())));
+    const Eigen::Vector3d d = b.Point(s) - a.Point(s);
+    return {d.head<2>().dot(x_axis), d.z()};
 }
 
-TEST_F(SecantPlusShape, EstimatesTheSagChangeAndKeepsTheAlongSpanFix) {
+TEST_F(SecantPlusShape, EstimatesTheSagChangeAndSwingAndKeepsTheAlongSpanFix) {
     const Outcome calm = Run(*calm_flight_, true);
     const Outcome warm = Run(*warm_flight_, true);
     const Outcome rigid = Run(*warm_flight_, false);
@@ -125,23 +129,37 @@ TEST_F(SecantPlusShape, EstimatesTheSagChangeAndKeepsTheAlongSpanFix) {
                 calm.along_rms, warm.along_rms, rigid.along_rms);
     std::printf("span lateral/vertical rms: calm %.3f, warm %.3f, rigid %.3f m\n", calm.cross_rms,
                 warm.cross_rms, rigid.cross_rms);
+    std::printf("along NEES: calm %.2f, warm %.2f, rigid %.2f\n", calm.along_nees, warm.along_nees,
+                rigid.along_nees);
+    EXPECT_LT(warm.along_rms, 0.5 * rigid.along_rms);  // measured 0.086 against 0.283 m
+    EXPECT_LT(warm.along_rms, 0.2);
+    EXPECT_GT(warm.along_nees, 0.3);  // consistent: 1.70 (the rigid filter 7.35)
+    EXPECT_LT(warm.along_nees, 3.0);
+    EXPECT_LT(warm.cross_rms, 0.5 * rigid.cross_rms);  // 0.022 against 0.251 m
+    // The shapes of the first span's wires (hung at both of its towers) against the truth.
+    const localizer::MapFeatures features(*map_, {});
+    ASSERT_EQ(features.wires.size(), map_->wires.size());
     int seen = 0;
-    double err2 = 0.0, truth2 = 0.0;
+    Eigen::Vector2d err2 = Eigen::Vector2d::Zero();
     for (std::size_t k = 0; k < warm.shapes.mean.size(); ++k) {
-        const localizer::MapFeatures features(*map_, {});
-        if (!(warm.shapes.Cov(k)(1, 1) < 0.25 * features.shape_prior[k](1, 1))) continue;
-        const localizer::WireShape t = TrueShape(map_->wires[k], *world_, *warm_);
+        const localizer::WireCurve& w = features.wires[k];
+        if (!(w.attachment_a() < 50.0 && w.attachment_b() > 330.0 && w.attachment_b() < 400.0)) {
+            continue;
+        }
+        const localizer::WireShape t = TrueShape(w, map_->wires[k], *world_, *warm_);
         std::printf("wire %zu: shape (%.3f, %.3f) +- (%.3f, %.3f) m, true (%.3f, %.3f)\n", k,
                     warm.shapes.mean[k].x(), warm.shapes.mean[k].y(),
                     std::sqrt(warm.shapes.Cov(k)(0, 0)), std::sqrt(warm.shapes.Cov(k)(1, 1)), t.x(),
                     t.y());
-        err2 += (warm.shapes.mean[k] - t).squaredNorm();
-        truth2 += t.squaredNorm();
+        err2 += (warm.shapes.mean[k] - t).cwiseAbs2();
         ++seen;
     }
-    EXPECT_GE(seen, 4);
-    std::printf("shape rms error %.3f m of %.3f m\n", std::sqrt(err2 / seen),
-                std::sqrt(truth2 / seen));
+    ASSERT_GE(seen, 6);
+    const Eigen::Vector2d rms = (err2 / seen).cwiseSqrt();
+    std::printf("shape rms error: lateral %.3f m, vertical %.3f m over %d wires\n", rms.x(),
+                rms.y(), seen);
+    EXPECT_LT(rms.y(), 0.1);  // of a 0.72 m sag change
+    EXPECT_LT(rms.x(), 0.3);  // of a 0.56 m swing (a bundle's two sub-conductors trade it)
 }
 
 }  // namespace
