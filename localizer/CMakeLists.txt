@@ -33,6 +33,7 @@ add_library(spanbench_localizer SHARED
   src/max_grid.cpp
   src/method_common.cpp
   src/motion.cpp
+  src/imu_bias.cpp
   src/ndt_aligner.cpp
   src/pcd_io.cpp
   src/scan_to_map.cpp

@@ -2,13 +2,13 @@
 # every height offset from the outer phase's catenary (-10 below .. +10 m above) and lateral
 # offset from it (10 .. 30 m; the mapping pass flies 20 m beside, 6 m below). report.md draws a
 # heat-map per method: span ATE mean and lost frames, failures marked. 25 grid points, one seed;
-# the first 450 frames (45 s: T0, span S0, T1, into S1) keep it affordable.
+# the first 500 frames (the 5 s hold, then 45 s: T0, span S0, T1, into S1) keep it affordable.
 name: observability
 mapping_flight: configs/flights/mapping_three_towers.yaml
 flight: configs/flights/inspect_three_towers.yaml
 methods: [imu_csm, gicp, secant, secant_plus]
 map_content: paper
-frames: 450
+frames: 500
 snapshot_frame: -1
 grid:
   height_offset_m: [-10, -5, 0, 5, 10]

@@ -3,7 +3,7 @@
 # transmission line with the real one; a sub-map is the 30 scans placed at the method's poses, so
 # its error is those frames' pose error (a point at range r moves by at most |Δp| + r·|Δθ|).
 # Ours: the A-D flight at the paper's 10 km/h, every method run from the true start pose, scored
-# on frames 735-764 only (`score_first_frame`): 30 frames in the middle of span S0 (area B, the
+# on frames 785-814 only (`score_first_frame`): 30 frames in the middle of span S0 (area B, the
 # transmission-line stretch), about 200 m after the standstill start. `time_s` is the sum of
 # those 30 frame times (the paper's t: "time of calculation and sub-map building"). Five seeds
 # (each its own IMU noise, scans and prior map).
@@ -12,8 +12,8 @@ mapping_flight: configs/flights/mapping_three_towers.yaml
 flight: configs/flights/inspect_three_towers.yaml
 methods: [csm, imu_csm, ndt, gicp, secant, secant_plus]
 map_content: paper
-frames: 765              # the run: start to the window
-score_first_frame: 735   # the 30 scored frames: 735-764
+frames: 815              # the run: start (a 5 s hold, 50 frames) to the window
+score_first_frame: 785   # the 30 scored frames: 785-814
 snapshot_frame: -1
 grid:
   speed_kmh: [10]

@@ -7,6 +7,8 @@ lateral_offset_m: 15       # from the outer phase
 height_offset_m: -5        # from that conductor's catenary
 speed_kmh: 36
 max_accel_mps2: 1.0        # the ramps take 10 s each, scored apart from cruise
+start_hold_s: 5            # held still at the start point first: the IMU's static alignment
+                           # (FAST-LIO2 initialises over its first ~2 s at rest); not scored
 first_tower: 0
 last_tower: 2
 lead_m: 20

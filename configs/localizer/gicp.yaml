@@ -8,6 +8,17 @@ gicp:
 motion:
   use_imu: true           # false: constant-velocity prediction
   deskew: true
+  bias:                   # the IMU's biases (localizer/include/spanbench/localizer/imu_bias.hpp)
+    static_init: true     # static alignment over the start hold (LocalizerInit::still_s)
+    min_still_s: 1.0      # shorter holds are not used
+    still_spread_ratio: 3.0       # refused when a sample spread exceeds this x the noise model's
+    online: true          # gyro-bias Kalman filter on the fits' rotation against the gyro
+    gyro_noise_density: 1.6968e-4 # ADIS16448 (configs/imus/adis16448.yaml)
+    gyro_random_walk: 1.9393e-5   # the bias drift: steady-state time constant ~200 s
+    accel_noise_density: 2.0e-3
+    turn_on_sigma_dps: 0.2        # prior without an alignment
+    rotation_noise_deg: 0.06   # a map fit: 3 cm over 30 m
+    gate_sigma: 3.0
 scan:
   min_range_m: 1.0
   max_range_m: 60.0

@@ -12,6 +12,17 @@ tower_steel_depth_m: 8.0      # this radius, this depth to twice it below the en
 tower_steel_min_points: 20
 motion:
   tilt_compensates_acceleration: true  # tilt reference f - a, a from the velocity's change
+  bias:                   # the IMU's biases (localizer/include/spanbench/localizer/imu_bias.hpp)
+    static_init: true     # static alignment over the start hold (LocalizerInit::still_s)
+    min_still_s: 1.0      # shorter holds are not used
+    still_spread_ratio: 3.0       # refused when a sample spread exceeds this x the noise model's
+    online: true          # gyro-bias Kalman filter on the fits' rotation against the gyro
+    gyro_noise_density: 1.6968e-4 # ADIS16448 (configs/imus/adis16448.yaml)
+    gyro_random_walk: 1.9393e-5   # the bias drift: steady-state time constant ~200 s
+    accel_noise_density: 2.0e-3
+    turn_on_sigma_dps: 0.2        # prior without an alignment
+    rotation_noise_deg: 0.1    # a key frame yaw (every CSM frame is not used)
+    gate_sigma: 3.0
 secant:
   gate_m: 3.0                  # scan points this close to a map wire belong to it
   end_margin_m: 10.0           # ... unless within this of the curve's ends (tower steel)

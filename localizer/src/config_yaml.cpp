@@ -245,6 +245,32 @@ MotionConfig LoadMotionConfig(config::Reader& r, const MotionConfig& defaults) {
     r.Optional("accel_velocity_gain", &c.accel_velocity_gain);
     r.Check(c.accel_velocity_gain >= 0.0 && c.accel_velocity_gain <= 1.0, "accel_velocity_gain",
             "in [0, 1]");
+    if (r.Has("bias")) {
+        config::Reader b = r.Child("bias");
+        c.bias = LoadImuBiasConfig(b, c.bias);
+    }
+    r.Finish();
+    return c;
+}
+
+ImuBiasConfig LoadImuBiasConfig(config::Reader& r, const ImuBiasConfig& defaults) {
+    ImuBiasConfig c = defaults;
+    r.Optional("static_init", &c.static_init);
+    r.Optional("min_still_s", &c.min_still_s);
+    r.Check(c.min_still_s >= 0.05 && c.min_still_s <= 600.0, "min_still_s", "in [0.05, 600]");
+    r.Optional("still_spread_ratio", &c.still_spread_ratio);
+    r.Check(c.still_spread_ratio >= 1.0, "still_spread_ratio", ">= 1");
+    r.Optional("online", &c.online);
+    const auto positive = [&r](const char* key, double* v) {
+        r.Optional(key, v);
+        r.Check(*v > 0.0 && *v < 1.0e3, key, "in (0, 1000)");
+    };
+    positive("gyro_noise_density", &c.gyro_noise_density);
+    positive("gyro_random_walk", &c.gyro_random_walk);
+    positive("accel_noise_density", &c.accel_noise_density);
+    positive("turn_on_sigma_dps", &c.turn_on_sigma_dps);
+    positive("rotation_noise_deg", &c.rotation_noise_deg);
+    positive("gate_sigma", &c.gate_sigma);
     r.Finish();
     return c;
 }

@@ -46,6 +46,12 @@ class CsmLocalizer : public Localizer {
         const Eigen::Isometry3d T_tracked = r.T_map_lidar;
         const bool corrected =
             keyframes_ && !first_ && usable && keyframes_->Apply(frame, motion_, r);
+        // The gyro bias from the fits' yaw: a key frame's (against the map) where there are key
+        // frames, else every matched frame's; the start pose is the first fit.
+        if (first_ ||
+            (keyframes_ ? corrected && keyframes_->measured_yaw() : r.status == Status::kOk)) {
+            motion_.ObserveRotation(t, r.T_map_lidar.rotation(), true);
+        }
         first_ = false;
         motion_.Correct(t, T_tracked);
         if (corrected) {

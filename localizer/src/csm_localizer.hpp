@@ -39,6 +39,8 @@ class KeyframeCorrection {
     /// reference then restarts from the corrected pose). `motion` has not seen this frame's
     /// pose yet.
     virtual bool Apply(const LidarFrame& frame, const MotionModel& motion, FrameResult& r) = 0;
+    /// After Apply returned true: the correction measured the yaw (it has an absolute heading).
+    virtual bool measured_yaw() const { return false; }
 };
 
 std::unique_ptr<Localizer> MakeCsmLoop(const CsmLoopConfig& config, const LocalizerInit& init,

@@ -26,13 +26,42 @@ MotionModel::MotionModel(const MotionConfig& config, const LocalizerInit& init)
       t_last_(init.t0),
       T_last_(init.T_map_lidar0),
       v_map_(init.v_map0),
-      has_velocity_(init.v_map0.squaredNorm() > 0.0) {}
+      has_velocity_(init.v_map0.squaredNorm() > 0.0),
+      still_until_(init.t0 + (config.bias.static_init && init.still_s >= config.bias.min_still_s
+                                  ? init.still_s
+                                  : 0.0)),
+      aligned_(still_until_ <= init.t0),
+      bias_(config.bias),
+      R_map_imu0_(init.T_map_lidar0.rotation() * init.T_imu_lidar.rotation().transpose()) {}
+
+ImuSample MotionModel::Unbiased(const ImuSample& s) {
+    if (!aligned_ && s.t <= still_until_) {
+        // In the hold: the running means (the estimate the hold's frames are predicted with).
+        still_samples_.push_back(s);
+        const StaticAlignment a =
+            AlignStatic(still_samples_, R_map_imu0_, config_.gravity_mps2, config_.bias);
+        if (a.samples >= 3) b_gyro_ = a.gyro_bias, b_accel_ = a.accel_bias;
+    } else if (!aligned_) {
+        aligned_ = true;
+        alignment_ = AlignStatic(still_samples_, R_map_imu0_, config_.gravity_mps2, config_.bias);
+        if (alignment_.ok) {
+            b_gyro_ = alignment_.gyro_bias, b_accel_ = alignment_.accel_bias;
+            bias_.Set(b_gyro_, alignment_.gyro_bias_cov);
+        } else {
+            b_gyro_.setZero(), b_accel_.setZero();  // it moved: the filter starts from its prior
+        }
+        still_samples_.clear();
+    }
+    return {s.t, s.gyro - b_gyro_, s.accel - b_accel_};
+}
 
 void MotionModel::AddImu(const std::vector<ImuSample>& samples) {
     if (!config_.use_imu) return;
     const Eigen::Matrix3d R_il = T_imu_lidar_.rotation();
     const Eigen::Vector3d g(0.0, 0.0, config_.gravity_mps2);
-    for (const ImuSample& s : samples) {
+    for (const ImuSample& raw : samples) {
+        if (!history_.empty() && !(raw.t > history_.back().t)) continue;
+        const ImuSample s = Unbiased(raw);
         if (history_.empty()) {
             const Eigen::Quaterniond q(T_last_.rotation() * R_il.transpose());
             history_.push_back({s.t, q, q, q * s.accel - g});
@@ -162,9 +191,25 @@ void MotionModel::Correct(double t, const Eigen::Isometry3d& T_map_lidar) {
         w_lidar_ = (1.0 - a) * w_lidar_ + a * w;
         has_velocity_ = true;
     }
+    if (t <= still_until_) v_map_.setZero();  // held still: zero-velocity update
     if (dt > 1e-6) a_lin_ = (v_map_ - v_before) / dt;
     t_last_ = t;
     T_last_ = T_map_lidar;
+}
+
+void MotionModel::ObserveRotation(double t, const Eigen::Matrix3d& R_map_lidar, bool yaw_only) {
+    if (!config_.use_imu || !config_.bias.online || history_.empty()) return;
+    const Anchor now{t, GyroAt(t), R_map_lidar * T_imu_lidar_.rotation().transpose()};
+    if (anchor_ && t > anchor_->t && t > still_until_) {
+        // Integrated gyro from the previous fit against this fit, IMU frame.
+        const Eigen::Matrix3d R_gyro =
+            anchor_->R_map_imu * (anchor_->q_gyro.inverse() * now.q_gyro).toRotationMatrix();
+        const Eigen::Vector3d r = LogR(R_gyro.transpose() * now.R_map_imu);
+        Eigen::MatrixX3d axes = Eigen::Matrix3d::Identity();
+        if (yaw_only) axes = (now.R_map_imu.transpose() * Eigen::Vector3d::UnitZ()).transpose();
+        if (bias_.Update(r, t - anchor_->t, axes)) b_gyro_ = bias_.bias();
+    }
+    anchor_ = now;
 }
 
 double YawOf(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }

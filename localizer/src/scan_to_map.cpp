@@ -53,6 +53,10 @@ class ScanToMapLocalizer : public Localizer {
             IntegrityMonitor::Report(d, r);
             r.status = integrity_.Grade(t, fitted, d);
         }
+        // The gyro bias from the map fit's rotation (all three axes); the start pose first.
+        if (first_ || r.status == Status::kOk) {
+            motion_.ObserveRotation(t, r.T_map_lidar.rotation(), false);
+        }
         first_ = false;
         motion_.Correct(t, r.T_map_lidar);
         r.wall_ms = watch.ms();

@@ -83,6 +83,7 @@ SecantCorrection EstimateSecantCorrection(const PriorMap& map,
     }
     out.yaw_rad = yaws.empty() ? 0.0 : Median(yaws);
     if (std::abs(out.yaw_rad) > config.max_yaw_deg * M_PI / 180.0) return out;
+    out.yaw_ok = !yaws.empty();
     const Eigen::Matrix3d R = Eigen::AngleAxisd(out.yaw_rad, Eigen::Vector3d::UnitZ()).matrix();
 
     // Then translation: along the wire from the secant match, across and up from its plane, in

@@ -33,6 +33,7 @@ class SecantKeyframes : public KeyframeCorrection {
         const SecantCorrection c = EstimateSecantCorrection(
             map_, ScanInMap(frame, motion, r.T_map_lidar), position, config_.secant);
         if (!c.ok) return false;
+        measured_yaw_ = c.yaw_ok;
         r.T_map_lidar.linear() =
             Eigen::AngleAxisd(c.yaw_rad, Eigen::Vector3d::UnitZ()) * r.T_map_lidar.linear();
         r.T_map_lidar.translation() += c.translation;
@@ -40,6 +41,8 @@ class SecantKeyframes : public KeyframeCorrection {
         last_keyframe_ = r.T_map_lidar.translation();
         return true;
     }
+
+    bool measured_yaw() const override { return measured_yaw_; }
 
   private:
     bool NearTower(const Eigen::Vector3d& p) const {
@@ -63,6 +66,7 @@ class SecantKeyframes : public KeyframeCorrection {
     const PriorMap& map_;
     std::vector<Eigen::Vector2d> towers_;  ///< wire ends on a tower, horizontal
     Eigen::Vector3d last_keyframe_;
+    bool measured_yaw_ = false;
 };
 
 }  // namespace

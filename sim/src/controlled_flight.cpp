@@ -255,9 +255,19 @@ std::unique_ptr<Trajectory> MakeFlightTrajectory(const worlds::World& world,
                                     " is below the IMU rate " + std::to_string(imu_rate_hz) +
                                     ": integrate the flight at least as fast as it is sampled");
     }
-    auto path = std::make_shared<const FlightTrajectory>(world, flight, control.height_policy);
+    // The start hold is the aircraft held still (as on the ground before take-off), not a
+    // hover: the controller flies the path without it, from the trim at its start.
+    FlightConfig path_config = flight;
+    path_config.start_hold_s = 0.0;
+    if (flight.duration_s > 0.0) {
+        path_config.duration_s = std::max(1e-3, flight.duration_s - flight.start_hold_s);
+    }
+    auto path = std::make_shared<const FlightTrajectory>(world, path_config, control.height_policy);
     const double h = MeanHeightAboveGround(world, *path);
-    return std::make_unique<ControlledFlight>(path, control, WindVector(weather), h, flight.seed);
+    auto flown =
+        std::make_unique<ControlledFlight>(path, control, WindVector(weather), h, flight.seed);
+    if (flight.start_hold_s <= 0.0) return flown;
+    return std::make_unique<HeldStart>(std::move(flown), flight.start_hold_s);
 }
 
 }  // namespace spanbench::sim

@@ -17,7 +17,8 @@ constexpr double kTiltHalfWindow = 0.25;  // [s] attitude follows the 0.5 s mean
 }  // namespace
 
 SpeedProfile::SpeedProfile(double length_m, double cruise_mps, double max_accel_mps2,
-                           const std::vector<double>& stops_m, double hover_s) {
+                           const std::vector<double>& stops_m, double hover_s,
+                           double start_hold_s) {
     std::vector<double> stops = {0.0};
     for (double s : stops_m) {
         if (s > 1.0 && s < length_m - 1.0) stops.push_back(s);
@@ -25,6 +26,10 @@ SpeedProfile::SpeedProfile(double length_m, double cruise_mps, double max_accel_
     std::sort(stops.begin(), stops.end());
     stops.push_back(length_m);
     double t = 0.0;
+    if (start_hold_s > 0.0) {
+        pieces_.push_back({0.0, start_hold_s, 0.0, 0.0, 0.0});
+        t = start_hold_s;
+    }
     for (std::size_t i = 0; i + 1 < stops.size(); ++i) {
         const double a = stops[i], d = stops[i + 1] - stops[i];
         if (d <= 0.0) continue;
@@ -203,7 +208,8 @@ SpeedProfile BuildPath(const worlds::World& world, const FlightConfig& c, Height
             stops.push_back(best_s);
         }
     }
-    return SpeedProfile(s.back(), c.speed_kmh / 3.6, c.max_accel_mps2, stops, c.hover_at_towers_s);
+    return SpeedProfile(s.back(), c.speed_kmh / 3.6, c.max_accel_mps2, stops, c.hover_at_towers_s,
+                        c.start_hold_s);
 }
 }  // namespace
 

@@ -37,6 +37,8 @@ FlightConfig LoadFlightConfig(config::Reader& r) {
     r.Optional("hover_at_towers_s", &c.hover_at_towers_s);
     r.Check(c.hover_at_towers_s >= 0.0 && c.hover_at_towers_s <= 3600.0, "hover_at_towers_s",
             "in [0, 3600]");
+    r.Optional("start_hold_s", &c.start_hold_s);
+    r.Check(c.start_hold_s >= 0.0 && c.start_hold_s <= 600.0, "start_hold_s", "in [0, 600]");
     r.Optional("first_tower", &c.first_tower);
     r.Check(c.first_tower >= 0, "first_tower", ">= 0");
     r.Optional("last_tower", &c.last_tower);
@@ -74,6 +76,8 @@ YAML::Node FlightConfigToYaml(const FlightConfig& c) {
     n["speed_kmh"] = Num(c.speed_kmh);
     n["max_accel_mps2"] = Num(c.max_accel_mps2);
     n["hover_at_towers_s"] = Num(c.hover_at_towers_s);
+    // Written only when set, so flights without a hold keep their recorded bytes.
+    if (c.start_hold_s > 0.0) n["start_hold_s"] = Num(c.start_hold_s);
     n["first_tower"] = c.first_tower;
     n["last_tower"] = c.last_tower;
     n["lead_m"] = Num(c.lead_m);

@@ -1,5 +1,6 @@
 spanbench_add_test(localizer_test
   SOURCES csm_test.cpp wire_fit_test.cpp map_builder_test.cpp methods_test.cpp cli_test.cpp
+          imu_bias_test.cpp
           config_test.cpp max_grid_test.cpp degeneracy_test.cpp spatial_hash_test.cpp
   LIBS spanbench_localizer spanbench_worlds)
 # max_grid_test.cpp tests an internal piece of the matcher.
@@ -14,5 +15,5 @@ add_test(NAME localizer_install_outside_project
 
 # Closed loop on simulated flights (links sim and worlds; the library itself does not).
 spanbench_add_test(localizer_sim_test
-  SOURCES sim_loop_test.cpp map_worlds_test.cpp
+  SOURCES sim_loop_test.cpp map_worlds_test.cpp imu_bias_sim_test.cpp
   LIBS spanbench_loop)

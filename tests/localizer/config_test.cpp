@@ -17,10 +17,16 @@ auto Fields(const CsmConfig& c) {
                     c.refine_yaw, c.refine_structure_radius_m, c.prior_weight_per_m2,
                     c.prior_weight_per_deg2);
 }
+auto Fields(const ImuBiasConfig& c) {
+    return std::tie(c.static_init, c.min_still_s, c.still_spread_ratio, c.online,
+                    c.gyro_noise_density, c.gyro_random_walk, c.accel_noise_density,
+                    c.turn_on_sigma_dps, c.rotation_noise_deg, c.gate_sigma);
+}
 auto Fields(const MotionConfig& c) {
-    return std::tie(c.use_imu, c.deskew, c.velocity_smoothing, c.tilt_gain,
-                    c.tilt_accel_tolerance_mps2, c.tilt_compensates_acceleration, c.gravity_mps2,
-                    c.accel_velocity, c.accel_velocity_gain);
+    return std::tuple_cat(std::tie(c.use_imu, c.deskew, c.velocity_smoothing, c.tilt_gain,
+                                   c.tilt_accel_tolerance_mps2, c.tilt_compensates_acceleration,
+                                   c.gravity_mps2, c.accel_velocity, c.accel_velocity_gain),
+                          Fields(c.bias));
 }
 auto Fields(const ScanConfig& c) {
     return std::tie(c.min_range_m, c.max_range_m, c.voxel_m, c.max_points, c.min_points);
@@ -136,11 +142,15 @@ TEST(Config, ImuCsmDiffersFromCsmWhereDocumented) {
     EXPECT_EQ(imu.csm.refine_structure_radius_m, 6.0);
     EXPECT_EQ(imu.scan.voxel_m, imu.csm.resolution_m);
     const auto secant = std::get<SecantLocalizerConfig>(DefaultConfig("secant"));
-    // Inherited, not copied; only the tilt filter's acceleration compensation differs.
+    // Inherited, not copied; only the tilt filter's acceleration compensation and the noise
+    // of the rotations the gyro bias is estimated from (key frames, not CSM frames) differ.
     EXPECT_TRUE(secant.motion.tilt_compensates_acceleration);
     EXPECT_FALSE(imu.motion.tilt_compensates_acceleration);
+    EXPECT_EQ(imu.motion.bias.rotation_noise_deg, 0.11);
+    EXPECT_EQ(secant.motion.bias.rotation_noise_deg, 0.1);
     ImuCsmLocalizerConfig secant_as_imu = secant;
     secant_as_imu.motion.tilt_compensates_acceleration = false;
+    secant_as_imu.motion.bias.rotation_noise_deg = imu.motion.bias.rotation_noise_deg;
     EXPECT_TRUE(SameCsmFamily<ImuCsmLocalizerConfig>(secant_as_imu, imu));
     EXPECT_EQ(secant.secant_scan.max_range_m, 100.0);
     EXPECT_EQ(secant.secant_scan.voxel_m, 0.0);

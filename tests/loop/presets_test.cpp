@@ -36,7 +36,9 @@ TEST_P(EveryPreset, EveryMethodRunsAndTheImuAidedOnesHold) {
     mo.build.content = localizer::MapContent::kPaper;
     const loop::MapResult map = loop::BuildMap(mapping, &world, mo);
 
-    sim::SimulatedFlight flight(world, fixtures::SingleRayFlight(c.flight, 40));
+    sim::FlightSetup setup = fixtures::SingleRayFlight(c.flight, 40);
+    setup.flight.start_hold_s = 0.0;  // the pass's first 4 s, not the start hold
+    sim::SimulatedFlight flight(world, setup);
     std::vector<loop::MethodSpec> methods;
     for (const char* m : {"csm", "imu_csm", "ndt", "gicp", "secant", "secant_plus"}) {
         methods.push_back({m, fixtures::Src("configs/localizer/") + m + ".yaml"});

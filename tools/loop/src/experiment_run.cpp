@@ -4,6 +4,7 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -153,8 +154,12 @@ RunResult RunInspection(const ExperimentConfig& c, const Inputs& in, const GridP
     run.bound = bound.Summary();
     io::WriteTextAtomically(dir + "/bound.csv", BoundCsv(bound.frames()));
     WriteEstimates(dir, runs);
+    // The start hold (at rest, the IMU's alignment) is not part of the pass: not scored.
+    const int hold_frames = std::min(
+        std::max(0, record.frames - 2),
+        static_cast<int>(std::ceil(setup.flight.start_hold_s / record.scan_period_s - 1e-9)));
     const ScoreSettings settings{setup.flight.speed_kmh / 3.6, c.confident_error_m,
-                                 c.score_first_frame};
+                                 std::max(c.score_first_frame, hold_frames)};
     for (const MethodRun& r : runs) {
         run.methods.push_back(ScoreRun(r, record.groundtruth, world, settings));
     }

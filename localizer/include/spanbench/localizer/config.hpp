@@ -75,10 +75,13 @@ inline CsmConfig ImuCsmMatcher() {
 
 /// imu_csm: accelerometer-integrated velocity; a tilt filter of 250 s at 200 Hz, longer than
 /// any acceleration phase (forward acceleration tilts the apparent vertical).
+/// Its scan matches' yaw is the lattice's: a step of one 0.4 m cell at the 60 m range (0.38°),
+/// σ = step/√12 ≈ 0.11°.
 inline MotionConfig ImuCsmMotion() {
     MotionConfig m;
     m.tilt_gain = 0.00002;
     m.accel_velocity = true;
+    m.bias.rotation_noise_deg = 0.11;
     return m;
 }
 
@@ -136,7 +139,12 @@ struct ImuCsmLocalizerConfig {
 /// against the map's wires, except within tower_clearance_m (horizontal) of a tower.
 /// Its tilt filter compensates the linear acceleration (imu_csm's, the baseline, does not).
 struct SecantLocalizerConfig : ImuCsmLocalizerConfig {
-    SecantLocalizerConfig() { motion.tilt_compensates_acceleration = true; }
+    /// The gyro bias from the key frames' yaw (the wires' median yaw, ≈ 0.1°: a 0.06 m fit
+    /// error over a 30 m secant), not from every CSM frame.
+    SecantLocalizerConfig() {
+        motion.tilt_compensates_acceleration = true;
+        motion.bias.rotation_noise_deg = 0.1;
+    }
     double keyframe_distance_m = 10.0;
     /// Near a tower the wires end in insulators and jumpers and CSM has the tower's steel: the
     /// paper's key frames serve the span (areas B and D of Sec. V).

@@ -39,6 +39,7 @@ GicpLocalizerConfig LoadGicpLocalizerConfig(config::Reader& reader,
 // The components.
 CsmConfig LoadCsmConfig(config::Reader& reader, const CsmConfig& defaults = {});
 MotionConfig LoadMotionConfig(config::Reader& reader, const MotionConfig& defaults = {});
+ImuBiasConfig LoadImuBiasConfig(config::Reader& reader, const ImuBiasConfig& defaults = {});
 ScanConfig LoadScanConfig(config::Reader& reader, const ScanConfig& defaults = {});
 IntegrityConfig LoadIntegrityConfig(config::Reader& reader, const IntegrityConfig& defaults = {});
 SecantConfig LoadSecantConfig(config::Reader& reader, const SecantConfig& defaults = {});

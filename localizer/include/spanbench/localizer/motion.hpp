@@ -4,8 +4,10 @@
 
 #include <Eigen/Geometry>
 #include <deque>
+#include <optional>
 #include <vector>
 
+#include "spanbench/localizer/imu_bias.hpp"
 #include "spanbench/localizer/types.hpp"
 
 namespace spanbench::localizer {
@@ -27,6 +29,8 @@ struct MotionConfig {
     /// Off: constant velocity from the corrected poses.
     bool accel_velocity = false;
     double accel_velocity_gain = 0.02;
+    /// With use_imu: static alignment over the start hold and the online gyro-bias estimate.
+    ImuBiasConfig bias;
 };
 
 /// Tracks the last corrected pose and predicts the motion from it. Times are absolute [s].
@@ -46,6 +50,16 @@ class MotionModel {
     Eigen::Matrix3d Attitude(double t) const;
     /// Sets the estimate at time t; updates the velocity.
     void Correct(double t, const Eigen::Isometry3d& T_map_lidar);
+    /// An absolute rotation fit at time t (a scan-to-map alignment, a key frame's yaw, a scan
+    /// match's yaw): its residual against the gyro since the previous one updates the gyro-bias
+    /// estimate, about the map's vertical only when yaw_only. Call before Correct(t, ...).
+    void ObserveRotation(double t, const Eigen::Matrix3d& R_map_lidar, bool yaw_only);
+    /// The gyro and accelerometer biases removed from the samples (IMU frame).
+    const Eigen::Vector3d& gyro_bias() const { return b_gyro_; }
+    const Eigen::Vector3d& accel_bias() const { return b_accel_; }
+    const GyroBiasFilter& bias_filter() const { return bias_; }
+    /// The static alignment, once the start hold is over (ok false without one).
+    const StaticAlignment& alignment() const { return alignment_; }
     /// Moves the estimate at last_time() to T_map_lidar (a key-frame correction after Correct):
     /// the pose jumps, the velocity and angular rate stay as they were.
     void Jump(const Eigen::Isometry3d& T_map_lidar) { T_last_ = T_map_lidar; }
@@ -68,6 +82,14 @@ class MotionModel {
     bool Integrate(double t, Eigen::Vector3d* dv, Eigen::Vector3d* dp) const;
     bool UsesAccel(double t) const;
     bool Covers(double t_a, double t_b) const;
+    /// Running means during the start hold, the alignment at its end; the sample corrected.
+    ImuSample Unbiased(const ImuSample& s);
+
+    struct Anchor {
+        double t;
+        Eigen::Quaterniond q_gyro;  ///< GyroAt(t)
+        Eigen::Matrix3d R_map_imu;  ///< the fit
+    };
 
     MotionConfig config_;
     Eigen::Isometry3d T_imu_lidar_;
@@ -79,6 +101,14 @@ class MotionModel {
     Eigen::Vector3d w_lidar_ = Eigen::Vector3d::Zero();  ///< [rad/s], lidar frame
     Eigen::Vector3d a_lin_ = Eigen::Vector3d::Zero();    ///< dv/dt of the last Correct [m/s^2]
     bool has_velocity_;
+    double still_until_;  ///< end of the start hold (t0 without one)
+    std::vector<ImuSample> still_samples_;
+    StaticAlignment alignment_;
+    bool aligned_ = false;
+    GyroBiasFilter bias_;
+    Eigen::Vector3d b_gyro_ = Eigen::Vector3d::Zero(), b_accel_ = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d R_map_imu0_;  ///< the known start attitude
+    std::optional<Anchor> anchor_;
 };
 
 /// ZYX Euler split: R = Rz(yaw) * tilt, tilt = Ry(pitch) Rx(roll).

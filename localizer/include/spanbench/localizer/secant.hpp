@@ -76,6 +76,7 @@ struct SecantCorrection {
     Eigen::Vector3d wire_frame = Eigen::Vector3d::Zero();
     bool along_ok = false, lateral_ok = false, vertical_ok = false;
     double yaw_rad = 0.0;  ///< rotate the predicted pose by this about the sensor (z axis)
+    bool yaw_ok = false;   ///< a line long enough measured the yaw (else yaw_rad is 0)
     int wires_matched = 0;
     double error_rad = 0.0;  ///< largest Eq. (11) error of the matched secants
 };

@@ -54,6 +54,9 @@ struct LocalizerInit {
     double t0 = 0.0;                                   ///< [s]
     Eigen::Vector3d v_map0 = Eigen::Vector3d::Zero();  ///< start velocity [m/s], for deskewing
     Eigen::Isometry3d T_imu_lidar = Eigen::Isometry3d::Identity();  ///< extrinsic
+    /// The platform is held still from t0 for this long (the start hold): the IMU-aided
+    /// predictions align the IMU over it (static alignment) and hold the velocity at zero.
+    double still_s = 0.0;
 };
 
 }  // namespace spanbench::localizer

@@ -35,6 +35,9 @@ struct FlightConfig {
     double speed_kmh = 20.0;
     double max_accel_mps2 = 1.0;
     double hover_at_towers_s = 0.0;  ///< stop and hover this long at every inner tower
+    /// Hold still at the start point this long before the first ramp: the time a user's
+    /// estimator gets for its static IMU alignment (FAST-LIO2's init, coarse alignment).
+    double start_hold_s = 0.0;
     int first_tower = 0;
     int last_tower = -1;        ///< -1: the last tower
     double lead_m = 20.0;       ///< straight extension before the first / after the last tower
@@ -55,9 +58,10 @@ YAML::Node FlightConfigToYaml(const FlightConfig& config);
 /// 6u⁵), u = τ/T: acceleration and jerk are continuous and zero at the ends of every ramp.
 class SpeedProfile {
   public:
-    /// Stops (v = 0, with their hover time) at 0, at each of `stops_m`, and at `length_m`.
+    /// Stops (v = 0, with their hover time) at 0, at each of `stops_m`, and at `length_m`;
+    /// the first ramp starts after `start_hold_s` at rest at s = 0.
     SpeedProfile(double length_m, double cruise_mps, double max_accel_mps2,
-                 const std::vector<double>& stops_m, double hover_s);
+                 const std::vector<double>& stops_m, double hover_s, double start_hold_s = 0.0);
     /// Path position, speed, acceleration and jerk along the path at time t.
     void At(double t, double* s, double* v, double* a, double* j = nullptr) const;
     double duration_s() const;

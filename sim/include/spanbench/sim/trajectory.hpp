@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <memory>
 
 namespace spanbench::sim {
 
@@ -35,6 +36,30 @@ class ReferencePath {
     virtual ~ReferencePath() = default;
     virtual ReferenceState Reference(double t) const = 0;
     virtual double duration_s() const = 0;
+};
+
+/// `inner` after `hold_s` at rest in its start pose: the platform held still for the IMU's
+/// static alignment before it moves (rates, velocity and acceleration zero during the hold).
+class HeldStart : public Trajectory {
+  public:
+    HeldStart(std::unique_ptr<Trajectory> inner, double hold_s)
+        : inner_(std::move(inner)), hold_(hold_s) {
+        rest_ = inner_->At(0.0);
+        rest_.velocity_world.setZero();
+        rest_.acceleration_world.setZero();
+        rest_.angular_velocity_body.setZero();
+        rest_.angular_acceleration_body.setZero();
+    }
+    BodyState At(double t) const override { return t < hold_ ? rest_ : inner_->At(t - hold_); }
+    BodyState Motion(double t) const override {
+        return t < hold_ ? rest_ : inner_->Motion(t - hold_);
+    }
+    double duration_s() const override { return hold_ + inner_->duration_s(); }
+
+  private:
+    std::unique_ptr<Trajectory> inner_;
+    double hold_;
+    BodyState rest_;
 };
 
 /// Constant linear velocity and constant body yaw rate from an initial pose (tests, benches).
