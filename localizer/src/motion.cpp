@@ -31,6 +31,7 @@ MotionModel::MotionModel(const MotionConfig& config, const LocalizerInit& init)
                                   ? init.still_s
                                   : 0.0)),
       aligned_(still_until_ <= init.t0),
+      init_t0_(init.t0),
       bias_(config.bias),
       R_map_imu0_(init.T_map_lidar0.rotation() * init.T_imu_lidar.rotation().transpose()) {}
 
@@ -191,7 +192,7 @@ void MotionModel::Correct(double t, const Eigen::Isometry3d& T_map_lidar) {
         w_lidar_ = (1.0 - a) * w_lidar_ + a * w;
         has_velocity_ = true;
     }
-    if (t <= still_until_) v_map_.setZero();  // held still: zero-velocity update
+    if (still_until_ > init_t0_ && t <= still_until_) v_map_.setZero();  // held still: ZUPT
     if (dt > 1e-6) a_lin_ = (v_map_ - v_before) / dt;
     t_last_ = t;
     T_last_ = T_map_lidar;

@@ -13,7 +13,11 @@
 # `full` cloud keeps the raw wire points (what a point-cloud user registers to): ndt's and
 # gicp's scores moved (ATE 0.049/0.064 -> 0.041/0.047 m, 0.139/0.091 -> 0.142/0.101 m), and
 # `degraded` now also needs the weakest direction's sigma above degenerate_sigma_m (0.1 m),
-# which kept their degraded counts at 0. A change that moves a number must say so here.
+# which kept their degraded counts at 0; the IMU-aided predictions estimate the gyro bias online
+# from their fits (localizer/README.md, "IMU biases"; no hold here, so no static alignment):
+# the ideal IMU has none, so only the estimate's noise moves imu_csm's ARE (6th digit), ndt's
+# (ATE 0.0407/0.0474 -> 0.0406/0.0478 m) and gicp's (0.142/0.101 -> 0.172/0.089 m); csm and
+# secant did not move. A change that moves a number must say so here.
 name: tiny
 sensor: configs/sensors/vlp16_single.yaml
 mapping_frames: 300

@@ -105,6 +105,7 @@ class MotionModel {
     std::vector<ImuSample> still_samples_;
     StaticAlignment alignment_;
     bool aligned_ = false;
+    double init_t0_;
     GyroBiasFilter bias_;
     Eigen::Vector3d b_gyro_ = Eigen::Vector3d::Zero(), b_accel_ = Eigen::Vector3d::Zero();
     Eigen::Matrix3d R_map_imu0_;  ///< the known start attitude
