@@ -239,3 +239,40 @@ TEST(ControlledFlight, StrapdownIntegrationOfTheTrueImuReproducesTheTrajectory) 
 
 }  // namespace
 }  // namespace spanbench::sim
+
+namespace spanbench::sim {
+namespace {
+
+// start_hold_s: at rest in the start pose for the hold, then the flight without a hold shifted
+// by it, kinematic and multirotor (its gusts start after the hold).
+TEST(FlightStartHold, StillForTheHoldThenTheSameFlightShifted) {
+    const worlds::World w = Hilly();
+    FlightConfig held = Pass();
+    held.start_hold_s = 4.0;
+    for (const FlightControlConfig& control : {FlightControlConfig{}, Windy()}) {
+        const auto a = MakeFlightTrajectory(w, Pass(), control, Breeze(5.0));
+        const auto b = MakeFlightTrajectory(w, held, control, Breeze(5.0));
+        EXPECT_NEAR(b->duration_s(), a->duration_s() + 4.0, 1e-9);
+        const BodyState s0 = b->At(0.0);
+        for (double t : {0.0, 1.3, 3.7}) {  // kinematic: tilts 0.25 s before the ramp
+            const BodyState s = b->At(t);
+            EXPECT_TRUE(s.T_world_body.isApprox(s0.T_world_body, 1e-15)) << t;
+            EXPECT_EQ(s.velocity_world.norm() + s.acceleration_world.norm() +
+                          s.angular_velocity_body.norm(),
+                      0.0)
+                << t;
+        }
+        EXPECT_LT((s0.T_world_body.translation() - a->At(0.0).T_world_body.translation()).norm(),
+                  1e-9);
+        for (double t : {5.0, 20.0, 40.0}) {
+            EXPECT_LT(
+                (b->At(t + 4.0).T_world_body.translation() - a->At(t).T_world_body.translation())
+                    .norm(),
+                1e-6)
+                << t;
+        }
+    }
+}
+
+}  // namespace
+}  // namespace spanbench::sim
