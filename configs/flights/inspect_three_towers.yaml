@@ -8,7 +8,8 @@ height_offset_m: -5        # from that conductor's catenary
 speed_kmh: 36
 max_accel_mps2: 1.0        # the ramps take 10 s each, scored apart from cruise
 start_hold_s: 5            # held still at the start point first: the IMU's static alignment
-                           # (FAST-LIO2 initialises over its first ~2 s at rest); not scored
+                           # (FAST-LIO2 averages its first 10 scans, ~1 s, assumed at rest);
+                           # the experiments do not score it
 first_tower: 0
 last_tower: 2
 lead_m: 20

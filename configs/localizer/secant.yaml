@@ -14,7 +14,7 @@ motion:
   tilt_compensates_acceleration: true  # tilt reference f - a, a from the velocity's change
   bias:                   # the IMU's biases (localizer/include/spanbench/localizer/imu_bias.hpp)
     static_init: true     # static alignment over the start hold (LocalizerInit::still_s)
-    min_still_s: 1.0      # shorter holds are not used
+    min_still_s: 1.0      # shorter holds are not used (FAST-LIO2: 10 scans)
     still_spread_ratio: 3.0       # refused when a sample spread exceeds this x the noise model's
     online: true          # gyro-bias Kalman filter on the fits' rotation against the gyro
     gyro_noise_density: 1.6968e-4 # ADIS16448 (configs/imus/adis16448.yaml)
