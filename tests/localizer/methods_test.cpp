@@ -102,7 +102,8 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(Methods, SecantWithoutWiresIsImuCsm) {
     // No wire in the map: no key frame can be corrected, so every estimate is imu_csm's (with
-    // secant's acceleration-compensated tilt filter).
+    // secant's acceleration-compensated tilt filter, and without the online gyro bias, which
+    // secant takes from key frames only).
     synthetic::FlightConfig fc;
     fc.frames = 15;
     fc.max_range_m = 32.0;
@@ -114,6 +115,7 @@ TEST(Methods, SecantWithoutWiresIsImuCsm) {
     auto secant = MakeLocalizer(DefaultConfig("secant"), map, init);
     auto imu_csm_config = std::get<ImuCsmLocalizerConfig>(DefaultConfig("imu_csm"));
     imu_csm_config.motion.tilt_compensates_acceleration = true;
+    imu_csm_config.motion.bias.online = false;
     auto imu_csm = MakeLocalizer(imu_csm_config, map, init);
     for (std::size_t k = 0; k < f.frames.size(); ++k) {
         const double t0 = k == 0 ? -1.0 : f.frames[k - 1].t_start + 0.1;
