@@ -253,11 +253,11 @@ struct WireAidConfig {
     double swing_sigma_deg = 5.0;
     /// Random walk of the shape states [m/sqrt(s)]: temperature drift and slow sway.
     double shape_walk_m_per_sqrt_s = 0.01;
-    /// Prior correlation of the wires' shapes: one line's conductors share the weather and,
-    /// per circuit, the current (phase temperatures within ~3 K of each other against a 15 K
-    /// spread: 0.96); 0.9 leaves room for shield wires (no current, steel). The swings
-    /// correlate as cos(yaw_k - yaw_j) of the wires' planes (one wind).
-    double shape_correlation = 0.9;
+    /// Prior correlation of the wires' shapes (one line's conductors share the weather and, per
+    /// circuit, the current): vertical rho s_k s_j, swings rho cos(yaw_k - yaw_j) s_k s_j. 0.9
+    /// was worse on the demo's weather (ATE 3.65 against 0.95 m): one wind swings spans of
+    /// different headings by different amounts, which cos(dyaw) does not model.
+    double shape_correlation = 0.0;
 };
 
 /// secant_plus: tightly coupled wire-aided error-state Kalman filter (Sola 2017) with an
