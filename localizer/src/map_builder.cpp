@@ -11,16 +11,16 @@ bool Inside(const TowerBox& b, const Eigen::Vector3f& p) {
     return (p.array() >= b.min.array()).all() && (p.array() <= b.max.array()).all();
 }
 
-// The stored cloud: every mapping point (full: what a point-cloud user would register to,
-// the raw wire points included), or the towers' points above the ground (paper, Sec. III:
-// the tower cloud without wires, ground, trees and residue).
-std::vector<Eigen::Vector3f> MapCloud(const std::vector<Eigen::Vector3f>& points,
-                                      const std::vector<float>& height, const MapBuildResult& r,
-                                      const MapBuildConfig& c) {
+// The non-wire cloud: every mapping point but the mapped wires' (full: ground, trees, towers
+// and residue), or the towers' points above the ground (paper, Sec. III: the tower cloud
+// without wires, ground, trees and residue).
+std::vector<Eigen::Vector3f> NonWireCloud(const std::vector<Eigen::Vector3f>& points,
+                                          const std::vector<float>& height, const MapBuildResult& r,
+                                          const MapBuildConfig& c) {
     std::vector<Eigen::Vector3f> rest;
     for (std::size_t i = 0; i < points.size(); ++i) {
+        if (r.is_wire[i]) continue;
         if (c.content == MapContent::kPaper) {
-            if (r.is_wire[i]) continue;
             if (height[i] < c.min_tower_point_height_m) continue;
             bool tower = false;
             for (const TowerBox& b : r.map.tower_boxes) tower = tower || Inside(b, points[i]);
@@ -29,6 +29,17 @@ std::vector<Eigen::Vector3f> MapCloud(const std::vector<Eigen::Vector3f>& points
         rest.push_back(points[i]);
     }
     return VoxelDownsample(rest, c.tower_voxel_m);
+}
+
+// The raw points of the mapped wires (full only; the paper stores the fitted curves alone).
+std::vector<Eigen::Vector3f> WireCloud(const std::vector<Eigen::Vector3f>& points,
+                                       const MapBuildResult& r, const MapBuildConfig& c) {
+    if (c.content == MapContent::kPaper) return {};
+    std::vector<Eigen::Vector3f> wire;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        if (r.is_wire[i]) wire.push_back(points[i]);
+    }
+    return VoxelDownsample(wire, c.tower_voxel_m);
 }
 
 }  // namespace
@@ -80,7 +91,8 @@ MapBuildResult BuildPriorMap(const std::vector<Eigen::Vector3f>& points, const M
         }
     }
     out.raw_wire_bytes = 12 * out.wire_points;
-    out.map.towers = MapCloud(points, height, out, c);
+    out.map.towers = NonWireCloud(points, height, out, c);
+    out.map.wire_points = WireCloud(points, out, c);
     out.map.voxel_m = c.tower_voxel_m;
     out.map.content = c.content;
     return out;

@@ -1,4 +1,5 @@
-// map.yaml + towers.pcd: the prior map on disk (DESIGN.md "Data on disk"), loaded back exactly.
+// map.yaml + towers.pcd (+ wires.pcd on `full` maps): the prior map on disk (DESIGN.md "Data on
+// disk"), loaded back exactly.
 #include "spanbench/localizer/map_io.hpp"
 
 #include <cmath>
@@ -73,19 +74,43 @@ WireModel ReadWire(config::Reader& r) {
     return w;
 }
 
+// A PCD named by `key` in the map's directory, its size checked against `count_key`.
+std::vector<Eigen::Vector3f> ReadCloud(config::Reader& r, const std::string& dir,
+                                       const std::string& key, const std::string& count_key) {
+    std::string name;
+    r.Required(key, &name);
+    r.Check(!name.empty() && name.find('/') == std::string::npos && name != "." && name != "..",
+            key, "a file name in the map's directory");
+    long long count = 0;
+    r.Required(count_key, &count);
+    std::vector<Eigen::Vector3f> cloud;
+    try {
+        cloud = ReadPcdXyz(dir + "/" + name);
+    } catch (const std::runtime_error& e) {
+        r.Fail(key, e.what());
+    }
+    r.Check(static_cast<long long>(cloud.size()) == count, count_key,
+            "the number of points in " + name);
+    return cloud;
+}
+
 }  // namespace
 
 void SaveMap(const PriorMap& map, const std::string& dir) {
     std::filesystem::create_directories(dir);
+    const bool full = map.content == MapContent::kFull;
     WritePcdXyz(dir + "/towers.pcd", map.towers);
+    if (full) WritePcdXyz(dir + "/wires.pcd", map.wire_points);
     std::ostringstream y;
-    y << "# spanbench prior map: parametric wires (Sec. III-B) + voxelized tower/terrain cloud\n"
-      << "schema: spanbench.map/1\n"
+    y << "# spanbench prior map: parametric wires (Sec. III-B) + voxelized non-wire cloud"
+      << (full ? " + raw wire points" : "") << "\n"
+      << "schema: spanbench.map/2\n"
       << "content: " << MapContentName(map.content) << "\n"
       << "voxel_m: " << Num(map.voxel_m) << "\n"
       << "towers: towers.pcd\n"
-      << "tower_points: " << map.towers.size() << "\n"
-      << "tower_boxes:" << (map.tower_boxes.empty() ? " []" : "") << "\n";
+      << "tower_points: " << map.towers.size() << "\n";
+    if (full) y << "wire_cloud: wires.pcd\nwire_cloud_points: " << map.wire_points.size() << "\n";
+    y << "tower_boxes:" << (map.tower_boxes.empty() ? " []" : "") << "\n";
     for (const TowerBox& b : map.tower_boxes) {
         y << "  - {min: " << List(b.min) << ", max: " << List(b.max) << "}\n";
     }
@@ -108,29 +133,25 @@ void SaveMap(const PriorMap& map, const std::string& dir) {
 PriorMap LoadMap(const std::string& dir) {
     config::Reader r = config::Reader::FromFile(dir + "/map.yaml");
     PriorMap map;
-    std::string schema, towers;
+    std::string schema;
     r.Required("schema", &schema);
-    r.Check(schema == "spanbench.map/1", "schema", "spanbench.map/1");
+    r.Check(schema == "spanbench.map/1" || schema == "spanbench.map/2", "schema",
+            "spanbench.map/2 (or /1)");
     std::string content;
     r.Required("content", &content);
     r.Check(ParseMapContent(content, &map.content), "content", "paper or full");
+    // /1 `full` maps mixed the raw wire points into towers.pcd: no non-wire cloud to recover.
+    r.Check(schema != "spanbench.map/1" || map.content == MapContent::kPaper, "schema",
+            "spanbench.map/2 for a full map (a /1 full map mixes the wire points into "
+            "towers.pcd; rebuild it with spanbench map)");
     r.Required("voxel_m", &map.voxel_m);
-    r.Required("towers", &towers);
-    r.Check(
-        !towers.empty() && towers.find('/') == std::string::npos && towers != "." && towers != "..",
-        "towers", "a file name in the map's directory");
-    long long tower_points = 0;
-    r.Required("tower_points", &tower_points);
+    map.towers = ReadCloud(r, dir, "towers", "tower_points");
+    if (schema != "spanbench.map/1" && map.content == MapContent::kFull) {
+        map.wire_points = ReadCloud(r, dir, "wire_cloud", "wire_cloud_points");
+    }
     for (config::Reader& b : r.ChildList("tower_boxes")) map.tower_boxes.push_back(ReadBox(b));
     for (config::Reader& w : r.ChildList("wires")) map.wires.push_back(ReadWire(w));
     r.Finish();
-    try {
-        map.towers = ReadPcdXyz(dir + "/" + towers);
-    } catch (const std::runtime_error& e) {
-        r.Fail("towers", e.what());
-    }
-    r.Check(static_cast<long long>(map.towers.size()) == tower_points, "tower_points",
-            "the number of points in " + towers);
     return map;
 }
 

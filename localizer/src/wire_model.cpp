@@ -60,6 +60,10 @@ bool ParseMapContent(const std::string& name, MapContent* content) {
 
 std::vector<Eigen::Vector3f> PriorMap::Cloud(double wire_spacing_m) const {
     std::vector<Eigen::Vector3f> out = towers;
+    if (!wire_points.empty()) {
+        out.insert(out.end(), wire_points.begin(), wire_points.end());
+        return out;
+    }
     for (const WireModel& w : wires) {
         for (const Eigen::Vector3d& p : w.Sample(wire_spacing_m)) out.push_back(p.cast<float>());
     }

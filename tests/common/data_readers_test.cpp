@@ -226,7 +226,7 @@ TEST_F(DataReaders, MapYamlRoundTripsAndRefusesWhatDoesNotAgree) {
     EXPECT_NE(error("degree: 2", "degree: 3").find(file + ":"), std::string::npos);
     EXPECT_NE(error("degree: 2", "degree: 3").find("wires[0].degree"), std::string::npos);
     EXPECT_NE(error("tower_points: 3", "tower_points: 4").find("tower_points"), std::string::npos);
-    EXPECT_NE(error("schema: spanbench.map/1", "schema: x").find("schema"), std::string::npos);
+    EXPECT_NE(error("schema: spanbench.map/2", "schema: x").find("schema"), std::string::npos);
     EXPECT_NE(error("towers: towers.pcd", "towers: ../map/towers.pcd").find("a file name"),
               std::string::npos);
     EXPECT_NE(error("voxel_m: 0.5", "voxel_m: .nan").find("not a finite number"),

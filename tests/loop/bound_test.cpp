@@ -265,6 +265,30 @@ TEST(Bound, MeasuredMapErrorsAreEachElementsOwn) {
     EXPECT_NEAR(e.towers.at(0), 0.1 / std::sqrt(3.0), 1e-3);
 }
 
+// On a full map a twin bundle's raw points at the crossarm (0.5-1 m in front of the face) are
+// kept apart from the tower's: mixed in, they would pull its measured offset from 0.1 to
+// (1521 * 0.1 + 500 * 0.75) / 2021 = 0.26 m.
+TEST(Bound, MeasuredTowerErrorIgnoresTheRawWirePoints) {
+    const worlds::World world = WireWorld(true);
+    localizer::PriorMap map;
+    map.content = localizer::MapContent::kFull;
+    for (double y = -19.0; y <= 19.0; y += 1.0) {
+        for (double z = 1.0; z <= 39.0; z += 1.0) map.towers.emplace_back(250.1f, y, z);
+    }
+    for (int i = 0; i < 250; ++i) {
+        for (const float y : {-0.2f, 0.2f})
+            map.wire_points.emplace_back(250.501f + 0.002f * i, y, 20.0f);
+    }
+    const MapElementErrors e = MeasureMapErrors(map, world);
+    ASSERT_EQ(e.towers.size(), 1u);
+    EXPECT_NEAR(e.towers.at(0), 0.1 / std::sqrt(3.0), 1e-3);
+    localizer::PriorMap mixed = map;  // the wrong cloud
+    mixed.towers.insert(mixed.towers.end(), map.wire_points.begin(), map.wire_points.end());
+    const MapElementErrors wrong = MeasureMapErrors(mixed, world);
+    ASSERT_EQ(wrong.towers.size(), 1u);
+    EXPECT_NEAR(wrong.towers.at(0), 0.26 / std::sqrt(3.0), 0.01);
+}
+
 // The Monte Carlo errors of the optimal estimator have the bound's covariance: along the
 // straight wire their mean square over the runs matches the bound's rms (400 runs).
 TEST(Bound, MonteCarloErrorsOfTheOptimalEstimatorHaveTheBoundsSpread) {

@@ -36,8 +36,9 @@ int RunMap(int argc, char** argv) {
                "         [--content paper|full] [--conditions YAML] [--record]\n"
                "--world flies a mapping flight in memory (--record also writes it to\n"
                "OUT/mapping_flight); --flight uses a recorded one. Writes OUT/map.yaml,\n"
-               "OUT/towers.pcd and OUT/map_stats.json. --content (default: the config's)\n"
-               "paper keeps tower points + fitted wires, full also ground, trees, residue.\n"
+               "OUT/towers.pcd (the non-wire cloud), on full maps OUT/wires.pcd (the raw wire\n"
+               "points) and OUT/map_stats.json. --content (default: the config's) paper keeps\n"
+               "tower points + fitted wires, full also ground, trees, residue, raw wire points.\n"
                "--conditions: the mapping flight flies the file's mapping: weather and its\n"
                "IMU/clock errors (default: ideal).\n";
         return 0;
@@ -95,13 +96,14 @@ int RunMap(int argc, char** argv) {
     stage.Commit();
     const loop::MapStats& s = map.stats;
     std::printf(
-        "map (%s): %zu wires (<= %d B each) from %zu wire points (%zu B raw); %zu tower/terrain "
-        "points; %d fragments rejected; separation P %.3f R %.3f; bridged %d sections (%.0f m), "
+        "map (%s): %zu wires (<= %d B each) from %zu wire points (%zu B raw); %zu non-wire "
+        "points, %zu raw wire points kept; %d fragments rejected; separation P %.3f R %.3f; "
+        "bridged %d sections (%.0f m), "
         "max error %.3f m\n",
         localizer::MapContentName(s.content), s.wires, s.bytes_per_wire_max, s.wire_points,
-        s.raw_wire_cloud_bytes, s.tower_points, s.rejected_fragments, s.separation.precision,
-        s.separation.recall, s.reconstruction.bridged_sections, s.reconstruction.bridged_length_m,
-        s.reconstruction.bridged_error_max_m);
+        s.raw_wire_cloud_bytes, s.tower_points, s.wire_cloud_points, s.rejected_fragments,
+        s.separation.precision, s.separation.recall, s.reconstruction.bridged_sections,
+        s.reconstruction.bridged_length_m, s.reconstruction.bridged_error_max_m);
     return 0;
 }
 

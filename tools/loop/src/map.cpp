@@ -75,6 +75,7 @@ MapResult BuildMap(sim::FrameSource& mapping, const worlds::World* world, const 
     s.wire_points = r.wire_points;
     for (auto t : truth) s.true_wire_points += t;
     s.tower_points = r.map.towers.size();
+    s.wire_cloud_points = r.map.wire_points.size();
     s.content = r.map.content;
     s.tower_boxes = r.map.tower_boxes.size();
     s.rejected_fragments = r.rejected_fragments;
@@ -100,6 +101,7 @@ std::string MapStatsJson(const MapStats& s) {
     j.Break().Key("wire_points").Integer(s.wire_points);
     j.Key("true_wire_points").Integer(s.true_wire_points);
     j.Key("tower_points").Integer(s.tower_points);
+    j.Key("wire_cloud_points").Integer(s.wire_cloud_points);
     j.Break().Key("content").String(localizer::MapContentName(s.content));
     j.Key("tower_boxes").Integer(s.tower_boxes);
     j.Key("rejected_fragments").Integer(s.rejected_fragments);

@@ -40,9 +40,9 @@ struct WireModel {
 Eigen::Vector2d RotateToWirePlane(double yaw, const Eigen::Vector2d& xy);
 Eigen::Vector2d RotateFromWirePlane(double yaw, const Eigen::Vector2d& xy_rot);
 
-/// What the map's cloud holds besides the wires: `paper` = tower points only (Sec. III: the
+/// What the map's clouds hold besides the wires: `paper` = tower points only (Sec. III: the
 /// tower cloud without ground, trees and residue), `full` = every mapping point, the raw wire
-/// points included (the cloud a point-cloud user registers to).
+/// points kept apart in `wire_points` (the cloud a point-cloud user registers to).
 enum class MapContent { kPaper, kFull };
 const char* MapContentName(MapContent content);
 /// "paper" or "full"; false for anything else.
@@ -56,13 +56,18 @@ struct TowerBox {
 
 struct PriorMap {
     std::vector<WireModel> wires;
-    std::vector<Eigen::Vector3f> towers;  ///< voxelized cloud (see `content`), world [m]
-    double voxel_m = 0.0;                 ///< voxel size used for `towers`
+    /// The non-wire cloud (see `content`), voxelized, world [m]: never a mapped wire's point,
+    /// so tower planes and per-tower map errors see steel, not conductors.
+    std::vector<Eigen::Vector3f> towers;
+    /// The raw points of the mapped wires, voxelized, world [m]; `full` only (empty on `paper`).
+    std::vector<Eigen::Vector3f> wire_points;
+    double voxel_m = 0.0;  ///< voxel size used for `towers` and `wire_points`
     MapContent content = MapContent::kFull;
     std::vector<TowerBox> tower_boxes;  ///< one per tower that carries a mapped wire
 
-    /// Tower points plus wire curves sampled every `wire_spacing_m`: the cloud scan-to-map
-    /// registration (NDT, GICP) aligns to.
+    /// The cloud scan-to-map registration (NDT, GICP) aligns to, every wire once: `towers` plus
+    /// the raw wire points when the map holds them (`full`: every mapping point), else plus the
+    /// wire curves sampled every `wire_spacing_m` (`paper`).
     std::vector<Eigen::Vector3f> Cloud(double wire_spacing_m) const;
 };
 

@@ -44,6 +44,7 @@ struct MapStats {
     int bytes_per_wire_max = 0;
     std::size_t raw_wire_cloud_bytes = 0;
     std::size_t wire_points = 0, true_wire_points = 0, tower_points = 0;
+    std::size_t wire_cloud_points = 0;  ///< the stored raw wire cloud (`full` only), voxelized
     localizer::MapContent content = localizer::MapContent::kFull;
     std::size_t tower_boxes = 0;
     int rejected_fragments = 0;  ///< fitted clusters that do not hang tower to tower
