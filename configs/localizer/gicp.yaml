@@ -1,4 +1,5 @@
-# PCL GICP scan-to-map against the prior map cloud (towers + sampled wire curves), with IMU
+# PCL GICP scan-to-map against the prior map cloud (PriorMap::Cloud: the non-wire cloud + each
+# wire once, raw points on `full`, sampled curves on `paper`), with IMU
 # prediction as hdl_localization does. Every key is optional; these are the defaults.
 gicp:
   max_correspondence_m: 2.0

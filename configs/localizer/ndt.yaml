@@ -1,10 +1,11 @@
-# PCL NDT scan-to-map against the prior map cloud (towers + sampled wire curves), with IMU
+# PCL NDT scan-to-map against the prior map cloud (PriorMap::Cloud: the non-wire cloud + each
+# wire once, raw points on `full`, sampled curves on `paper`), with IMU
 # prediction as hdl_localization does. Every key is optional; these are the defaults.
 ndt:
   resolution_m: 2.0
   step_size_m: 0.1
   epsilon: 0.0001
-  max_iterations: 30
+  max_iterations: 10      # 10 steps of <= step_size_m: 1 m per frame (the IMU predicts to cm)
 motion:
   use_imu: true           # false: constant-velocity prediction
   deskew: true

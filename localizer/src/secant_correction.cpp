@@ -22,16 +22,38 @@ Eigen::Vector3d ToPlane(const WireModel& w, const Eigen::Vector3d& p) {
     return {q.x(), q.y(), p.z()};
 }
 
-// Index of the map wire whose curve is nearest to p within the gate, or -1.
-int NearestWire(const PriorMap& map, const Eigen::Vector3d& p, double gate, double end_margin) {
+// One map wire's plane for the key frame's gating, computed once per key frame: Eq. (2)'s
+// rotation, the lateral offset and the usable range along the span. The same arithmetic as
+// ToPlane and WireModel::Lateral (the same numbers) without their atan2, sin and cos per point.
+struct GatePlane {
+    double c = 1.0, s = 0.0, lateral = 0.0, y_lo = 0.0, y_hi = 0.0;
+};
+
+std::vector<GatePlane> GatePlanes(const PriorMap& map, double end_margin) {
+    std::vector<GatePlane> out;
+    for (const WireModel& w : map.wires) {
+        const double yaw = w.yaw();
+        // Away from the curve's ends: near a tower, insulators and steel sit within the gate.
+        out.push_back({std::cos(yaw), std::sin(yaw), w.Lateral(), w.curve_a.x() + end_margin,
+                       w.curve_b.x() - end_margin});
+    }
+    return out;
+}
+
+// Index of the map wire whose curve is nearest to p within the gate, or -1. A wire whose plane
+// is a gate or more away across (|dx| <= hypot(dx, dz)) needs no height: most of a scan (ground,
+// trees) is discarded by two products per wire.
+int NearestWire(const PriorMap& map, const std::vector<GatePlane>& planes, const Eigen::Vector3d& p,
+                double gate) {
     int best = -1;
     double best_d = gate;
-    for (std::size_t i = 0; i < map.wires.size(); ++i) {
-        const WireModel& w = map.wires[i];
-        const Eigen::Vector3d q = ToPlane(w, p);
-        // Away from the curve's ends: near a tower, insulators and steel sit within the gate.
-        if (q.y() < w.curve_a.x() + end_margin || q.y() > w.curve_b.x() - end_margin) continue;
-        const double d = std::hypot(q.x() - w.Lateral(), q.z() - w.Height(q.y()));
+    for (std::size_t i = 0; i < planes.size(); ++i) {
+        const GatePlane& g = planes[i];
+        const double y = g.s * p.x() + g.c * p.y();
+        if (y < g.y_lo || y > g.y_hi) continue;
+        const double dx = (g.c * p.x() - g.s * p.y()) - g.lateral;
+        if (std::abs(dx) >= best_d) continue;
+        const double d = std::hypot(dx, p.z() - map.wires[i].Height(y));
         if (d < best_d) {
             best_d = d;
             best = static_cast<int>(i);
@@ -65,8 +87,9 @@ SecantCorrection EstimateSecantCorrection(const PriorMap& map,
                                           const SecantConfig& config) {
     SecantCorrection out;
     std::vector<std::vector<Eigen::Vector3d>> assigned(map.wires.size());
+    const std::vector<GatePlane> planes = GatePlanes(map, config.end_margin_m);
     for (const Eigen::Vector3d& p : scan_map) {
-        const int w = NearestWire(map, p, config.gate_m, config.end_margin_m);
+        const int w = NearestWire(map, planes, p, config.gate_m);
         if (w >= 0) assigned[w].push_back(p);
     }
     // Yaw first: a line long enough shows a yaw error as a lateral drift x'(y'), rotating the
