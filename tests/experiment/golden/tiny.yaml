@@ -13,7 +13,10 @@
 # `full` cloud keeps the raw wire points (what a point-cloud user registers to): ndt's and
 # gicp's scores moved (ATE 0.049/0.064 -> 0.041/0.047 m, 0.139/0.091 -> 0.142/0.101 m), and
 # `degraded` now also needs the weakest direction's sigma above degenerate_sigma_m (0.1 m),
-# which kept their degraded counts at 0. A change that moves a number must say so here.
+# which kept their degraded counts at 0; the non-wire cloud (ndt and gicp align to each wire
+# once: the raw points, not also the sampled curves) and ndt's 10 iterations (was 30) moved
+# ndt's and gicp's ATE (0.041/0.047 -> 0.040/0.045 m, 0.142/0.101 -> 0.126/0.116 m).
+# A change that moves a number must say so here.
 name: tiny
 sensor: configs/sensors/vlp16_single.yaml
 mapping_frames: 300
