@@ -96,17 +96,22 @@ WireModel CubicWire(double yaw) {
     return w;
 }
 
+// A point within the curve's usable stretch, about 1 m beside and 2 m above or below it.
+Eigen::Vector3d PointNear(const WireCurve& wire, std::mt19937& rng) {
+    std::normal_distribution<double> n(0.0, 1.0);
+    const double y = 150.0 * (2.0 * std::uniform_real_distribution<double>(0, 1)(rng) - 1);
+    const Eigen::Vector2d xy = RotateFromWirePlane(wire.yaw(), {wire.lateral() + n(rng), y});
+    double f, df, ddf;
+    wire.Evaluate(y, &f, &df, &ddf);
+    return {xy.x(), xy.y(), f + 2.0 * n(rng)};
+}
+
 TEST(SecantPlusResiduals, PointToCurveJacobianMatchesNumericDifferentiation) {
     const WireCurve wire(CubicWire(0.7));
     std::mt19937 rng(5);
-    std::normal_distribution<double> n(0.0, 1.0);
     int tested = 0;
     for (int trial = 0; trial < 20; ++trial) {
-        const double y = 150.0 * (2.0 * std::uniform_real_distribution<double>(0, 1)(rng) - 1);
-        const Eigen::Vector2d xy = RotateFromWirePlane(wire.yaw(), {wire.lateral() + n(rng), y});
-        double f, df, ddf;
-        wire.Evaluate(y, &f, &df, &ddf);
-        const Eigen::Vector3d p(xy.x(), xy.y(), f + 2.0 * n(rng));
+        const Eigen::Vector3d p = PointNear(wire, rng);
         CurveResidual r;
         ASSERT_TRUE(PointToCurve(wire, p, 10.0, &r));
         Eigen::Matrix<double, 2, 3> Jn;
@@ -148,13 +153,8 @@ TEST(SecantPlusResiduals, ShapedCurveJacobiansMatchNumericDifferentiation) {
     const WireCurve wire(CubicWire(0.7));
     const WireShape shape(0.6, -0.8);
     std::mt19937 rng(9);
-    std::normal_distribution<double> n(0.0, 1.0);
     for (int trial = 0; trial < 20; ++trial) {
-        const double y = 150.0 * (2.0 * std::uniform_real_distribution<double>(0, 1)(rng) - 1);
-        const Eigen::Vector2d xy = RotateFromWirePlane(wire.yaw(), {wire.lateral() + n(rng), y});
-        double f, df, ddf;
-        wire.Evaluate(y, &f, &df, &ddf);
-        const Eigen::Vector3d p(xy.x(), xy.y(), f + 2.0 * n(rng));
+        const Eigen::Vector3d p = PointNear(wire, rng);
         CurveResidual r;
         ASSERT_TRUE(PointToCurve(wire, p, 10.0, shape, &r));
         Eigen::Matrix<double, 2, 3> Jn;

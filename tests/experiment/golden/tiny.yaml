@@ -17,7 +17,10 @@
 # from their fits (localizer/README.md, "IMU biases"; no hold here, so no static alignment):
 # the ideal IMU has none, so only the estimate's noise moves imu_csm's ARE (6th digit), ndt's
 # (ATE 0.0407/0.0474 -> 0.0406/0.0478 m) and gicp's (0.142/0.101 -> 0.172/0.089 m); csm and
-# secant did not move. A change that moves a number must say so here.
+# secant did not move; ndt stops after 10 iterations (was 30) and ndt/gicp register to the
+# non-wire cloud plus each wire once (the map's wires.pcd split): ndt ATE 0.0406/0.0478 ->
+# 0.0392/0.0449 m, gicp 0.172/0.089 -> 0.133/0.103 m. A change that moves a number must say so
+# here.
 name: tiny
 sensor: configs/sensors/vlp16_single.yaml
 mapping_frames: 300
