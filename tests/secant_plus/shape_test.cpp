@@ -63,8 +63,8 @@ class SecantPlusShape : public ::testing::Test {
     static Outcome Run(const sim::FrameList& flight, bool shapes) {
         auto config =
             std::get<localizer::SecantPlusLocalizerConfig>(localizer::DefaultConfig("secant_plus"));
-        if (!shapes) config.measurement.sag_temperature_sigma_k = 0.0;
-        if (!shapes) config.measurement.swing_sigma_deg = 0.0;
+        config.measurement.sag_temperature_sigma_k = shapes ? 15.0 : 0.0;  // the physical prior
+        config.measurement.swing_sigma_deg = shapes ? 5.0 : 0.0;
         const sim::FlightRecord& record = flight.record();
         auto loc = localizer::MakeLocalizer(config, *map_, loop::LocalizerInitOf(record));
         const Eigen::Vector2d d = world_->wires.front().curve.direction();
@@ -139,7 +139,10 @@ TEST_F(SecantPlusShape, EstimatesTheSagChangeAndSwingAndKeepsTheAlongSpanFix) {
     EXPECT_LT(warm.along_nees, 3.0);
     EXPECT_LT(warm.cross_rms, 0.5 * rigid.cross_rms);
     // The shapes of the first span's wires (hung at both of its towers) against the truth.
-    const localizer::MapFeatures features(*map_, {});
+    localizer::WireAidConfig with_shapes;
+    with_shapes.sag_temperature_sigma_k = 15.0;
+    with_shapes.swing_sigma_deg = 5.0;
+    const localizer::MapFeatures features(*map_, with_shapes);  // with the attachments
     ASSERT_EQ(features.wires.size(), map_->wires.size());
     int seen = 0;
     Eigen::Vector2d err2 = Eigen::Vector2d::Zero();
