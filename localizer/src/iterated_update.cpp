@@ -255,25 +255,29 @@ void PriorOf(const Layout& l, const Matrix15d& P, const Matrix15Xd& C, const Sha
 // The posterior of the last iteration. Every estimated column (the 15 states, the shapes) takes
 // the optimal gain; the consider offsets take none (Schmidt), so their block stays sigma^2 I,
 // and for the rest P_all+ = P_all - Q G Q^T with G = M - M P_opt M (Woodbury: H^T S^-1 H),
-// the means move by Q P_zz^-1 dz (Gaussian conditioning on z).
+// the means move by Q P_zz^-1 dz (Gaussian conditioning on z). Only the estimated rows are
+// formed (with the shapes off, the 15 states' alone).
 void Posterior(const Linearisation& l, const Matrix15d& P, const Matrix15Xd& C,
                const ShapeStates& s, UpdateResult* out) {
     const Eigen::Index dim = l.M.rows(), cols = C.cols(), cc = s.consider_cols;
     const Eigen::MatrixXd P_opt = l.ldlt.solve(Eigen::MatrixXd::Identity(dim, dim));
     const Eigen::MatrixXd G = l.M - l.M * P_opt * l.M;
-    const Eigen::MatrixXd QG = l.Q * G;
-    out->P = P - QG.topRows<15>() * l.Q.topRows<15>().transpose();
+    const Eigen::MatrixXd QG_x = l.Q.topRows<15>() * G;
+    out->P = P - QG_x * l.Q.topRows<15>().transpose();
     out->P = 0.5 * (out->P + out->P.transpose());
     out->shapes = s;
     if (cols == 0) return;
-    out->C = C - QG.topRows<15>() * l.Q.bottomRows(cols).transpose();
+    out->C = C - QG_x * l.Q.bottomRows(cols).transpose();
+    const Eigen::Index ns = cols - cc;  // the shapes' rows; the consider block is never updated
+    if (ns == 0) return;
     Eigen::MatrixXd& Pm = out->shapes.P;
-    Pm -= QG.bottomRows(cols) * l.Q.bottomRows(cols).transpose();
-    Pm.topLeftCorner(cc, cc) = s.P.topLeftCorner(cc, cc);
-    Pm = 0.5 * (Pm + Pm.transpose());
-    const Eigen::VectorXd d = l.Q.bottomRows(cols) * (l.P_inv * l.dz);
+    Pm.bottomRows(ns) -= l.Q.bottomRows(ns) * G * l.Q.bottomRows(cols).transpose();
+    Pm.topRightCorner(cc, ns) = Pm.bottomLeftCorner(ns, cc).transpose();
+    Pm.bottomRightCorner(ns, ns) =
+        0.5 * (Pm.bottomRightCorner(ns, ns) + Pm.bottomRightCorner(ns, ns).transpose()).eval();
+    const Eigen::VectorXd d = l.Q.bottomRows(ns) * (l.P_inv * l.dz);
     for (std::size_t k = 0; k < s.mean.size(); ++k) {
-        out->shapes.mean[k] += d.segment<2>(cc + 2 * Eigen::Index(k));
+        out->shapes.mean[k] += d.segment<2>(2 * Eigen::Index(k));
     }
 }
 
