@@ -2,7 +2,7 @@
 # Every key is optional; these are the defaults.
 ground_cell_m: 10.0        # local ground = lowest point in the 3x3 cells around a point
 min_wire_height_m: 4.0     # wire points sit at least this high above ground
-column_cell_m: 1.0         # tower columns: filled from low to high
+column_cell_m: 2.0         # tower columns: filled from low to high (lattice legs: 2 m)
 column_bin_m: 1.0
 column_min_fill: 0.5
 column_min_extent_m: 6.0

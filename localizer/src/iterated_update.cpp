@@ -93,39 +93,6 @@ class Group {
 // Huber weight on the whitened residual norm.
 double Huber(double e, double k) { return e <= k ? 1.0 : k / e; }
 
-// The best gated wire for one point among its candidates (ascending, as the full loop): its
-// residual with Jacobians and noise. The gate adds the shape's covariance.
-bool MatchWire(const MapFeatures& map, const ShapeStates& shapes,
-               const std::vector<int>& candidates, const WireAidConfig& c,
-               const Eigen::Vector3d& p_w, const Eigen::Matrix3d& S_point, double point_var,
-               CurveResidual* best_res, Eigen::Matrix2d* noise, int* wire) {
-    double best = c.wire_gate_chi2;
-    bool found = false;
-    for (const int k : candidates) {
-        const WireCurve& w = map.wires[std::size_t(k)];
-        const bool shaped = !shapes.mean.empty();
-        CurveResidual res;
-        if (!PointToCurve(w, p_w, c.wire_end_margin_m,
-                          shaped ? shapes.mean[std::size_t(k)] : WireShape::Zero(), &res)) {
-            continue;
-        }
-        if (res.r.cwiseAbs().maxCoeff() > 30.0) continue;  // far: skip the 2x2 solve
-        const Eigen::Matrix2d Rn = res.J * res.J.transpose() * point_var +
-                                   Eigen::Matrix2d::Identity() * w.fit_error_m() * w.fit_error_m();
-        Eigen::Matrix2d S = res.J * S_point * res.J.transpose() + Rn;
-        if (shaped) S += res.N * shapes.Cov(std::size_t(k)) * res.N.transpose();
-        const double m = res.r.dot(S.ldlt().solve(res.r));  // Mahalanobis on the prediction
-        if (m < best) {
-            best = m;
-            found = true;
-            *best_res = res;
-            *noise = Rn;
-            *wire = k;
-        }
-    }
-    return found;
-}
-
 // One robustly weighted residual with map Jacobian N = (dr/d(map offset) = -dr/dp, dr/d(shape)).
 // W = noise^-1 by partial-pivoting LU, as Eigen inverts a dynamic-size matrix.
 template <int R>
@@ -144,19 +111,8 @@ Normal Assemble(const NominalState& x, const std::vector<BodyPoint>& pts,
                 const MapFeatures& map, const ShapeStates& shapes, const WireAidConfig& c,
                 bool towers) {
     Normal n;
-    std::vector<int> wire_hits;
-    std::vector<CurveResidual> res(pts.size());
-    std::vector<Eigen::Matrix2d> noises(pts.size());
-    std::vector<int> wire_of(pts.size(), -1);
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-        const Eigen::Vector3d p_w = x.R * pts[i].p + x.p;
-        const std::vector<int>& near = map.index.Near(p_w, radii[i]);
-        if (near.empty()) continue;
-        if (MatchWire(map, shapes, near, c, p_w, S_points[i], pts[i].variance, &res[i], &noises[i],
-                      &wire_of[i])) {
-            wire_hits.push_back(int(i));
-        }
-    }
+    const auto [res, noises, wire_of, wire_hits] =
+        MatchWires(x, pts, S_points, radii, map, shapes, c);
     // Point budget: evenly thinned; one map-error group per wire.
     std::vector<Group> groups;
     for (int g = 0; g < map.groups(); ++g) {
@@ -316,8 +272,14 @@ UpdateResult IteratedUpdate(const NominalState& x_pred, const Matrix15d& P_pred,
     out.C = C_pred;
     out.shapes = shapes;
     NominalState x = x_pred;  // the linearisation point; the prior stays x_pred
-    const TowerSearch search = SearchTowerShift(x_pred, P_pred.block<3, 3>(eskf::kP, eskf::kP), pts,
-                                                map, config.measurement);
+    // The search leaves out the points a wire explains: an along shift keeps them on it.
+    const Eigen::Matrix3d P_pos = P_pred.block<3, 3>(eskf::kP, eskf::kP);
+    std::vector<int> wire_of;
+    if (TowerSearchWanted(P_pos, config.measurement)) {
+        wire_of = MatchWires(x_pred, pts, S_points, radii, map, shapes, config.measurement).wire_of;
+    }
+    const TowerSearch search =
+        SearchTowerShift(x_pred, P_pos, pts, wire_of, map, config.measurement);
     if (search.shift) x.p += *search.shift;
     const bool towers = !search.ambiguous;
     std::optional<Linearisation> last;  // the last iteration that updated

@@ -42,6 +42,13 @@ struct BodyPoint {
     double variance = 0.0;  ///< [m^2] isotropic: range noise plus beam footprint
 };
 
+/// Every point's best gated wire at x (wire_of -1: none), its residual and noise; hits in order.
+struct WireMatches {
+    std::vector<CurveResidual> res;
+    std::vector<Eigen::Matrix2d> noises;
+    std::vector<int> wire_of, hits;
+};
+
 /// Range noise plus the footprint of the beam at `range_m`.
 double PointVariance(const WireAidConfig& config, double range_m);
 
@@ -61,6 +68,13 @@ struct ShapeStates {
     static ShapeStates Prior(const MapFeatures& map, const WireAidConfig& config,
                              int consider_cols);
 };
+
+/// The best gated wire of each point at x, with S_points[i] its predicted world covariance and
+/// radii[i] its wire-index reach (Mahalanobis gate wire_gate_chi2, plus the shape covariance).
+WireMatches MatchWires(const NominalState& x, const std::vector<BodyPoint>& pts,
+                       const std::vector<Eigen::Matrix3d>& S_points,
+                       const std::vector<double>& radii, const MapFeatures& map,
+                       const ShapeStates& shapes, const WireAidConfig& c);
 
 struct UpdateResult {
     NominalState x;

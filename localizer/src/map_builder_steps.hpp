@@ -47,6 +47,7 @@ class TowerMask {
     std::vector<TowerBox> Boxes() const;
 
   private:
+    void MergeTouching();
     struct Box {
         Eigen::Vector4f xy;  ///< x_min, y_min, x_max, y_max [m]
         float top;           ///< height above ground [m], with the margin

@@ -97,8 +97,9 @@ TowerMask::TowerMask(const std::vector<Eigen::Vector3f>& points, const std::vect
             hi = k;
             ++n;
         }
-        const double extent = (hi - lo + 1) * c.column_bin_m;
-        if (extent >= c.column_min_extent_m && n >= c.column_min_fill * (hi - lo + 1)) {
+        // Occupied, not spanned, height: two stacked conductors sharing a column (2 bins
+        // each, 6 m apart) span 8 bins half full, and are no tower.
+        if (n * c.column_bin_m >= c.column_min_extent_m && n >= c.column_min_fill * (hi - lo + 1)) {
             filled[cell] = float(1.0 + (hi + 1) * c.column_bin_m);
         }
     }
@@ -134,6 +135,33 @@ TowerMask::TowerMask(const std::vector<Eigen::Vector3f>& points, const std::vect
         box.xy += Eigen::Vector4f(-m, -m, m, m);
         box.top += m;
         boxes_.push_back(box);
+    }
+    MergeTouching();
+}
+
+// A lattice tower's legs and faces are joined by diagonals and cross-arms that fill no column:
+// its filled columns form several groups (measured: 14 boxes over one 18 m suspension tower).
+// Groups whose margined boxes touch or overlap are one structure.
+void TowerMask::MergeTouching() {
+    const auto touch = [](const Box& a, const Box& b) {
+        return a.xy[0] <= b.xy[2] && b.xy[0] <= a.xy[2] && a.xy[1] <= b.xy[3] && b.xy[1] <= a.xy[3];
+    };
+    for (bool merged = true; merged;) {
+        merged = false;
+        for (std::size_t i = 0; i < boxes_.size(); ++i) {
+            for (std::size_t j = i + 1; j < boxes_.size(); ++j) {
+                if (!touch(boxes_[i], boxes_[j])) continue;
+                Box& a = boxes_[i];
+                const Box& b = boxes_[j];
+                a.xy = Eigen::Vector4f(std::min(a.xy[0], b.xy[0]), std::min(a.xy[1], b.xy[1]),
+                                       std::max(a.xy[2], b.xy[2]), std::max(a.xy[3], b.xy[3]));
+                a.top = std::max(a.top, b.top);
+                a.z = Eigen::Vector2f(std::min(a.z[0], b.z[0]), std::max(a.z[1], b.z[1]));
+                boxes_.erase(boxes_.begin() + std::ptrdiff_t(j));
+                merged = true;
+                --j;
+            }
+        }
     }
 }
 

@@ -74,6 +74,39 @@ double IndexReach(const std::vector<WireCurve>& wires, const WireAidConfig& c) {
     return kIndexReachM + std::min(3.0 * swing, kMaxShapeReachM);
 }
 
+// The best gated wire for one point among its candidates (ascending, as the full loop): its
+// residual with Jacobians and noise. The gate adds the shape's covariance.
+bool MatchWire(const MapFeatures& map, const ShapeStates& shapes,
+               const std::vector<int>& candidates, const WireAidConfig& c,
+               const Eigen::Vector3d& p_w, const Eigen::Matrix3d& S_point, double point_var,
+               CurveResidual* best_res, Eigen::Matrix2d* noise, int* wire) {
+    double best = c.wire_gate_chi2;
+    bool found = false;
+    for (const int k : candidates) {
+        const WireCurve& w = map.wires[std::size_t(k)];
+        const bool shaped = !shapes.mean.empty();
+        CurveResidual res;
+        if (!PointToCurve(w, p_w, c.wire_end_margin_m,
+                          shaped ? shapes.mean[std::size_t(k)] : WireShape::Zero(), &res)) {
+            continue;
+        }
+        if (res.r.cwiseAbs().maxCoeff() > 30.0) continue;  // far: skip the 2x2 solve
+        const Eigen::Matrix2d Rn = res.J * res.J.transpose() * point_var +
+                                   Eigen::Matrix2d::Identity() * w.fit_error_m() * w.fit_error_m();
+        Eigen::Matrix2d S = res.J * S_point * res.J.transpose() + Rn;
+        if (shaped) S += res.N * shapes.Cov(std::size_t(k)) * res.N.transpose();
+        const double m = res.r.dot(S.ldlt().solve(res.r));  // Mahalanobis on the prediction
+        if (m < best) {
+            best = m;
+            found = true;
+            *best_res = res;
+            *noise = Rn;
+            *wire = k;
+        }
+    }
+    return found;
+}
+
 }  // namespace
 
 MapFeatures::MapFeatures(const PriorMap& map, const WireAidConfig& c)
@@ -141,6 +174,26 @@ ShapeStates ShapeStates::Prior(const MapFeatures& map, const WireAidConfig& c, i
 double PointVariance(const WireAidConfig& c, double range_m) {
     const double footprint = 0.5 * c.beam_divergence_mrad * 1e-3 * range_m;
     return c.range_noise_sigma_m * c.range_noise_sigma_m + footprint * footprint;
+}
+
+WireMatches MatchWires(const NominalState& x, const std::vector<BodyPoint>& pts,
+                       const std::vector<Eigen::Matrix3d>& S_points,
+                       const std::vector<double>& radii, const MapFeatures& map,
+                       const ShapeStates& shapes, const WireAidConfig& c) {
+    WireMatches m{std::vector<CurveResidual>(pts.size()),
+                  std::vector<Eigen::Matrix2d>(pts.size()),
+                  std::vector<int>(pts.size(), -1),
+                  {}};
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        const Eigen::Vector3d p_w = x.R * pts[i].p + x.p;
+        const std::vector<int>& near = map.index.Near(p_w, radii[i]);
+        if (near.empty()) continue;
+        if (MatchWire(map, shapes, near, c, p_w, S_points[i], pts[i].variance, &m.res[i],
+                      &m.noises[i], &m.wire_of[i])) {
+            m.hits.push_back(int(i));
+        }
+    }
+    return m;
 }
 
 }  // namespace spanbench::localizer

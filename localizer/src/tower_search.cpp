@@ -12,16 +12,39 @@ constexpr int kMaxHalfSteps = 40;        // candidates per side
 constexpr std::size_t kMaxPoints = 200;  // evenly thinned, deterministic
 constexpr int kMinPoints = 10;
 
+// Does p + s u, |s| <= half, pass through box b grown by margin (slab test)?
+bool SweptIntoBox(const Eigen::Vector3d& p, const Eigen::Vector3d& u, double half,
+                  const TowerBox& b, double margin) {
+    double t0 = -half, t1 = half;
+    for (int k = 0; k < 3; ++k) {
+        const double lo = b.min[k] - margin - p[k], hi = b.max[k] + margin - p[k];
+        if (std::abs(u[k]) < 1e-12) {
+            if (lo > 0.0 || hi < 0.0) return false;
+            continue;
+        }
+        const double a = lo / u[k], z = hi / u[k];
+        t0 = std::max(t0, std::min(a, z));
+        t1 = std::min(t1, std::max(a, z));
+    }
+    return t0 <= t1;
+}
+
 }  // namespace
 
+bool TowerSearchWanted(const Eigen::Matrix3d& P_pos, const WireAidConfig& c) {
+    const double lambda = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(
+                              0.5 * (P_pos + P_pos.transpose()), Eigen::EigenvaluesOnly)
+                              .eigenvalues()(2);
+    return std::sqrt(std::max(lambda, 0.0)) > c.plane_radius_m / 3.0;
+}
+
 TowerSearch SearchTowerShift(const NominalState& x_pred, const Eigen::Matrix3d& P_pos,
-                             const std::vector<BodyPoint>& pts, const MapFeatures& map,
-                             const WireAidConfig& c) {
+                             const std::vector<BodyPoint>& pts, const std::vector<int>& wire_of,
+                             const MapFeatures& map, const WireAidConfig& c) {
     TowerSearch out;
-    if (map.planes.empty()) return out;
+    if (map.planes.empty() || !TowerSearchWanted(P_pos, c)) return out;
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(0.5 * (P_pos + P_pos.transpose()));
     const double lambda = es.eigenvalues()(2), sigma = std::sqrt(std::max(lambda, 0.0));
-    if (!(sigma > c.plane_radius_m / 3.0)) return out;
     const Eigen::Vector3d u = es.eigenvectors().col(2);
     const double chi2 = c.plane_gate_chi2, half = std::sqrt(chi2) * sigma;
     const int steps = std::min(kMaxHalfSteps, int(std::ceil(half / (c.plane_radius_m / 4.0))));
@@ -29,23 +52,30 @@ TowerSearch SearchTowerShift(const NominalState& x_pred, const Eigen::Matrix3d& 
 
     std::vector<Eigen::Vector3d> world;  // the points near a tower at the prediction
     std::vector<double> var;
-    for (const BodyPoint& b : pts) {
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        const BodyPoint& b = pts[i];
+        if (i < wire_of.size() && wire_of[i] >= 0) continue;
         const Eigen::Vector3d p = x_pred.R * b.p + x_pred.p;
-        // No boxes: the whole cloud is tower-like.
-        if (!map.boxes.empty() && map.BoxNear(p, half + 2.0) < 0) continue;
+        // Only points the search's shifts can carry into a tower box (clutter beside a tower
+        // is no evidence); no boxes: the whole cloud is tower-like.
+        const bool reach = std::any_of(map.boxes.begin(), map.boxes.end(), [&](const TowerBox& t) {
+            return SweptIntoBox(p, u, half, t, c.plane_radius_m);
+        });
+        if (!map.boxes.empty() && !reach) continue;
         world.push_back(p);
         var.push_back(b.variance + 0.25 * map.cloud_voxel_m * map.cloud_voxel_m);
     }
     if (int(world.size()) < kMinPoints) return out;
     const std::size_t n = std::min(world.size(), kMaxPoints);
 
-    const auto cost_at = [&](double shift) {
+    const auto cost_at = [&](double shift, int* inliers = nullptr) {
         double sum = shift * shift / lambda;
         for (std::size_t j = 0; j < n; ++j) {
             const std::size_t i = j * world.size() / n;
             const double d2 =
                 map.planes.NearestSquared(world[i] + shift * u, std::sqrt(chi2 * var[i]));
             sum += std::min(d2 / var[i], chi2);
+            if (inliers && d2 < chi2 * var[i]) ++*inliers;
         }
         return sum;
     };
@@ -95,6 +125,19 @@ TowerSearch SearchTowerShift(const NominalState& x_pred, const Eigen::Matrix3d& 
         const bool apart = std::abs(f.second - best->second) > c.plane_radius_m;
         if (apart && f.first - best->first < chi2) out.ambiguous = true;
     }
+    // Evidence, not just a minimum: far from the best, every candidate must cost chi2 more
+    // (else the scan does not say where along u the tower is: a flat or multi-modal profile),
+    // and the best must explain kMinPoints points. Measured at 20 km/h under realistic
+    // conditions: 15 far points of which 2-4 fit anywhere, a 1.3 m shift "won" by a cost
+    // difference of 2, and ICP locked 2.2 m off with sigma 0.07 m (NEES 1578).
+    for (int k = -steps; k <= steps; ++k) {
+        const bool apart = std::abs(k * step - best->second) > c.plane_radius_m;
+        if (apart && cost[std::size_t(k + steps)] - best->first < chi2) out.ambiguous = true;
+    }
+    cost_at(best->second, &out.inliers);
+    // A best at the end of the search is no basin: the cost still falls beyond it.
+    const bool at_end = std::abs(best->second) > half - step;
+    if (out.inliers < kMinPoints || at_end) out.ambiguous = true;
     if (std::abs(best->second) > 0.5 * step) out.shift = best->second * u;
     return out;
 }

@@ -1,7 +1,7 @@
 spanbench_add_test(localizer_test
   SOURCES csm_test.cpp wire_fit_test.cpp map_builder_test.cpp map_clouds_test.cpp methods_test.cpp
           cli_test.cpp imu_bias_test.cpp config_test.cpp max_grid_test.cpp degeneracy_test.cpp
-          spatial_hash_test.cpp
+          spatial_hash_test.cpp map_towers_test.cpp
   LIBS spanbench_localizer spanbench_worlds)
 # max_grid_test.cpp tests an internal piece of the matcher.
 target_include_directories(localizer_test PRIVATE ${PROJECT_SOURCE_DIR}/localizer/src)

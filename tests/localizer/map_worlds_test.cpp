@@ -82,13 +82,15 @@ TEST_P(MapBuilderOnWorlds, MapsConductorsWithoutFragments) {
 // 0.799 1.82 m 2; 0.963 0.947 0.26 m 5. Since the ground is the lowest surface point (never a
 // wire nor a stray return) 400 kV recall rose from 0.48 / 0.10 to 0.80 / 0.95, and with it
 // came wires merged across phases (a diagonal from one phase at one tower to the next at the
-// other): the open problem of the 400 kV bundles (localizer/README.md).
+// other): the open problem of the 400 kV bundles (localizer/README.md). With 2 m tower columns
+// (which find a lattice tower under a straight mapping flight) the triple bundle has 4
+// unmatched (was 2) and its error max fell from 1.82 to 0.97 m; the rest moved by < 0.015.
 INSTANTIATE_TEST_SUITE_P(
     EveryClassBundleTerrain, MapBuilderOnWorlds,
     ::testing::Values(
         Case{"kv110_delta_single_flat", 110, "delta", 1, 1, 0.0, 0.40, 0.3},
         Case{"kv220_donau_twin_hilly", 220, "donau", 2, 1, 15.0, 0.90, 0.5},
-        Case{"kv400_barrel_triple_mountain", 400, "barrel", 3, 2, 35.0, 0.75, 2.0, 0.93, 2},
+        Case{"kv400_barrel_triple_mountain", 400, "barrel", 3, 2, 35.0, 0.75, 2.0, 0.93, 4},
         Case{"kv400_donau_quad_mountain", 400, "donau", 4, 2, 35.0, 0.90, 0.4, 0.95, 5}),
     [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
 

@@ -79,7 +79,7 @@ struct Fixture {
 TEST(SecantPlusTowerSearch, FindsTheTrueBasinAFaceWidthAway) {
     const Fixture f;
     const TowerSearch s = SearchTowerShift(f.Predicted(2.9), PriorWithAlong(2.0).block<3, 3>(0, 0),
-                                           f.pts, f.features, f.c);
+                                           f.pts, {}, f.features, f.c);
     ASSERT_TRUE(s.searched);
     ASSERT_TRUE(s.shift.has_value());
     EXPECT_NEAR(s.shift->x(), -2.9, f.c.plane_radius_m / 4.0);  // within one candidate step
@@ -91,13 +91,18 @@ TEST(SecantPlusTowerSearch, FindsTheTrueBasinAFaceWidthAway) {
 TEST(SecantPlusTowerSearch, NoneWhenTheIekfReachesOrThePredictionIsBest) {
     const Fixture f;
     const Eigen::Matrix3d narrow = PriorWithAlong(0.3).block<3, 3>(0, 0);  // < radius / 3
-    EXPECT_FALSE(SearchTowerShift(f.Predicted(2.9), narrow, f.pts, f.features, f.c).searched);
+    EXPECT_FALSE(SearchTowerShift(f.Predicted(2.9), narrow, f.pts, {}, f.features, f.c).searched);
     const Eigen::Matrix3d wide = PriorWithAlong(2.0).block<3, 3>(0, 0);
-    const TowerSearch at_truth = SearchTowerShift(f.Predicted(0.0), wide, f.pts, f.features, f.c);
+    const TowerSearch at_truth =
+        SearchTowerShift(f.Predicted(0.0), wide, f.pts, {}, f.features, f.c);
     EXPECT_TRUE(at_truth.searched);
     EXPECT_FALSE(at_truth.shift);
     EXPECT_FALSE(at_truth.ambiguous);
-    EXPECT_FALSE(SearchTowerShift(f.Predicted(2.9), wide, {}, f.features, f.c).searched);
+    EXPECT_FALSE(SearchTowerShift(f.Predicted(2.9), wide, {}, {}, f.features, f.c).searched);
+    // Points a wire explains are no tower evidence: all of them marked, nothing to search.
+    const std::vector<int> all_on_wire(f.pts.size(), 0);
+    EXPECT_FALSE(
+        SearchTowerShift(f.Predicted(2.9), wide, f.pts, all_on_wire, f.features, f.c).searched);
 }
 
 // A scan of the front face alone fits the map's front face (the truth) and its back face (a
@@ -112,12 +117,40 @@ TEST(SecantPlusTowerSearch, OneFaceAloneIsAmbiguousAndTheUpdateWaits) {
     ASSERT_GT(front.size(), 100u);
     const Matrix15d P = PriorWithAlong(2.0);
     const TowerSearch s =
-        SearchTowerShift(f.Predicted(2.9), P.block<3, 3>(0, 0), front, f.features, f.c);
+        SearchTowerShift(f.Predicted(2.9), P.block<3, 3>(0, 0), front, {}, f.features, f.c);
     EXPECT_TRUE(s.ambiguous);
     f.pts = front;
     const UpdateResult u = f.Update(f.Predicted(2.9), P);
     EXPECT_EQ(u.tower_points, 0);
     EXPECT_NEAR(std::sqrt(u.P(eskf::kP, eskf::kP)), 2.0, 1e-6);  // nothing learnt along
+}
+
+// Points that lie on no mapped steel at any shift (clutter the map does not hold, a tower part
+// it missed) give a minimum somewhere all the same: fewer than 10 inliers there is no fix.
+TEST(SecantPlusTowerSearch, PointsThatFitNowhereAreNoFix) {
+    Fixture f;
+    std::vector<BodyPoint> clutter;
+    for (int i = 0; i < 150; ++i) {  // just over the faces' top (z = 30): in the grown box
+        const Eigen::Vector3d w(1.5 + std::sin(1.3 * i), std::cos(0.7 * i),
+                                30.5 + 0.45 * std::abs(std::sin(0.3 * i)));
+        clutter.push_back({w - f.p_true, 0.03 * 0.03});
+    }
+    const Matrix15d P = PriorWithAlong(0.6);
+    const TowerSearch s =
+        SearchTowerShift(f.Predicted(0.0), P.block<3, 3>(0, 0), clutter, {}, f.features, f.c);
+    ASSERT_TRUE(s.searched);
+    EXPECT_LT(s.inliers, 10);
+    EXPECT_TRUE(s.ambiguous);
+}
+
+// The true basin beyond the search's reach (2 m off, +-3.3 sigma = 1.8 m): the cost still falls
+// at the end, so the end is no basin and the scan waits (before: a confident 1.8 m shift).
+TEST(SecantPlusTowerSearch, ABestAtTheSearchEndIsNoFix) {
+    const Fixture f;
+    const TowerSearch s = SearchTowerShift(f.Predicted(2.0), PriorWithAlong(0.55).block<3, 3>(0, 0),
+                                           f.pts, {}, f.features, f.c);
+    ASSERT_TRUE(s.searched);
+    EXPECT_TRUE(s.ambiguous);
 }
 
 TEST(SecantPlusTowerSearch, TheUpdateLandsOnTheTruthNotTheAlias) {

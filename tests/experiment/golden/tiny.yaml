@@ -19,7 +19,11 @@
 # (ATE 0.0407/0.0474 -> 0.0406/0.0478 m) and gicp's (0.142/0.101 -> 0.172/0.089 m); csm and
 # secant did not move; ndt stops after 10 iterations (was 30) and ndt/gicp register to the
 # non-wire cloud plus each wire once (the map's wires.pcd split): ndt ATE 0.0406/0.0478 ->
-# 0.0392/0.0449 m, gicp 0.172/0.089 -> 0.133/0.103 m. A change that moves a number must say so
+# 0.0392/0.0449 m, gicp 0.172/0.089 -> 0.133/0.103 m; tower columns 2 m wide, filled by their
+# occupied (not spanned) height, touching boxes merged, and the paper cloud's ground test also
+# local (the lattice-tower map fix, localizer/README.md): this map's separation precision
+# 0.974 -> 0.935, a wire of 72 B; ndt ATE 0.0392/0.0449 -> 0.0392/0.0452 m, gicp 0.133/0.103 ->
+# 0.129/0.130 m; csm, imu_csm and secant did not move. A change that moves a number must say so
 # here.
 name: tiny
 sensor: configs/sensors/vlp16_single.yaml

@@ -15,8 +15,10 @@ struct MapBuildConfig {
     // Ground: the lowest point of each cell (3x3 cells around a point).
     double ground_cell_m = 10.0;
     double min_wire_height_m = 4.0;  ///< wire points sit at least this high above ground
-    // Towers (and trees): columns filled with points from low to high.
-    double column_cell_m = 1.0;
+    // Towers (and trees): columns filled with points from low to high. 2 m: a lattice leg's
+    // 1 m column holds it for a few metres only (measured: no box over a 50 m tower seen from
+    // its side under a straight mapping flight; 3 m boxes eat the wires near the arms).
+    double column_cell_m = 2.0;
     double column_bin_m = 1.0;
     double column_min_fill = 0.5;  ///< fraction of occupied height bins
     double column_min_extent_m = 6.0;
