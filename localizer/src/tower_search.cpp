@@ -135,9 +135,10 @@ TowerSearch SearchTowerShift(const NominalState& x_pred, const Eigen::Matrix3d& 
         if (apart && cost[std::size_t(k + steps)] - best->first < chi2) out.ambiguous = true;
     }
     cost_at(best->second, &out.inliers);
-    // A best at the end of the search is no basin: the cost still falls beyond it.
-    const bool at_end = std::abs(best->second) > half - step;
-    if (out.inliers < kMinPoints || at_end) out.ambiguous = true;
+    // A best at the search's end stays a candidate: the truth beyond 3.3 sigma of an
+    // overconfident prediction is what it then leads the IEKF to (measured: leaving such scans
+    // out delayed tower C by 4 s at 50 km/h, along 1.75 -> 2.57 m max).
+    if (out.inliers < kMinPoints) out.ambiguous = true;
     if (std::abs(best->second) > 0.5 * step) out.shift = best->second * u;
     return out;
 }

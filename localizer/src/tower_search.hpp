@@ -20,7 +20,7 @@ struct TowerSearch {
     /// The scan does not say where along u the tower is, so its tower points must not update
     /// the filter (they would lock it onto a wrong basin): another basin or any candidate more
     /// than plane_radius_m from the best costs within plane_gate_chi2 of it (one face seen, a
-    /// flat profile), the best explains fewer than 10 points, or it lies at the search's end.
+    /// flat profile), or the best explains fewer than 10 points.
     bool ambiguous = false;
     int inliers = 0;  ///< points within their gate at the best shift
 };

@@ -143,14 +143,18 @@ TEST(SecantPlusTowerSearch, PointsThatFitNowhereAreNoFix) {
     EXPECT_TRUE(s.ambiguous);
 }
 
-// The true basin beyond the search's reach (2 m off, +-3.3 sigma = 1.8 m): the cost still falls
-// at the end, so the end is no basin and the scan waits (before: a confident 1.8 m shift).
-TEST(SecantPlusTowerSearch, ABestAtTheSearchEndIsNoFix) {
+// The truth beyond the search's reach (2 m off, +-3.3 sigma = 1.8 m: an overconfident
+// prediction): the best lies at the search's end, and from there the update reaches the truth.
+TEST(SecantPlusTowerSearch, TheSearchsEndLeadsTheUpdateOn) {
     const Fixture f;
-    const TowerSearch s = SearchTowerShift(f.Predicted(2.0), PriorWithAlong(0.55).block<3, 3>(0, 0),
-                                           f.pts, {}, f.features, f.c);
-    ASSERT_TRUE(s.searched);
-    EXPECT_TRUE(s.ambiguous);
+    const Matrix15d P = PriorWithAlong(0.55);
+    const TowerSearch s =
+        SearchTowerShift(f.Predicted(2.0), P.block<3, 3>(0, 0), f.pts, {}, f.features, f.c);
+    ASSERT_TRUE(s.shift.has_value());
+    EXPECT_LT(s.shift->x(), -1.5);
+    EXPECT_FALSE(s.ambiguous);
+    const UpdateResult u = f.Update(f.Predicted(2.0), P);
+    EXPECT_NEAR(u.x.p.x(), f.p_true.x(), 0.05);
 }
 
 TEST(SecantPlusTowerSearch, TheUpdateLandsOnTheTruthNotTheAlias) {
