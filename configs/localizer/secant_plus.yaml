@@ -38,7 +38,7 @@ measurement:
   expansion_per_k: 19.3e-6      # (ACSR), dS = 1.5 a alpha dT, and a blow-out of
   swing_sigma_deg: 5.0          # this much about the chord. 0 and 0: none (rigid map wires)
   shape_walk_m_per_sqrt_s: 0.01 # their random walk (temperature drift, slow sway)
-  shape_correlation: 0.0        # prior correlation between wires (0.9 measured worse)
+  shape_correlation: 0.9        # prior correlation between wires (shared weather, current)
   consider_shapes: true         # Schmidt consider parameters (not estimated); false: estimated
 scan:                           # deskewed points: the sensor's whole range, a fine voxel
   min_range_m: 1.0

@@ -256,10 +256,12 @@ struct WireAidConfig {
     /// Random walk of the shape states [m/sqrt(s)]: temperature drift and slow sway.
     double shape_walk_m_per_sqrt_s = 0.01;
     /// Prior correlation of the wires' shapes (one line's conductors share the weather and, per
-    /// circuit, the current): vertical rho s_k s_j, swings rho cos(yaw_k - yaw_j) s_k s_j. 0.9
-    /// was worse on the demo's weather (ATE 3.65 against 0.95 m): one wind swings spans of
-    /// different headings by different amounts, which cos(dyaw) does not model.
-    double shape_correlation = 0.0;
+    /// circuit, the current): vertical rho s_k s_j, swings rho cos(yaw_k - yaw_j) s_k s_j.
+    /// Considered shapes need it: independent, a span's dozen wires averaged their common sag
+    /// change away (long_spans_400kv, realistic: 0.8 m vertical error at sigma 0.14 m, ATE 27.7
+    /// m; 0.9: 1.36 m). Estimated shapes were worse with it (the demo's weather, 3.65 against
+    /// 0.95 m: one wind swings spans of different headings differently, beyond cos(dyaw)).
+    double shape_correlation = 0.9;
     /// true: the shapes are Schmidt consider parameters — their uncertainty widens the gates
     /// and enters the covariance (the filter knows a wire's slope may have changed), but they
     /// are never estimated; false: estimated with the state. Estimated, a shape learnt where a
