@@ -1,8 +1,7 @@
 // BuildPriorMap: separation, clustering and Sec. III-B reconstruction of every wire.
 #include "spanbench/localizer/map_builder.hpp"
 
-#include <cmath>
-#include <map>
+#include <optional>
 
 #include "map_builder_steps.hpp"
 #include "spanbench/localizer/cloud.hpp"
@@ -23,32 +22,14 @@ bool Inside(const TowerBox& b, const Eigen::Vector3f& p) {
 std::vector<Eigen::Vector3f> NonWireCloud(const std::vector<Eigen::Vector3f>& points,
                                           const std::vector<float>& height, const MapBuildResult& r,
                                           const MapBuildConfig& c) {
-    const auto cell = [&](const Eigen::Vector3f& p, int dx, int dy) {
-        return std::make_pair(int(std::floor(p.x() / c.column_cell_m)) + dx,
-                              int(std::floor(p.y() / c.column_cell_m)) + dy);
-    };
-    std::map<std::pair<int, int>, float> lowest;
-    if (c.content == MapContent::kPaper) {
-        for (const Eigen::Vector3f& p : points) {
-            const auto [it, fresh] = lowest.emplace(cell(p, 0, 0), p.z());
-            if (!fresh) it->second = std::min(it->second, p.z());
-        }
-    }
-    const auto local_height = [&](const Eigen::Vector3f& p) {
-        float low = p.z();
-        for (int dx = -1; dx <= 1; ++dx)
-            for (int dy = -1; dy <= 1; ++dy) {
-                const auto it = lowest.find(cell(p, dx, dy));
-                if (it != lowest.end()) low = std::min(low, it->second);
-            }
-        return p.z() - low;
-    };
+    std::optional<LowestAround> lowest;
+    if (c.content == MapContent::kPaper) lowest.emplace(points, c.column_cell_m);
     std::vector<Eigen::Vector3f> rest;
     for (std::size_t i = 0; i < points.size(); ++i) {
         if (r.is_wire[i]) continue;
         if (c.content == MapContent::kPaper) {
             if (height[i] < c.min_tower_point_height_m) continue;
-            if (local_height(points[i]) < c.min_tower_point_height_m) continue;
+            if (lowest->HeightOver(points[i]) < c.min_tower_point_height_m) continue;
             bool tower = false;
             for (const TowerBox& b : r.map.tower_boxes) tower = tower || Inside(b, points[i]);
             if (!tower) continue;

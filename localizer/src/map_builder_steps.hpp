@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <map>
 #include <unordered_set>
 #include <vector>
 
@@ -31,6 +32,18 @@ class ShapeOf {
 /// ground).
 std::vector<float> HeightAboveGround(const std::vector<Eigen::Vector3f>& points,
                                      const ShapeOf& shape_of, const MapBuildConfig& config);
+
+/// The lowest point of each cell_m x cell_m cell (xy); HeightOver(p) is p's height over the
+/// lowest point of the 3 x 3 cells around it (0 for the lowest itself).
+class LowestAround {
+  public:
+    LowestAround(const std::vector<Eigen::Vector3f>& points, double cell_m);
+    float HeightOver(const Eigen::Vector3f& p) const;
+
+  private:
+    double cell_m_;
+    std::map<std::pair<int, int>, float> lowest_;
+};
 
 /// 2D footprint of towers (and trees): boxes around groups of filled columns over a seen
 /// ground.

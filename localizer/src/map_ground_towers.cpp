@@ -51,25 +51,32 @@ std::vector<float> HeightAboveGround(const std::vector<Eigen::Vector3f>& points,
     return h;
 }
 
+LowestAround::LowestAround(const std::vector<Eigen::Vector3f>& points, double cell_m)
+    : cell_m_(cell_m) {
+    for (const auto& p : points) {
+        const auto [it, fresh] = lowest_.emplace(CellOf(p.x(), p.y(), cell_m_), p.z());
+        if (!fresh) it->second = std::min(it->second, p.z());
+    }
+}
+
+float LowestAround::HeightOver(const Eigen::Vector3f& p) const {
+    const Cell k = CellOf(p.x(), p.y(), cell_m_);
+    float g = p.z();
+    for (int dx = -1; dx <= 1; ++dx)
+        for (int dy = -1; dy <= 1; ++dy) {
+            const auto it = lowest_.find({k.first + dx, k.second + dy});
+            if (it != lowest_.end()) g = std::min(g, it->second);
+        }
+    return p.z() - g;
+}
+
 TowerMask::TowerMask(const std::vector<Eigen::Vector3f>& points, const std::vector<float>& height,
                      const MapBuildConfig& c) {
     // Where no ground was seen, a column stands on the lowest point around it (a tower's
     // lowest steel): the heights of towers whose base lies out of the sensor's reach.
-    std::map<Cell, float> lowest;
-    for (const auto& p : points) {
-        const auto [it, fresh] = lowest.emplace(CellOf(p.x(), p.y(), c.ground_cell_m), p.z());
-        if (!fresh) it->second = std::min(it->second, p.z());
-    }
+    const LowestAround lowest(points, c.ground_cell_m);
     const auto column_height = [&](std::size_t i) {
-        if (std::isfinite(height[i])) return height[i];
-        const Cell k = CellOf(points[i].x(), points[i].y(), c.ground_cell_m);
-        float g = points[i].z();
-        for (int dx = -1; dx <= 1; ++dx)
-            for (int dy = -1; dy <= 1; ++dy) {
-                const auto it = lowest.find({k.first + dx, k.second + dy});
-                if (it != lowest.end()) g = std::min(g, it->second);
-            }
-        return points[i].z() - g;
+        return std::isfinite(height[i]) ? height[i] : lowest.HeightOver(points[i]);
     };
     // Occupied height bins per column, counted from 1 m above ground.
     std::map<Cell, std::vector<bool>> bins;
