@@ -4,6 +4,7 @@ add_library(spanbench_worlds
   src/generator.cpp
   src/primitives.cpp
   src/recipe.cpp
+  src/sampler.cpp
   src/terrain.cpp
   src/tower_builder.cpp
   src/vegetation.cpp

@@ -74,9 +74,11 @@ ConductorType LookUpConductor(const std::string& name) {
     // snowbird (ACSR 1033.5 kcmil, low steel ratio): 553 mm² (523.7 Al + 29.1 St), 62 GPa,
     //   20.9e-6 /K, the 45/7-class values of the Southwire Overhead Conductor Manual;
     // moose (ACSR 54/7, BS 215-2): 597.0 mm² (528.5 Al + 68.5 St), 69 GPa, 19.3e-6 /K.
-    if (name == "acsr_240_40") return {name, 0.0219, 0.987, 282.5e-6, 77e9, 18.9e-6};
-    if (name == "snowbird") return {name, 0.0306, 1.657, 552.8e-6, 62e9, 20.9e-6};
-    if (name == "moose") return {name, 0.0318, 2.004, 597.0e-6, 69e9, 19.3e-6};
+    // Rated tensile strength: 240/40 86.5 kN (EN 50182), snowbird about 113 kN (25 500 lbf,
+    // Southwire), moose 159.6 kN (BS 215-2).
+    if (name == "acsr_240_40") return {name, 0.0219, 0.987, 282.5e-6, 77e9, 18.9e-6, 86.5e3};
+    if (name == "snowbird") return {name, 0.0306, 1.657, 552.8e-6, 62e9, 20.9e-6, 113.4e3};
+    if (name == "moose") return {name, 0.0318, 2.004, 597.0e-6, 69e9, 19.3e-6, 159.6e3};
     throw std::invalid_argument("unknown conductor '" + name +
                                 "' (known: acsr_240_40, snowbird, moose)");
 }
@@ -89,7 +91,9 @@ ConductorType ShieldWireType(const WorldRecipe& r) {
             r.shield_mass_kg_per_m,
             r.shield_mass_kg_per_m / 6590.0,
             162e9,
-            13.0e-6};
+            13.0e-6,
+            // 20SA: about 1.2 GPa over the area.
+            1.2e9 * r.shield_mass_kg_per_m / 6590.0};
 }
 
 void ResolveClassDefaults(WorldRecipe& r) {

@@ -80,6 +80,16 @@ void EmitRecipe(YAML::Emitter& e, const WorldRecipe& r) {
     e << YAML::EndMap;
 }
 
+}  // namespace
+
+std::string RecipeYaml(const WorldRecipe& recipe) {
+    YAML::Emitter e;
+    EmitRecipe(e, recipe);
+    return std::string(e.c_str()) + "\n";
+}
+
+namespace {
+
 std::string WorldYaml(const World& w) {
     YAML::Emitter e;
     e << YAML::BeginMap;

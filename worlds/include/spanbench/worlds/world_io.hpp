@@ -13,6 +13,9 @@ void SaveWorld(const World& world, const std::string& dir);
 /// stored catenary matches the regenerated one (guards against a generator version change).
 World LoadWorld(const std::string& dir);
 
+/// A recipe as a file `spanbench world --config` loads (every field written, defaults resolved).
+std::string RecipeYaml(const WorldRecipe& recipe);
+
 /// One-screen text summary.
 std::string Summary(const World& world);
 
