@@ -8,6 +8,7 @@ add_library(spanbench_sim
   src/footprint_geometry.cpp
   src/flight.cpp
   src/flight_config.cpp
+  src/flight_sampler.cpp
   src/conditions.cpp
   src/conditions_vegetation.cpp
   src/controlled_flight.cpp

@@ -1,6 +1,7 @@
 spanbench_add_test(sim_lidar_test SOURCES lidar_test.cpp scene_test.cpp wire_test.cpp
                    footprint_bound_test.cpp LIBS spanbench_sim)
-spanbench_add_test(sim_flight_test SOURCES flight_test.cpp imu_test.cpp LIBS spanbench_sim)
+spanbench_add_test(sim_flight_test SOURCES flight_test.cpp imu_test.cpp flight_sampler_test.cpp
+                   LIBS spanbench_sim)
 spanbench_add_test(sim_recording_test SOURCES recording_test.cpp LIBS spanbench_sim)
 spanbench_add_test(sim_returns_test SOURCES return_effects_test.cpp canopy_test.cpp
                    LIBS spanbench_sim)

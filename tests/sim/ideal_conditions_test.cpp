@@ -69,8 +69,7 @@ constexpr const char* kImu = "1e8c51210b88a52dd67185d07945a63c953ee1ced439beda97
 constexpr const char* kScans = "51d19a8f5254f78a2ba93136d89abc8b0ea0fbddafcb2f85920ad74d80104f41";
 
 TEST_F(IdealConditions, ReproduceTodaysRecordingByteForByte) {
-    for (const std::string& conditions :
-         {std::string(""), std::string(" --conditions configs/conditions/ideal.yaml")}) {
+    for (const std::string& conditions : {std::string(" --conditions configs/conditions/ideal.yaml")}) {
         const fs::path f = Fly("ideal", conditions);
         EXPECT_EQ(Sha256((f / "groundtruth.tum").string()), kGroundtruth) << conditions;
         EXPECT_EQ(Sha256((f / "trajectory.tum").string()), kTrajectory) << conditions;
@@ -95,6 +94,16 @@ TEST_F(IdealConditions, DefaultConditionsChangeTheImuAndTheScans) {
     const ShellRun moved = Shell("awk -F, 'NR > 1 && ($5 > 1e-4 || $5 < -1e-4)' " +
                                  (f / "conductor_sway.csv").string() + " | wc -l");
     EXPECT_NE(moved.output, "0\n");
+}
+
+// Realistic by default: a flight without --conditions is the default.yaml flight, byte for byte.
+TEST_F(IdealConditions, NoConditionsMeansTheRealisticDefault) {
+    const fs::path plain = Fly("plain", "");
+    const fs::path named = Fly("named", " --conditions configs/conditions/default.yaml");
+    for (const char* file : {"groundtruth.tum", "imu.csv", "scans/*.pcd", "conductor_sway.csv"}) {
+        EXPECT_EQ(Sha256((plain / file).string()), Sha256((named / file).string())) << file;
+    }
+    EXPECT_NE(Sha256((plain / "imu.csv").string()), kImu);
 }
 
 TEST_F(IdealConditions, BadConditionsExitTwoNamingFileLineAndKey) {
