@@ -3,6 +3,7 @@
 # ground, trees and raw wire points included), three seeds per point (mean and 95 % interval in report.md). 12 grid points; spread
 # it with --shard K/N and spanbench merge (README).
 name: areas
+conditions: configs/conditions/default.yaml   # realistic (ideal.yaml only as an ablation)
 mapping_flight: configs/flights/mapping_three_towers.yaml
 flight: configs/flights/inspect_three_towers.yaml
 methods: [csm, imu_csm, ndt, gicp, secant, secant_plus]

@@ -4,6 +4,7 @@
 # (missing_fraction). report.md draws a heat-map per method (span ATE mean, lost frames) with
 # the map's fraction down and the scans' across. 16 grid points, 4 prior maps.
 name: missing_wires
+conditions: configs/conditions/default.yaml   # realistic (ideal.yaml only as an ablation)
 methods: [imu_csm, ndt, gicp, secant, secant_plus]
 mapping_frames: 1500
 frames: 300

@@ -4,6 +4,7 @@
 # heat-map per method: span ATE mean and lost frames, failures marked. 25 grid points, one seed;
 # the first 500 frames (the 5 s hold, then 45 s: T0, span S0, T1, into S1) keep it affordable.
 name: observability
+conditions: configs/conditions/default.yaml   # realistic (ideal.yaml only as an ablation)
 mapping_flight: configs/flights/mapping_three_towers.yaml
 flight: configs/flights/inspect_three_towers.yaml
 methods: [imu_csm, gicp, secant, secant_plus]

@@ -5,6 +5,7 @@
 # (its flight ends in D). Table 4's "time of calculation and mapping" is ours' sum of frame
 # times (time_s) and mean per frame (frame_ms).
 name: paper_flight
+conditions: configs/conditions/default.yaml   # realistic (ideal.yaml only as an ablation)
 mapping_flight: configs/flights/mapping_three_towers.yaml
 flight: configs/flights/inspect_three_towers.yaml
 methods: [csm, imu_csm, ndt, gicp, secant, secant_plus]

@@ -9,6 +9,7 @@
 # plots whose values the text does not give, only the levels quoted below.
 # 45 grid points: long; spread it with --shard K/N and spanbench merge (README).
 name: paper_speeds
+conditions: configs/conditions/default.yaml   # realistic (ideal.yaml only as an ablation)
 mapping_flight: configs/flights/mapping_three_towers.yaml
 flight: configs/flights/inspect_three_towers.yaml
 methods: [csm, imu_csm, ndt, gicp, secant, secant_plus]

@@ -8,6 +8,7 @@
 # those 30 frame times (the paper's t: "time of calculation and sub-map building"). Five seeds
 # (each its own IMU noise, scans and prior map).
 name: paper_submap
+conditions: configs/conditions/default.yaml   # realistic (ideal.yaml only as an ablation)
 mapping_flight: configs/flights/mapping_three_towers.yaml
 flight: configs/flights/inspect_three_towers.yaml
 methods: [csm, imu_csm, ndt, gicp, secant, secant_plus]

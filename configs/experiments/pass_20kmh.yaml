@@ -1,6 +1,7 @@
 # The earlier demo: the default world, a mapping flight over its first span for the prior map
 # (`full` content), then one 40 s inspection pass at 20 km/h from tower zone T0 into span S0.
 name: pass_20kmh
+conditions: configs/conditions/default.yaml   # realistic (ideal.yaml only as an ablation)
 world: worlds/presets/default.yaml
 sensor: configs/sensors/vlp16.yaml
 imu: configs/imus/adis16448.yaml

@@ -5,6 +5,7 @@
 # 95 % interval per speed.
 # Long: spread it over cores or machines with --shard K/N and spanbench merge (README).
 name: speed_sweep
+conditions: configs/conditions/default.yaml   # realistic (ideal.yaml only as an ablation)
 mapping_flight: configs/flights/mapping_three_towers.yaml
 flight: configs/flights/inspect_three_towers.yaml
 methods: [csm, imu_csm, ndt, gicp, secant, secant_plus]

@@ -76,6 +76,7 @@ void ExpectSeedsChangeEveryRandomStreamButNeverTheTerrain(const fs::path& full,
     // sets no seed flies point speed_kmh-15_seed-1 byte for byte, over the same terrain.
     const fs::path one = dir / "one.yaml";
     std::ofstream(one) << "name: one\nsensor: configs/sensors/vlp16_single.yaml\n"
+                          "conditions: configs/conditions/ideal.yaml\n"
                           "mapping_frames: 100\nframes: 12\nsnapshot_frame: -1\n"
                           "methods: [imu_csm, ndt]\nruns:\n  - {name: a, speed_kmh: 15}\n";
     ASSERT_EQ(
@@ -102,7 +103,7 @@ void ExpectASummaryOfEachPointOverItsSeeds(const fs::path& full) {
     const double b = r["runs"][3]["methods"]["ndt"]["ate_m"]["all"]["mean"].as<double>();
     const YAML::Node mean = s["mean"]["methods"]["ndt"]["ate_m"]["all"]["mean"];
     const YAML::Node ci = s["ci95"]["methods"]["ndt"]["ate_m"]["all"]["mean"];
-    EXPECT_NEAR(mean.as<double>(), (a + b) / 2, 1e-6 * (a + b));
+    EXPECT_NEAR(mean.as<double>(), (a + b) / 2, 1e-5 * (a + b));  // 6 significant digits
     // n = 2: s = |a − b|/√2, half-width t(0.975, 1)·s/√2 = 12.706·|a − b|/2.
     // (a, b and ci are printed with 6 significant digits.)
     EXPECT_NEAR(ci.as<double>(), 12.706204736 * std::abs(a - b) / 2,

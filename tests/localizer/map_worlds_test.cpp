@@ -60,7 +60,9 @@ TEST_P(MapBuilderOnWorlds, MapsConductorsWithoutFragments) {
     s.flight = sim::LoadFlightConfigFile(Src("configs/flights/mapping.yaml"));
     s.flight.speed_kmh = 20.0;  // half the frames of the demo's pass
     sim::SimulatedFlight mapping(world, s);
-    const loop::MapResult m = loop::BuildMap(mapping, &world, loop::MapOptions{});
+    loop::MapOptions o;
+    o.noise.model = loop::MapNoiseModel::kIid;  // the per-frame noise these figures were taken with
+    const loop::MapResult m = loop::BuildMap(mapping, &world, o);
     const loop::MapStats& st = m.stats;
     const loop::WireTruthReport& t = st.reconstruction;
     std::printf(

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -150,6 +152,75 @@ TEST(ExperimentGrid, BadGridsAreConfigErrorsNamingTheKey) {
     EXPECT_EQ(Error("runs:\n  - {name: a}\n  - {name: a}\n").first, "runs[1].name");
     EXPECT_EQ(Error("runs:\n  - {name: a, seed: 1}\ngrid:\n  seed: [1, 2]\n").first, "grid.seed");
     EXPECT_EQ(Error("runs:\n  - {name: a, speed: 3}\n").first, "runs[0].speed");
+    // Sampled worlds and flights, conditions files, start holds.
+    EXPECT_EQ(Error("grid:\n  world_sample: [-1]\n").first, "grid.world_sample");
+    EXPECT_EQ(Error("grid:\n  flight_pattern: [sideways]\n").first, "grid.flight_pattern");
+    EXPECT_EQ(Error("grid:\n  conditions: [configs/conditions/nope.yaml]\n").first,
+              "grid.conditions");
+    EXPECT_EQ(Error("grid:\n  start_hold_s: [-2]\n").first, "grid.start_hold_s");
+    EXPECT_EQ(Error("runs:\n  - {name: a, world: worlds/presets/default.yaml}\n"
+                    "grid:\n  world_sample: [0]\n")
+                  .first,
+              "world_sample");
+    // No `runs:` list that runs nothing; no run named like the experiment's own folders.
+    EXPECT_EQ(Error("runs: []\n").first, "runs");
+    for (const char* name : {"map", "world", "world_x", "map_y", ".hidden", "a/b"}) {
+        EXPECT_EQ(Error(std::string("runs:\n  - {name: '") + name + "'}\n").first, "runs[0].name")
+            << name;
+    }
+    EXPECT_EQ(Error("map_noise: gaussian\n").first, "map_noise");
+    EXPECT_EQ(Error("map_survey:\n  correlation_s: 0\n").first, "map_survey.correlation_s");
+    EXPECT_EQ(Error("map_noise_deg: 1e300\n").first, "map_noise_deg");
+}
+
+TEST(ExperimentGrid, SampledWorldsAndFlightPatternsAreAxes) {
+    const ExperimentConfig c = Load(
+        "world_sample_seed: 9\n"
+        "grid:\n  world_sample: [0, 3]\n  flight_pattern: [beside, over_axis]\n"
+        "  conditions: [configs/conditions/ideal.yaml, configs/conditions/default.yaml]\n");
+    ASSERT_EQ(c.points.size(), 8u);
+    EXPECT_EQ(c.world_sample_seed, 9u);
+    EXPECT_EQ(c.points[0].name, "world_sample-0_flight_pattern-beside_conditions-ideal");
+    EXPECT_EQ(*c.points[7].settings.world_sample, 3);
+    EXPECT_EQ(*c.points[7].settings.flight_pattern, "over_axis");
+    EXPECT_EQ(*c.points[7].settings.conditions, "configs/conditions/default.yaml");
+}
+
+TEST(ExperimentGrid, RealisticConditionsAndASurveyMapByDefault) {
+    const ExperimentConfig c = Load("");
+    EXPECT_EQ(c.conditions, "configs/conditions/default.yaml");
+    EXPECT_EQ(c.map_noise.model, MapNoiseModel::kSurvey);
+    const ExperimentConfig iid = Load("map_noise: iid\nmap_survey:\n  vertical_sigma_m: 0.1\n");
+    EXPECT_EQ(iid.map_noise.model, MapNoiseModel::kIid);
+    EXPECT_EQ(iid.map_noise.vertical_sigma_m, 0.1);
+}
+
+TEST(ExperimentGrid, AGridTooLargeIsRefusedBeforeItIsExpanded) {
+    // Six axes of 40 values: 4.1e9 points, refused at once (no point is built).
+    std::string body = "grid:\n";
+    for (const char* key : {"speed_kmh", "height_offset_m", "lateral_offset_m", "missing_fraction",
+                            "map_missing_fraction", "seed"}) {
+        body += std::string("  ") + key + ": [";
+        for (int i = 0; i < 40; ++i) {
+            const double x = std::string(key) == "speed_kmh"          ? 10 + i
+                             : std::string(key) == "lateral_offset_m" ? 10 + i
+                             : std::string(key).find("missing") != std::string::npos ? 0.01 * i
+                                                                                       : i;
+            char text[32];
+            std::snprintf(text, sizeof(text), "%g", x);
+            body += (i ? ", " : "") + std::string(text);
+        }
+        body += "]\n";
+    }
+    const auto start = std::chrono::steady_clock::now();
+    const auto [key, what] = Error(body);
+    EXPECT_EQ(key, "grid");
+    EXPECT_NE(what.find("4096000000"), std::string::npos) << what;
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+    // Explicitly: the limit is a parameter.
+    EXPECT_THROW(ExpandGrid({}, {{"seed", {{"seed", "1", true}, {"seed", "2", true}}}}, 1),
+                 GridError);
+    EXPECT_EQ(ExpandGrid({}, {{"seed", {{"seed", "1", true}, {"seed", "2", true}}}}, 2).size(), 2u);
 }
 
 TEST(ExperimentGrid, ShippedExperimentsLoad) {

@@ -38,7 +38,8 @@ class SecantPlusShape : public ::testing::Test {
         // A mapping pass over the whole first span (its far tower too: where the wires hang).
         sim::SimulatedFlight mapping(*world_, fixtures::SingleRayFlight("mapping", 1500));
         loop::MapOptions o;
-        o.noise_m = o.noise_deg = 0.0;
+        o.noise.model = loop::MapNoiseModel::kIid;
+        o.noise.frame_sigma_m = o.noise.frame_sigma_deg = 0.0;
         map_ = new localizer::PriorMap(loop::BuildMap(mapping, world_, o).map);
         // 44 s at 30 km/h: the first tower zone, the span and the second tower.
         sim::FlightSetup s = fixtures::SingleRayFlight("inspect", 440);

@@ -22,13 +22,14 @@ int RunFly(int argc, char** argv) {
             << "usage: spanbench fly --world DIR --flight FLIGHT.yaml --out DIR\n"
                "         [--sensor configs/sensors/vlp16.yaml] [--imu "
                "configs/imus/adis16448.yaml]\n"
-               "         [--faults FAULTS.yaml] [--conditions configs/conditions/ideal.yaml]\n"
+               "         [--faults FAULTS.yaml] [--conditions configs/conditions/default.yaml]\n"
                "         [--frames N] [--threads N] [--seed N]\n"
                "Simulates the VLP-16 and IMU along the flight and records DIR/scans/*.pcd,\n"
                "groundtruth.tum, trajectory.tum, imu.csv and, last, meta.yaml (complete: true).\n"
                "--faults replaces the flight's faults: section; --seed its seed.\n"
                "--conditions: IMU/clock/mounting errors and the conductors' weather (the\n"
-               "file's inspection: section); without it, ideal.\n";
+               "file's inspection: section); default: the realistic default.yaml\n"
+               "(configs/conditions/ideal.yaml for ideal conditions).\n";
         return 0;
     }
     const std::string world_dir = args.Require("world");
@@ -45,9 +46,9 @@ int RunFly(int argc, char** argv) {
     if (args.Has("faults")) {
         o.setup.flight.faults = sim::LoadFaultConfigFile(args.Get("faults", ""));
     }
-    if (args.Has("conditions")) {
-        o.setup.conditions = sim::LoadConditionsFile(args.Get("conditions", "")).Inspection();
-    }
+    o.setup.conditions =
+        sim::LoadConditionsFile(args.Get("conditions", "configs/conditions/default.yaml"))
+            .Inspection();
     o.setup.flight.seed = args.GetSeed("seed", o.setup.flight.seed);
     o.setup.max_frames = args.GetInt("frames", -1, 1);
     const ThreadLimit threads(args);

@@ -24,14 +24,15 @@ namespace spanbench::cli {
 int RunMap(int argc, char** argv) {
     const Args args(
         argc, argv,
-        {"world", "flight", "out", "config", "map-noise-m", "map-noise-deg", "seed", "frames",
+        {"world", "flight", "out", "config", "map-noise", "map-noise-m", "map-noise-deg", "seed", "frames",
          "threads", "mapping-flight", "sensor", "imu", "content", "conditions"},
         {"record"});
     if (args.help()) {
         std::cout
             << "usage: spanbench map (--world DIR | --flight DIR) --out DIR\n"
-               "         [--config configs/localizer/map.yaml] [--map-noise-m 0.02]\n"
-               "         [--map-noise-deg 0.05] [--seed N] [--frames N] [--threads N]\n"
+               "         [--config configs/localizer/map.yaml] [--map-noise survey|iid]\n"
+               "         [--map-noise-m 0.02] [--map-noise-deg 0.05] [--seed N] [--frames N]\n"
+               "         [--threads N]\n"
                "         [--mapping-flight configs/flights/mapping.yaml] [--sensor ..] [--imu ..]\n"
                "         [--content paper|full] [--conditions YAML] [--record]\n"
                "--world flies a mapping flight in memory (--record also writes it to\n"
@@ -40,7 +41,10 @@ int RunMap(int argc, char** argv) {
                "points) and OUT/map_stats.json. --content (default: the config's) paper keeps\n"
                "tower points + fitted wires, full also ground, trees, residue, raw wire points.\n"
                "--conditions: the mapping flight flies the file's mapping: weather and its\n"
-               "IMU/clock errors (default: ideal).\n";
+               "IMU/clock errors (default: configs/conditions/default.yaml, realistic).\n"
+               "--map-noise: the mapping poses' error, survey (default: a PPK GNSS/INS\n"
+               "trajectory's correlated error, fixed boresight and lever arm, plus the per-frame\n"
+               "--map-noise-m/-deg) or iid (per-frame noise only).\n";
         return 0;
     }
     if (args.Has("world") == args.Has("flight")) throw UsageError("give one of --world, --flight");
@@ -53,9 +57,11 @@ int RunMap(int argc, char** argv) {
         !localizer::ParseMapContent(args.Get("content", ""), &o.build.content)) {
         throw UsageError("--content must be paper or full");
     }
-    o.noise_m = args.GetDouble("map-noise-m", o.noise_m, 0.0, 10.0);
-    o.noise_deg = args.GetDouble("map-noise-deg", o.noise_deg, 0.0, 10.0);
-    if (o.noise_m < 0 || o.noise_deg < 0) throw UsageError("map noise must be >= 0");
+    if (!loop::ParseMapNoiseModel(args.Get("map-noise", "survey"), &o.noise.model)) {
+        throw UsageError("--map-noise must be survey or iid");
+    }
+    o.noise.frame_sigma_m = args.GetDouble("map-noise-m", o.noise.frame_sigma_m, 0.0, 10.0);
+    o.noise.frame_sigma_deg = args.GetDouble("map-noise-deg", o.noise.frame_sigma_deg, 0.0, 10.0);
     o.seed = args.GetSeed("seed", 1);
     o.max_frames = args.GetInt("frames", -1, 1);
     o.progress = ProgressBar("aggregate");
@@ -72,9 +78,9 @@ int RunMap(int argc, char** argv) {
         setup.lidar = sim::LoadLidarConfigFile(args.Get("sensor", "configs/sensors/vlp16.yaml"));
         setup.imu = sim::LoadImuConfigFile(args.Get("imu", "configs/imus/adis16448.yaml"));
         setup.max_frames = o.max_frames;
-        if (args.Has("conditions")) {
-            setup.conditions = sim::LoadConditionsFile(args.Get("conditions", "")).Mapping();
-        }
+        setup.conditions =
+            sim::LoadConditionsFile(args.Get("conditions", "configs/conditions/default.yaml"))
+                .Mapping();
         sim::SimulatedFlight flight(world, setup);
         if (args.Has("record")) {
             sim::RecordingTee tee(flight, stage.path() + "/mapping_flight");

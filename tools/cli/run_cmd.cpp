@@ -38,7 +38,11 @@ int RunAndSummarize(const Args& args, const std::string& experiment, const std::
     options.threads = threads.threads();
     options.progress = true;
     options.final_out = out;
-    const loop::ExperimentConfig config = loop::LoadExperimentConfigFile(experiment);
+    const std::size_t max_points = static_cast<std::size_t>(args.GetInt(
+        "max-points", static_cast<int>(loop::kDefaultMaxGridPoints), 1, 100000000));
+    const loop::ExperimentConfig config = loop::LoadExperimentConfigFile(experiment, max_points);
+    std::fprintf(stderr, "[run] %s: %zu grid points%s\n", experiment.c_str(),
+                 config.points.size(), options.shard_count ? " (all shards)" : "");
     // Built in a hidden sibling and renamed into place when complete: a failed or interrupted
     // re-run leaves a finished experiment as it was.
     io::StagedDir stage(out, "report.json");
@@ -64,16 +68,19 @@ int RunAndSummarize(const Args& args, const std::string& experiment, const std::
 }  // namespace
 
 int RunRun(int argc, char** argv) {
-    const Args args(argc, argv, {"experiment", "out", "threads", "shard"}, {"record"}, 1);
+    const Args args(argc, argv, {"experiment", "out", "threads", "shard", "max-points"},
+                    {"record"}, 1);
     if (args.help()) {
         std::cout << "usage: spanbench run [--experiment] configs/experiments/NAME.yaml --out DIR\n"
-                     "         [--record] [--threads N] [--shard K/N]\n"
+                     "         [--record] [--threads N] [--shard K/N] [--max-points N]\n"
                      "Per grid point (runs x grid, loop/grid.hpp) an inspection flight over the\n"
                      "point's world and prior map (each built once), every method frame by frame\n"
                      "in memory, scores, error plot and snapshot; DIR/report.json, report.md, per\n"
                      "run groundtruth.tum, estimate_*.tum, timing.csv and run.json. --record also\n"
                      "writes every flight's scans (MAP/mapping_flight, RUN/flight). --shard K/N\n"
-                     "runs grid points K, K+N, ... into a partial report for spanbench merge.\n";
+                     "runs grid points K, K+N, ... into a partial report for spanbench merge.\n"
+                     "A grid of more than --max-points points (default 100000) is refused\n"
+                     "before anything runs.\n";
         return 0;
     }
     if (args.positional().size() > 1 || (args.Has("experiment") && !args.positional().empty())) {

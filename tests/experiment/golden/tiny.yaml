@@ -26,6 +26,9 @@
 # 0.129/0.130 m; csm, imu_csm and secant did not move. A change that moves a number must say so
 # here.
 name: tiny
+# The ideal pipeline's regression: ideal conditions and per-frame map noise, named explicitly.
+conditions: configs/conditions/ideal.yaml
+map_noise: iid
 sensor: configs/sensors/vlp16_single.yaml
 mapping_frames: 300
 frames: 40

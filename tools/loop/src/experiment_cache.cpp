@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <set>
@@ -12,7 +13,9 @@
 #include "spanbench/localizer/config_yaml.hpp"
 #include "spanbench/loop/errors.hpp"
 #include "spanbench/sim/recorder.hpp"
+#include "spanbench/sim/flight_sampler.hpp"
 #include "spanbench/worlds/generator.hpp"
+#include "spanbench/worlds/sampler.hpp"
 #include "spanbench/worlds/world_io.hpp"
 
 namespace spanbench::loop {
@@ -23,10 +26,40 @@ Inputs LoadInputs(const ExperimentConfig& c) {
     in.imu = sim::LoadImuConfigFile(c.imu);
     in.mapping_flight = sim::LoadFlightConfigFile(c.mapping_flight);
     in.flight = sim::LoadFlightConfigFile(c.flight);
-    if (!c.conditions.empty()) in.conditions = sim::LoadConditionsFile(c.conditions);
+    in.conditions[c.conditions] = sim::LoadConditionsFile(c.conditions);
+    for (const GridPoint& p : c.points) {
+        const std::string& path = ConditionsPathOf(c, p);
+        if (!in.conditions.count(path)) in.conditions[path] = sim::LoadConditionsFile(path);
+    }
     config::Reader r = config::Reader::FromFile(c.localizer_configs + "/map.yaml");
     in.map = localizer::LoadMapBuildConfig(r);
     return in;
+}
+
+const std::string& ConditionsPathOf(const ExperimentConfig& c, const GridPoint& p) {
+    return p.settings.conditions ? *p.settings.conditions : c.conditions;
+}
+
+const sim::Conditions& ConditionsOf(const ExperimentConfig& c, const Inputs& in,
+                                    const GridPoint& p) {
+    return in.conditions.at(ConditionsPathOf(c, p));
+}
+
+sim::FlightConfig FlightOf(const ExperimentConfig& c, const Inputs& in, const GridPoint& p,
+                           const worlds::World& world) {
+    try {
+        if (p.settings.flight_pattern) {
+            sim::FlightKind kind = sim::FlightKind::kBeside;
+            sim::ParseFlightKind(*p.settings.flight_pattern, &kind);
+            return sim::SampleFlight(in.flight, world, c.world_sample_seed,
+                                     p.settings.world_sample.value_or(0), kind);
+        }
+        // A flight file written for other worlds is flown clear of a sampled world's ground
+        // and trees, as its pilot would.
+        return p.settings.world_sample ? sim::ClearFlight(in.flight, world) : in.flight;
+    } catch (const std::invalid_argument& e) {
+        throw InputError(c.flight + ": " + e.what());
+    }
 }
 
 std::unique_ptr<sim::SimulatedFlight> Fly(const worlds::World& world, const sim::FlightSetup& s,
@@ -48,6 +81,9 @@ std::function<void(int, int)> Progress(bool on, const std::string& what) {
 
 namespace {
 
+// World keys of sampled worlds: this prefix and the sample's name (never a file path).
+constexpr const char* kSamplePrefix = "@sample/";
+
 std::string Stem(const std::string& path) { return std::filesystem::path(path).stem().string(); }
 
 std::string Text(double x) {
@@ -66,9 +102,11 @@ ExperimentCache::ExperimentCache(const ExperimentConfig& c, const Inputs& in,
     std::set<MapKey> keys;
     for (const GridPoint& p : c_.points) worlds.insert(WorldOf(p)), keys.insert(MapKeyOf(p));
     for (const std::string& w : worlds) {
-        world_dirs_[w] = worlds.size() == 1 ? "world" : "world_" + Stem(w);
+        const std::string stem =
+            w.rfind(kSamplePrefix, 0) == 0 ? w.substr(std::strlen(kSamplePrefix)) : Stem(w);
+        world_dirs_[w] = worlds.size() == 1 ? "world" : "world_" + stem;
     }
-    std::set<std::string> distinct[4];
+    std::set<std::string> distinct[5];
     auto parts = [](const MapKey& k) {
         const auto& seed = std::get<3>(k);
         return std::vector<GridValue>{
@@ -76,16 +114,21 @@ ExperimentCache::ExperimentCache(const ExperimentConfig& c, const Inputs& in,
             {"map_content", localizer::MapContentName(localizer::MapContent(std::get<1>(k))),
              false},
             {"map_missing_fraction", Text(std::get<2>(k)), true},
-            {"seed", seed ? std::to_string(*seed) : "default", true}};
+            {"seed", seed ? std::to_string(*seed) : "default", true},
+            {"conditions", std::get<4>(k), false}};
     };
     for (const MapKey& k : keys) {
         const std::vector<GridValue> v = parts(k);
-        for (int i = 0; i < 4; ++i) distinct[i].insert(v[i].text);
+        for (int i = 0; i < 5; ++i) distinct[i].insert(v[i].text);
     }
     for (const MapKey& k : keys) {
         std::vector<GridValue> varying;
-        const std::vector<GridValue> v = parts(k);
-        for (int i = 0; i < 4; ++i) {
+        std::vector<GridValue> v = parts(k);
+        const std::string& w = std::get<0>(k);
+        if (w.rfind(kSamplePrefix, 0) == 0) {  // a sampled world by its sample name
+            v[0] = {"world_sample", w.substr(std::strlen(kSamplePrefix)), false};
+        }
+        for (int i = 0; i < 5; ++i) {
             if (distinct[i].size() > 1) varying.push_back(v[i]);
         }
         map_dirs_[k] = keys.size() == 1 ? "map" : "map_" + PointName(varying);
@@ -93,13 +136,17 @@ ExperimentCache::ExperimentCache(const ExperimentConfig& c, const Inputs& in,
 }
 
 std::string ExperimentCache::WorldOf(const GridPoint& p) const {
+    if (p.settings.world_sample) {
+        return kSamplePrefix + worlds::SampleName(c_.world_sample_seed, *p.settings.world_sample);
+    }
     return p.settings.world.value_or(c_.world);
 }
 
 ExperimentCache::MapKey ExperimentCache::MapKeyOf(const GridPoint& p) const {
     const PointSettings& s = p.settings;
     return {WorldOf(p), static_cast<int>(s.map_content.value_or(c_.map_content)),
-            s.map_missing_fraction.value_or(in_.mapping_flight.faults.missing_fraction), s.seed};
+            s.map_missing_fraction.value_or(in_.mapping_flight.faults.missing_fraction), s.seed,
+            ConditionsPathOf(c_, p)};
 }
 
 const CachedWorld& ExperimentCache::World(const GridPoint& p) {
@@ -108,7 +155,10 @@ const CachedWorld& ExperimentCache::World(const GridPoint& p) {
     if (slot) return *slot;
     slot = std::make_unique<CachedWorld>();
     slot->dir = world_dirs_.at(path);
-    slot->world = worlds::GenerateWorld(worlds::LoadWorldRecipeFile(path));
+    slot->world = worlds::GenerateWorld(
+        p.settings.world_sample
+            ? worlds::SampleWorldRecipe(c_.world_sample_seed, *p.settings.world_sample)
+            : worlds::LoadWorldRecipeFile(path));
     worlds::SaveWorld(slot->world, out_ + "/" + slot->dir);
     std::cerr << worlds::Summary(slot->world);
     return *slot;
@@ -128,13 +178,19 @@ const CachedMap& ExperimentCache::Map(const GridPoint& p) {
     sim::FlightSetup setup{in_.lidar, in_.imu, in_.mapping_flight, c_.mapping_frames,
                            final_out + "/" + world.dir};
     setup.flight.faults.missing_fraction = std::get<2>(key);
-    setup.conditions = in_.conditions.Mapping();
+    if (p.settings.world_sample) {
+        try {
+            setup.flight = sim::ClearFlight(setup.flight, world.world);
+        } catch (const std::invalid_argument& e) {
+            throw InputError(c_.mapping_flight + ": " + e.what());
+        }
+    }
+    setup.conditions = ConditionsOf(c_, in_, p).Mapping();
     MapOptions o;
     if (p.settings.seed) setup.flight.seed = o.seed = *p.settings.seed;
     o.build = in_.map;
     o.build.content = m.content;
-    o.noise_m = c_.map_noise_m;
-    o.noise_deg = c_.map_noise_deg;
+    o.noise = c_.map_noise;
     o.progress = Progress(options_.progress, "mapping flight");
     const auto flight = Fly(world.world, setup, c_.mapping_flight);
     const std::string dir = out_ + "/" + m.dir;

@@ -23,9 +23,20 @@ struct Inputs {
     sim::ImuConfig imu;
     sim::FlightConfig mapping_flight, flight;
     localizer::MapBuildConfig map;
-    sim::Conditions conditions;  ///< ideal without the experiment's `conditions:`
+    /// Every conditions file the experiment names (its `conditions:` and a grid's), by path.
+    std::map<std::string, sim::Conditions> conditions;
 };
 Inputs LoadInputs(const ExperimentConfig& c);
+
+/// The conditions file of point `p` (its grid value or the experiment's).
+const std::string& ConditionsPathOf(const ExperimentConfig& c, const GridPoint& p);
+const sim::Conditions& ConditionsOf(const ExperimentConfig& c, const Inputs& in,
+                                    const GridPoint& p);
+
+/// The inspection flight of `p` before the grid's changes: the flight file's, or the flight
+/// sampler's draw in the point's `flight_pattern` (from the point's world sample index).
+sim::FlightConfig FlightOf(const ExperimentConfig& c, const Inputs& in, const GridPoint& p,
+                           const worlds::World& world);
 
 /// A simulated flight; a flight the world cannot host is bad input (InputError naming `source`).
 std::unique_ptr<sim::SimulatedFlight> Fly(const worlds::World& world, const sim::FlightSetup& s,
@@ -59,7 +70,8 @@ class ExperimentCache {
     void Done(const GridPoint& p);
 
   private:
-    using MapKey = std::tuple<std::string, int, double, std::optional<std::uint64_t>>;
+    using MapKey =
+        std::tuple<std::string, int, double, std::optional<std::uint64_t>, std::string>;
     std::string WorldOf(const GridPoint& p) const;
     MapKey MapKeyOf(const GridPoint& p) const;
 

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "spanbench/common/config_reader.hpp"
@@ -41,7 +42,7 @@ void CheckValue(config::Reader& r, const std::string& key, const GridValue& v,
                 bool inspection_flight, PointSettings* s) {
     const std::string bad = ApplyGridValue(v, s);
     r.Check(bad.empty(), key, bad);
-    if (key == "world") RequireFile(r, key, v.text);
+    if (key == "world" || key == "conditions") RequireFile(r, key, v.text);
     if (key == "lateral_offset_m" && inspection_flight) {
         r.Check(*s->lateral_offset_m >= 5.0, key, "in [5, 100] (hard minimum 5 m)");
     }
@@ -102,13 +103,11 @@ std::vector<GridAxis> ReadGrid(config::Reader& g, bool inspection) {
         } else {
             axis.values = ReadAxis<double>(g, key);
         }
-        for (std::size_t i = 0; i < axis.values.size(); ++i) {
+        std::set<std::string> seen;
+        for (const GridValue& v : axis.values) {
             PointSettings scratch;
-            CheckValue(g, key, axis.values[i], inspection, &scratch);
-            for (std::size_t k = 0; k < i; ++k) {
-                g.Check(axis.values[k].text != axis.values[i].text, key,
-                        "distinct values ('" + axis.values[i].text + "' twice)");
-            }
+            CheckValue(g, key, v, inspection, &scratch);
+            g.Check(seen.insert(v.text).second, key, "distinct values ('" + v.text + "' twice)");
         }
         axes.push_back(std::move(axis));
     }
@@ -128,7 +127,7 @@ std::string HashOfFile(const std::string& path) {
 
 }  // namespace
 
-ExperimentConfig LoadExperimentConfigFile(const std::string& path) {
+ExperimentConfig LoadExperimentConfigFile(const std::string& path, std::size_t max_points) {
     config::Reader r = config::Reader::FromFile(path);
     ExperimentConfig c;
     r.Optional("name", &c.name);
@@ -138,7 +137,13 @@ ExperimentConfig LoadExperimentConfigFile(const std::string& path) {
         r.Optional(key, field);
         RequireFile(r, key, *field);
     }
-    if (r.Optional("conditions", &c.conditions)) RequireFile(r, "conditions", c.conditions);
+    r.Optional("conditions", &c.conditions);
+    RequireFile(r, "conditions", c.conditions);
+    r.Optional("world_sample_seed", &c.world_sample_seed);
+    std::string noise = MapNoiseModelName(c.map_noise.model);
+    r.Optional("map_noise", &noise);
+    r.Check(ParseMapNoiseModel(noise, &c.map_noise.model), "map_noise", "survey or iid");
+    if (r.Has("map_survey")) LoadSurveyNoise(r.Child("map_survey"), &c.map_noise);
     r.Optional("localizer_configs", &c.localizer_configs);
     r.Optional("methods", &c.methods);
     r.Check(!c.methods.empty(), "methods", "a non-empty list");
@@ -154,10 +159,12 @@ ExperimentConfig LoadExperimentConfigFile(const std::string& path) {
     r.Optional("mapping_frames", &c.mapping_frames);
     r.Check(c.mapping_frames == -1 || c.mapping_frames >= 10, "mapping_frames",
             "-1 (all) or >= 10");
-    r.Optional("map_noise_m", &c.map_noise_m);
-    r.Check(c.map_noise_m >= 0.0, "map_noise_m", ">= 0");
-    r.Optional("map_noise_deg", &c.map_noise_deg);
-    r.Check(c.map_noise_deg >= 0.0, "map_noise_deg", ">= 0");
+    r.Optional("map_noise_m", &c.map_noise.frame_sigma_m);
+    r.Check(c.map_noise.frame_sigma_m >= 0.0 && c.map_noise.frame_sigma_m <= 10.0, "map_noise_m",
+            "in [0, 10]");
+    r.Optional("map_noise_deg", &c.map_noise.frame_sigma_deg);
+    r.Check(c.map_noise.frame_sigma_deg >= 0.0 && c.map_noise.frame_sigma_deg <= 10.0,
+            "map_noise_deg", "in [0, 10]");
     std::string content = localizer::MapContentName(c.map_content);
     r.Optional("map_content", &content);
     r.Check(localizer::ParseMapContent(content, &c.map_content), "map_content", "paper or full");
@@ -166,10 +173,21 @@ ExperimentConfig LoadExperimentConfigFile(const std::string& path) {
     r.Check(c.confident_error_m > 0.0, "confident_error_m", "> 0");
     const bool inspection =
         sim::LoadFlightConfigFile(c.flight).pattern == sim::FlightPattern::kInspection;
+    if (r.Has("runs")) {
+        r.Check(!r.ChildList("runs").empty(), "runs", "a non-empty list (or no `runs:` at all)");
+    }
     for (config::Reader run : r.ChildList("runs")) {
         RunSpec s;
         run.Required("name", &s.name);
         for (const RunSpec& other : c.runs) run.Check(other.name != s.name, "name", "unique");
+        // The experiment's own folders: worlds and maps sit beside the runs.
+        const bool reserved = s.name == "world" || s.name == "map" ||
+                              s.name.rfind("world_", 0) == 0 || s.name.rfind("map_", 0) == 0 ||
+                              s.name.find('/') != std::string::npos || s.name.empty() ||
+                              s.name[0] == '.';
+        run.Check(!reserved, "name",
+                  "not 'world', 'map', world_* or map_* (the experiment's own folders), no '/' "
+                  "and no leading '.'");
         ReadRunKeys(run, inspection, &s.settings);
         run.Finish();
         c.runs.push_back(s);
@@ -178,13 +196,13 @@ ExperimentConfig LoadExperimentConfigFile(const std::string& path) {
         config::Reader g = r.Child("grid");
         c.grid = ReadGrid(g, inspection);
         try {
-            c.points = ExpandGrid(c.runs, c.grid);
+            c.points = ExpandGrid(c.runs, c.grid, max_points);
         } catch (const GridError& e) {
             g.Fail(e.key == "grid" ? "" : e.key, e.what);
         }
     } else {
         try {
-            c.points = ExpandGrid(c.runs, c.grid);
+            c.points = ExpandGrid(c.runs, c.grid, max_points);
         } catch (const GridError& e) {
             r.Fail("runs", e.what);
         }
@@ -192,6 +210,9 @@ ExperimentConfig LoadExperimentConfigFile(const std::string& path) {
     // Worlds are saved by their file's stem: two presets of one stem would share a folder.
     std::map<std::string, std::string> stems;
     for (const GridPoint& p : c.points) {
+        r.Check(!(p.settings.world && p.settings.world_sample), "world_sample",
+                "not beside `world` in one point (a point flies one world)");
+        if (p.settings.world_sample) continue;
         const std::string world = p.settings.world.value_or(c.world);
         const auto [it, fresh] = stems.emplace(fs::path(world).stem().string(), world);
         r.Check(fresh || it->second == world, "world",

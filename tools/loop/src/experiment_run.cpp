@@ -64,16 +64,18 @@ void Snapshot(const worlds::World& world, const sim::FlightRecord& record,
 
 // The inspection flight of grid point `p`: the flight file with the point's changes.
 sim::FlightSetup InspectionSetup(const ExperimentConfig& c, const Inputs& in, const GridPoint& p,
-                                 const std::string& world_dir) {
+                                 const worlds::World& world, const std::string& world_dir) {
     const PointSettings& s = p.settings;
-    sim::FlightSetup setup{in.lidar, in.imu, in.flight, s.frames.value_or(c.frames), world_dir};
+    sim::FlightSetup setup{in.lidar, in.imu, FlightOf(c, in, p, world),
+                           s.frames.value_or(c.frames), world_dir};
     sim::FlightConfig& f = setup.flight;
     f.speed_kmh = s.speed_kmh.value_or(f.speed_kmh);
     f.height_offset_m = s.height_offset_m.value_or(f.height_offset_m);
     f.lateral_offset_m = s.lateral_offset_m.value_or(f.lateral_offset_m);
     f.faults.missing_fraction = s.missing_fraction.value_or(f.faults.missing_fraction);
     f.seed = s.seed.value_or(f.seed);
-    setup.conditions = in.conditions.Inspection();
+    f.start_hold_s = s.start_hold_s.value_or(f.start_hold_s);
+    setup.conditions = ConditionsOf(c, in, p).Inspection();
     return setup;
 }
 
@@ -85,8 +87,9 @@ RunResult RunInspection(const ExperimentConfig& c, const Inputs& in, const GridP
     const std::pair<double, double> mapped = cached_map.map.stats.chainage_m;
     const std::string dir = out + "/" + point.name;
     fs::create_directories(dir);
-    const sim::FlightSetup setup = InspectionSetup(
-        c, in, point, (o.final_out.empty() ? out : o.final_out) + "/" + cached_world.dir);
+    const sim::FlightSetup setup =
+        InspectionSetup(c, in, point, world,
+                        (o.final_out.empty() ? out : o.final_out) + "/" + cached_world.dir);
     RunResult run;
     run.point = point;
     run.world_dir = cached_world.dir;
@@ -123,7 +126,10 @@ RunResult RunInspection(const ExperimentConfig& c, const Inputs& in, const GridP
     // Only what the map holds, each wire and tower with its own error against the truth; the
     // ground (a `full` map) with the mapping poses' noise.
     bound_options.map = MeasureMapErrors(map, flight->world(), bound_options.tower_normal_search_m);
-    bound_options.map_error_m = c.map_noise_m;
+    // The ground's map error: per-frame noise, and a survey's vertical error on top.
+    const MapNoise& noise = c.map_noise;
+    bound_options.map_error_m = std::hypot(
+        noise.frame_sigma_m, noise.model == MapNoiseModel::kSurvey ? noise.vertical_sigma_m : 0.0);
     bound_options.terrain = cached_map.content == localizer::MapContent::kFull;
     BoundRecursion bound(flight->world(), record, setup.imu, bound_options);
     const int snapshot = c.snapshot_frame < 0 ? -1 : std::min(c.snapshot_frame, record.frames - 1);

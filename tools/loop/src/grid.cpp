@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <set>
 
+#include "spanbench/sim/flight_sampler.hpp"
+
 namespace spanbench::loop {
 
 const std::vector<std::pair<std::string, GridType>>& GridKeys() {
@@ -18,6 +20,10 @@ const std::vector<std::pair<std::string, GridType>>& GridKeys() {
         {"seed", GridType::kInteger},
         {"map_content", GridType::kString},
         {"world", GridType::kString},
+        {"world_sample", GridType::kInteger},
+        {"flight_pattern", GridType::kString},
+        {"conditions", GridType::kString},
+        {"start_hold_s", GridType::kNumber},
         {"frames", GridType::kInteger},
     };
     return kKeys;
@@ -50,6 +56,19 @@ std::string ApplyGridValue(const GridValue& v, PointSettings* s) {
     } else if (v.key == "world") {
         if (v.text.empty()) return "a world preset path";
         s->world = v.text;
+    } else if (v.key == "world_sample") {
+        if (!(x >= 0.0 && x <= 9999.0)) return "a sample index in [0, 9999]";
+        s->world_sample = static_cast<int>(x);
+    } else if (v.key == "flight_pattern") {
+        sim::FlightKind kind;
+        if (!sim::ParseFlightKind(v.text, &kind)) return "beside, above, below, over_axis or hover";
+        s->flight_pattern = v.text;
+    } else if (v.key == "conditions") {
+        if (v.text.empty()) return "a conditions file path";
+        s->conditions = v.text;
+    } else if (v.key == "start_hold_s") {
+        if (!(x >= 0.0 && x <= 600.0)) return "in [0, 600]";
+        s->start_hold_s = x;
     } else {
         return "a grid key";
     }
@@ -67,6 +86,10 @@ bool Sets(const PointSettings& s, const std::string& key) {
     if (key == "seed") return s.seed.has_value();
     if (key == "map_content") return s.map_content.has_value();
     if (key == "world") return s.world.has_value();
+    if (key == "world_sample") return s.world_sample.has_value();
+    if (key == "flight_pattern") return s.flight_pattern.has_value();
+    if (key == "conditions") return s.conditions.has_value();
+    if (key == "start_hold_s") return s.start_hold_s.has_value();
     if (key == "frames") return s.frames.has_value();
     return false;
 }
@@ -79,8 +102,8 @@ std::string PointName(const std::vector<GridValue>& values) {
         if (!name.empty()) name += "_";
         if (v.key == "run") {
             name += v.text;
-        } else if (v.key == "world") {
-            name += "world-" + std::filesystem::path(v.text).stem().string();
+        } else if (v.key == "world" || v.key == "conditions") {
+            name += v.key + "-" + std::filesystem::path(v.text).stem().string();
         } else {
             name += v.key + "-" + v.text;
         }
@@ -89,8 +112,19 @@ std::string PointName(const std::vector<GridValue>& values) {
 }
 
 std::vector<GridPoint> ExpandGrid(const std::vector<RunSpec>& runs,
-                                  const std::vector<GridAxis>& axes) {
+                                  const std::vector<GridAxis>& axes, std::size_t max_points) {
     const std::vector<RunSpec> bases = runs.empty() ? std::vector<RunSpec>{{}} : runs;
+    // The size first, saturating (six 40-value axes are 4.1e9 points).
+    unsigned long long total = bases.size();
+    for (const GridAxis& axis : axes) {
+        const unsigned long long n = axis.values.size();
+        total = n != 0 && total > ~0ull / n ? ~0ull : total * n;
+    }
+    if (total > max_points) {
+        throw GridError{"grid", std::to_string(total) + " points exceed the limit of " +
+                                    std::to_string(max_points) +
+                                    " (spanbench run --max-points N raises it)"};
+    }
     for (const RunSpec& run : bases) {
         for (const GridAxis& axis : axes) {
             if (Sets(run.settings, axis.key)) {

@@ -10,15 +10,19 @@
 namespace spanbench::loop {
 namespace {
 
-// A per-frame pose error keyed by (seed, frame): the stand-in for SLAM map error, in the
-// sensor's frame (T_world_lidar * noise), so a rotation error turns the scan about the sensor.
-Eigen::Isometry3d MapNoise(std::uint64_t seed, int frame, double sigma_m, double sigma_deg) {
-    random::Stream rng(random::Key(seed, 0x4D4150, frame));
+constexpr double kDeg = M_PI / 180.0;
+
+Eigen::Matrix3d SmallRotation(const Eigen::Vector3d& r) {
+    return r.norm() > 0 ? Eigen::AngleAxisd(r.norm(), r.normalized()).toRotationMatrix()
+                        : Eigen::Matrix3d::Identity();
+}
+
+// A pose error with independent normal translation (σ_m per axis) and rotation (σ_deg).
+Eigen::Isometry3d RandomPose(random::Stream& rng, double sigma_m, double sigma_deg) {
     Eigen::Vector3d t(rng.Normal(), rng.Normal(), rng.Normal());
     Eigen::Vector3d r(rng.Normal(), rng.Normal(), rng.Normal());
-    r *= sigma_deg * M_PI / 180.0;
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    if (r.norm() > 0) T.linear() = Eigen::AngleAxisd(r.norm(), r.normalized()).toRotationMatrix();
+    T.linear() = SmallRotation(r * sigma_deg * kDeg);
     T.translation() = sigma_m * t;
     return T;
 }
@@ -29,6 +33,69 @@ bool IsWireLabel(std::uint16_t label) {
 }
 
 }  // namespace
+
+const char* MapNoiseModelName(MapNoiseModel model) {
+    return model == MapNoiseModel::kSurvey ? "survey" : "iid";
+}
+
+bool ParseMapNoiseModel(const std::string& name, MapNoiseModel* model) {
+    if (name == "survey") *model = MapNoiseModel::kSurvey;
+    else if (name == "iid") *model = MapNoiseModel::kIid;
+    else return false;
+    return true;
+}
+
+void LoadSurveyNoise(config::Reader r, MapNoise* n) {
+    auto sigma = [&r](const char* key, double* field, double hi) {
+        r.Optional(key, field);
+        r.Check(*field >= 0.0 && *field <= hi, key, "in [0, " + std::to_string(int(hi)) + "]");
+    };
+    sigma("horizontal_sigma_m", &n->horizontal_sigma_m, 10.0);
+    sigma("vertical_sigma_m", &n->vertical_sigma_m, 10.0);
+    sigma("roll_pitch_sigma_deg", &n->roll_pitch_sigma_deg, 10.0);
+    sigma("heading_sigma_deg", &n->heading_sigma_deg, 10.0);
+    sigma("boresight_sigma_deg", &n->boresight_sigma_deg, 10.0);
+    sigma("lever_arm_sigma_m", &n->lever_arm_sigma_m, 10.0);
+    r.Optional("correlation_s", &n->correlation_s);
+    r.Check(n->correlation_s > 0.0 && n->correlation_s <= 1e6, "correlation_s", "in (0, 1e6]");
+    r.Finish();
+}
+
+MapNoiseProcess::MapNoiseProcess(const MapNoise& noise, std::uint64_t seed)
+    : noise_(noise), seed_(seed) {
+    if (noise_.model == MapNoiseModel::kSurvey) {
+        random::Stream rng(random::Key(seed_, 0x424F5245));  // the map's fixed mounting error
+        boresight_ = RandomPose(rng, noise_.lever_arm_sigma_m, noise_.boresight_sigma_deg);
+    }
+}
+
+Eigen::Isometry3d MapNoiseProcess::Next(double t, const Eigen::Isometry3d& T) {
+    const int k = frame_++;
+    random::Stream frame_rng(random::Key(seed_, 0x4D4150, k));
+    Eigen::Isometry3d E = boresight_ * RandomPose(frame_rng, noise_.frame_sigma_m,
+                                                  noise_.frame_sigma_deg);
+    Eigen::Isometry3d N = T * E * T.inverse();
+    if (noise_.model == MapNoiseModel::kIid) return N;
+    // First-order Gauss-Markov, stationary from the first frame: e_k = φ e_k-1 + σ√(1-φ²) w.
+    const double sigma[6] = {noise_.horizontal_sigma_m,
+                             noise_.horizontal_sigma_m,
+                             noise_.vertical_sigma_m,
+                             noise_.roll_pitch_sigma_deg * kDeg,
+                             noise_.roll_pitch_sigma_deg * kDeg,
+                             noise_.heading_sigma_deg * kDeg};
+    const double phi = k == 0 ? 0.0 : std::exp(-std::max(0.0, t - t_) / noise_.correlation_s);
+    t_ = t;
+    random::Stream rng(random::Key(seed_, 0x47415553, k));
+    for (int i = 0; i < 6; ++i) {
+        gm_[i] = phi * gm_[i] + sigma[i] * std::sqrt(1.0 - phi * phi) * rng.Normal();
+    }
+    Eigen::Isometry3d P = Eigen::Isometry3d::Identity();
+    P.translation() = gm_.head<3>();
+    Eigen::Isometry3d R = Eigen::Isometry3d::Identity();
+    R.linear() = SmallRotation(gm_.tail<3>());
+    const Eigen::Translation3d to(T.translation()), back(-T.translation());
+    return P * to * R * back * N;
+}
 
 std::pair<double, double> ChainageRange(const worlds::World& world,
                                         const std::vector<io::StampedPose>& poses) {
@@ -48,12 +115,12 @@ MapResult BuildMap(sim::FrameSource& mapping, const worlds::World* world, const 
     // frame's map noise. Labels are kept only to score the separation.
     std::vector<Eigen::Vector3f> points;
     std::vector<std::uint8_t> truth;
+    MapNoiseProcess error(o.noise, o.seed);
     for (int k = 0; k < frames; ++k) {
         const sim::RecordedFrame f = mapping.Next();
-        // The frame's pose error moves its points as T * E * T^-1 (T at the scan start).
+        // The frame's pose error moves its points (T at the scan start).
         const Eigen::Isometry3d T = io::InterpolatePose(mapping.record().trajectory, f.t_start);
-        const Eigen::Isometry3d noise =
-            T * MapNoise(o.seed, k, o.noise_m, o.noise_deg) * T.inverse();
+        const Eigen::Isometry3d noise = error.Next(f.t_start, T);
         const std::vector<Eigen::Vector3d> in_world =
             sim::ScanInWorld(f, mapping.record().trajectory);
         for (std::size_t i = 0; i < in_world.size(); ++i) {
@@ -85,8 +152,7 @@ MapResult BuildMap(sim::FrameSource& mapping, const worlds::World* world, const 
         const auto& gt = mapping.record().groundtruth;
         s.chainage_m = ChainageRange(*world, {gt.begin(), gt.begin() + frames});
     }
-    s.noise_m = o.noise_m;
-    s.noise_deg = o.noise_deg;
+    s.noise = o.noise;
     s.seed = o.seed;
     return out;
 }
@@ -122,7 +188,18 @@ std::string MapStatsJson(const MapStats& s) {
     j.Break().Key("chainage_m").BeginArray().Number(s.chainage_m.first, 8);
     j.Number(s.chainage_m.second, 8).EndArray();
     j.Break().Key("map_noise").BeginObject();
-    j.Key("sigma_m").Number(s.noise_m).Key("sigma_deg").Number(s.noise_deg);
+    const MapNoise& n = s.noise;
+    j.Key("model").String(MapNoiseModelName(n.model));
+    j.Key("sigma_m").Number(n.frame_sigma_m).Key("sigma_deg").Number(n.frame_sigma_deg);
+    if (n.model == MapNoiseModel::kSurvey) {
+        j.Key("horizontal_sigma_m").Number(n.horizontal_sigma_m);
+        j.Key("vertical_sigma_m").Number(n.vertical_sigma_m);
+        j.Key("roll_pitch_sigma_deg").Number(n.roll_pitch_sigma_deg);
+        j.Key("heading_sigma_deg").Number(n.heading_sigma_deg);
+        j.Key("correlation_s").Number(n.correlation_s);
+        j.Key("boresight_sigma_deg").Number(n.boresight_sigma_deg);
+        j.Key("lever_arm_sigma_m").Number(n.lever_arm_sigma_m);
+    }
     j.Key("seed").Integer(static_cast<std::int64_t>(s.seed)).EndObject();
     j.EndObject();
     return j.str();

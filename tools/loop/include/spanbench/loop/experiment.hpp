@@ -23,7 +23,9 @@ struct ExperimentConfig {
     std::string imu = "configs/imus/adis16448.yaml";
     std::string mapping_flight = "configs/flights/mapping.yaml";
     std::string flight = "configs/flights/inspect.yaml";
-    std::string conditions;                               ///< configs/conditions/*.yaml ("": ideal)
+    /// Realistic unless an experiment names others (configs/conditions/ideal.yaml: ideal).
+    std::string conditions = "configs/conditions/default.yaml";
+    std::uint64_t world_sample_seed = 1;  ///< the sampler's seed for `world_sample` points
     std::string localizer_configs = "configs/localizer";  ///< <dir>/<method>.yaml, <dir>/map.yaml
     std::vector<std::string> methods = {"csm", "imu_csm", "ndt", "gicp", "secant"};
     std::vector<RunSpec> runs;      ///< explicit named points (`runs:`)
@@ -33,8 +35,8 @@ struct ExperimentConfig {
     int frames = -1;                ///< frames per inspection run (-1: the whole flight)
     int score_first_frame = 0;      ///< scores, times and integrity from this frame on
     int mapping_frames = -1;        ///< frames of the mapping flight (-1: all)
-    double map_noise_m = 0.02;      ///< σ of the mapping poses' translation noise
-    double map_noise_deg = 0.05;    ///< σ of their rotation noise
+    /// The mapping poses' error (loop/map.hpp): a survey trajectory or independent per frame.
+    MapNoise map_noise;
     /// What the prior map holds beside the wires (overrides map.yaml's `content`).
     localizer::MapContent map_content = localizer::MapContent::kFull;
     int snapshot_frame = 60;  ///< frame of each run drawn in snapshot.png (-1: none)
@@ -45,7 +47,8 @@ struct ExperimentConfig {
 };
 
 /// Throws config::ConfigError (file:line: key) on bad input.
-ExperimentConfig LoadExperimentConfigFile(const std::string& path);
+ExperimentConfig LoadExperimentConfigFile(const std::string& path,
+                                          std::size_t max_points = kDefaultMaxGridPoints);
 
 struct RunOptions {
     bool record = false;    ///< write every flight's scans (map/mapping_flight, <run>/flight)

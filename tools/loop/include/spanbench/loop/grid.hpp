@@ -23,7 +23,14 @@ struct PointSettings {
     std::optional<std::uint64_t> seed;
     std::optional<localizer::MapContent> map_content;
     std::optional<std::string> world;  ///< a world preset (recipe) path
-    std::optional<int> frames;         ///< inspection frames (-1: the whole flight)
+    /// A sampled world: index of the experiment's `world_sample_seed` (worlds/sampler.hpp).
+    std::optional<int> world_sample;
+    /// The inspection flight drawn by the flight sampler (sim/flight_sampler.hpp) in this
+    /// pattern, from the flight file's towers, ramps and faults.
+    std::optional<std::string> flight_pattern;
+    std::optional<std::string> conditions;  ///< a conditions file (both flights)
+    std::optional<double> start_hold_s;     ///< the inspection flight's start hold
+    std::optional<int> frames;              ///< inspection frames (-1: the whole flight)
 };
 
 /// The keys a grid (or an explicit run) may set, and how their values are read.
@@ -65,9 +72,14 @@ struct GridError {
 /// Sets `key` to `value` in `settings`; returns "" or what is wrong (the requirement).
 std::string ApplyGridValue(const GridValue& value, PointSettings* settings);
 
-/// The cross product; throws GridError on duplicate names or a key set twice (run and grid).
+/// Grids larger than this are refused before any point is built (`run --max-points`).
+constexpr std::size_t kDefaultMaxGridPoints = 100000;
+
+/// The cross product; throws GridError on duplicate names, a key set twice (run and grid) or
+/// more than `max_points` points (counted before anything is expanded).
 std::vector<GridPoint> ExpandGrid(const std::vector<RunSpec>& runs,
-                                  const std::vector<GridAxis>& axes);
+                                  const std::vector<GridAxis>& axes,
+                                  std::size_t max_points = kDefaultMaxGridPoints);
 
 /// The name of a point with these values ("default" when there are none): a run's name as is,
 /// other keys as key-value (a world by its file's stem), joined by '_'.

@@ -9,17 +9,61 @@
 #include <string>
 #include <utility>
 
+#include "spanbench/common/config_reader.hpp"
 #include "spanbench/localizer/map_builder.hpp"
 #include "spanbench/sim/flight_record.hpp"
 #include "spanbench/worlds/world.hpp"
 
 namespace spanbench::loop {
 
+enum class MapNoiseModel {
+    kSurvey,  ///< a post-processed GNSS/INS survey trajectory (below) + per-frame noise
+    kIid,     ///< independent per-frame noise only (averages away over many frames)
+};
+const char* MapNoiseModelName(MapNoiseModel model);
+bool ParseMapNoiseModel(const std::string& name, MapNoiseModel* model);
+
+/// The mapping poses' error. The survey model's defaults are a post-processed (PPK) GNSS/INS
+/// of the UAV class, after the Applanix APX-15 UAV data sheet's post-processed figures
+/// (position 0.02-0.05 m, roll and pitch 0.025 deg, heading 0.08 deg): first-order Gauss-Markov
+/// errors (correlated over minutes, as PPK residuals are), a fixed LiDAR boresight error and a
+/// fixed lever-arm error, drawn once per map; the per-frame noise comes on top.
+struct MapNoise {
+    MapNoiseModel model = MapNoiseModel::kSurvey;
+    double frame_sigma_m = 0.02;    ///< per-frame translation noise σ (both models)
+    double frame_sigma_deg = 0.05;  ///< per-frame rotation noise σ (both models)
+    double horizontal_sigma_m = 0.03, vertical_sigma_m = 0.05;  ///< Gauss-Markov position σ
+    double roll_pitch_sigma_deg = 0.025, heading_sigma_deg = 0.08;  ///< Gauss-Markov attitude σ
+    double correlation_s = 120.0;       ///< Gauss-Markov correlation time
+    double boresight_sigma_deg = 0.02;  ///< fixed LiDAR-to-INS rotation error, per axis
+    double lever_arm_sigma_m = 0.01;    ///< fixed LiDAR-to-INS translation error, per axis
+};
+
+/// Reads a `map_survey:` block (the survey model's σ and correlation time) into `noise`.
+void LoadSurveyNoise(config::Reader reader, MapNoise* noise);
+
+/// The map error of each mapping frame (frame k at time t_k, in order), as a world-frame
+/// transform of the frame's points: N = P(e_pos) · R_o(e_att) · T (B · E_k) T⁻¹, with T the
+/// sensor pose, e_pos / e_att the Gauss-Markov position and attitude errors (R_o turns about
+/// the sensor), B the fixed boresight / lever arm and E_k the per-frame noise.
+class MapNoiseProcess {
+  public:
+    MapNoiseProcess(const MapNoise& noise, std::uint64_t seed);
+    Eigen::Isometry3d Next(double t, const Eigen::Isometry3d& T_world_sensor);
+
+  private:
+    MapNoise noise_;
+    std::uint64_t seed_;
+    int frame_ = 0;
+    double t_ = 0.0;
+    Eigen::Matrix<double, 6, 1> gm_ = Eigen::Matrix<double, 6, 1>::Zero();
+    Eigen::Isometry3d boresight_ = Eigen::Isometry3d::Identity();
+};
+
 struct MapOptions {
     localizer::MapBuildConfig build;
-    double noise_m = 0.02;    ///< σ of the mapping poses' translation noise
-    double noise_deg = 0.05;  ///< σ of their rotation noise
-    std::uint64_t seed = 1;   ///< of the pose noise
+    MapNoise noise;
+    std::uint64_t seed = 1;  ///< of the pose noise
     int max_frames = -1;      ///< frames of the mapping flight used (-1: all)
     std::function<void(int done, int total)> progress;
 };
@@ -50,7 +94,7 @@ struct MapStats {
     int rejected_fragments = 0;  ///< fitted clusters that do not hang tower to tower
     localizer::SeparationScore separation;
     WireTruthReport reconstruction;  ///< all zero without a world
-    double noise_m = 0.0, noise_deg = 0.0;
+    MapNoise noise;
     std::uint64_t seed = 0;
     /// The corridor stretch the mapping flight covered (chainage of its ground truth) [m].
     std::pair<double, double> chainage_m{0.0, 0.0};
