@@ -26,9 +26,8 @@ fit:
   min_relative_gain: 0.02
 tower_reach_m: 15.0        # a conductor hangs from tower to tower: in line within the arms' reach,
 min_span_fraction: 0.5     # covering half the span at least,
-min_sag_ratio: 0.01        # with a = span / (8 sag) for a sag ratio in [min, max]
-max_sag_ratio: 0.06
-min_catenary_m: 500.0      # and a >= this whatever the span (a strung conductor)
+min_catenary_m: 500.0      # with a strung wire's catenary parameter a = H / (m g), whatever the
+max_catenary_m: 10000.0    # span: >= 6 % of an ACSR's strength, <= half a steel shield wire's
 tower_voxel_m: 0.3
 content: full              # paper: tower points + wires (Sec. III); full: + ground, trees, residue
 min_tower_point_height_m: 1.0  # paper: tower points this far above the ground (as the columns)

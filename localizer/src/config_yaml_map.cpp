@@ -62,12 +62,10 @@ MapBuildConfig LoadMapBuildConfig(config::Reader& r) {
     r.Optional("min_span_fraction", &c.min_span_fraction);
     r.Check(c.min_span_fraction >= 0.0 && c.min_span_fraction <= 1.0, "min_span_fraction",
             "in [0, 1]");
-    positive("min_sag_ratio", &c.min_sag_ratio);
-    r.Optional("max_sag_ratio", &c.max_sag_ratio);
-    r.Check(c.max_sag_ratio > c.min_sag_ratio && c.max_sag_ratio < 0.5, "max_sag_ratio",
-            "in (min_sag_ratio, 0.5)");
     r.Optional("min_catenary_m", &c.min_catenary_m);
     r.Check(c.min_catenary_m >= 0.0, "min_catenary_m", ">= 0");
+    r.Optional("max_catenary_m", &c.max_catenary_m);
+    r.Check(c.max_catenary_m > c.min_catenary_m, "max_catenary_m", "> min_catenary_m");
     positive("tower_voxel_m", &c.tower_voxel_m);
     std::string content = MapContentName(c.content);
     r.Optional("content", &content);

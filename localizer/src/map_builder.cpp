@@ -58,7 +58,7 @@ MapBuildResult BuildPriorMap(const std::vector<Eigen::Vector3f>& points, const M
     out.wire_index.assign(points.size(), -1);
     const ShapeOf shape_of(points, c);
     const std::vector<float> height = HeightAboveGround(points, shape_of, c);
-    const TowerMask mask(points, height, c);
+    const TowerMask mask(points, height, shape_of, c);
     const std::vector<TowerBox> boxes = mask.Boxes();
     std::vector<int> box_used(boxes.size(), -1);  // -> index into map.tower_boxes
     const std::vector<std::uint8_t> candidate = WireCandidates(points, height, mask, c);

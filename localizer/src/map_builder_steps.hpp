@@ -49,8 +49,10 @@ class LowestAround {
 /// ground.
 class TowerMask {
   public:
+    /// A column counts as structure by its points that are not wire-like (`shape_of`): stacked
+    /// conductors fill no column, however their heights fall on the bins.
     TowerMask(const std::vector<Eigen::Vector3f>& points, const std::vector<float>& height,
-              const MapBuildConfig& config);
+              const ShapeOf& shape_of, const MapBuildConfig& config);
     /// True inside a tower box, at most `height` (above ground) over the tower's top.
     bool Contains(float x, float y, float height) const;
     /// True when the straight XY segment a-b passes through a tower at `height`.

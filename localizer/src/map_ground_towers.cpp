@@ -71,7 +71,7 @@ float LowestAround::HeightOver(const Eigen::Vector3f& p) const {
 }
 
 TowerMask::TowerMask(const std::vector<Eigen::Vector3f>& points, const std::vector<float>& height,
-                     const MapBuildConfig& c) {
+                     const ShapeOf& shape_of, const MapBuildConfig& c) {
     // Where no ground was seen, a column stands on the lowest point around it (a tower's
     // lowest steel): the heights of towers whose base lies out of the sensor's reach.
     const LowestAround lowest(points, c.ground_cell_m);
@@ -95,8 +95,9 @@ TowerMask::TowerMask(const std::vector<Eigen::Vector3f>& points, const std::vect
         if (b.size() <= k) b.resize(k + 1, false);
         b[k] = true;
     }
-    std::map<Cell, float> filled;  // column -> top [m above ground]
-    for (const auto& [cell, b] : bins) {
+    // Occupied, not spanned, height: two stacked conductors sharing a column (2 bins each,
+    // 6 m apart) span 8 bins half full, and are no tower.
+    const auto fills = [&c](const std::vector<bool>& b, float* top) {
         int lo = -1, hi = -1, n = 0;
         for (int k = 0; k < int(b.size()); ++k) {
             if (!b[k]) continue;
@@ -104,11 +105,34 @@ TowerMask::TowerMask(const std::vector<Eigen::Vector3f>& points, const std::vect
             hi = k;
             ++n;
         }
-        // Occupied, not spanned, height: two stacked conductors sharing a column (2 bins
-        // each, 6 m apart) span 8 bins half full, and are no tower.
-        if (n * c.column_bin_m >= c.column_min_extent_m && n >= c.column_min_fill * (hi - lo + 1)) {
-            filled[cell] = float(1.0 + (hi + 1) * c.column_bin_m);
-        }
+        *top = float(1.0 + (hi + 1) * c.column_bin_m);
+        return n * c.column_bin_m >= c.column_min_extent_m && n >= c.column_min_fill * (hi - lo + 1);
+    };
+    std::map<Cell, float> filled;  // column -> top [m above ground]
+    for (const auto& [cell, b] : bins) {
+        float top = 0.0f;
+        if (fills(b, &top)) filled[cell] = top;
+    }
+    // The columns that fill, counted again without their wire-like points: three conductors
+    // stacked 4 m apart, each across a bin boundary, fill 6 of 10 bins, and are no tower
+    // either. Only these columns' points are classified (the PCA is the cost).
+    std::map<Cell, std::vector<bool>> structure;
+    for (const auto& [cell, top] : filled) structure[cell];
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const float h = column_height(i);
+        if (h < 1.0f) continue;
+        const auto it = structure.find(CellOf(points[i].x(), points[i].y(), c.column_cell_m));
+        if (it == structure.end()) continue;
+        const std::size_t k = std::size_t((h - 1.0f) / c.column_bin_m);
+        auto& b = it->second;
+        if (k < b.size() && b[k]) continue;  // bin already occupied by structure
+        if (shape_of(points[i]) == kWireLike) continue;
+        if (b.size() <= k) b.resize(k + 1, false);
+        b[k] = true;
+    }
+    for (const auto& [cell, b] : structure) {
+        float top = 0.0f;
+        if (!fills(b, &top)) filled.erase(cell);
     }
     // Connected groups of filled columns (8-neighbourhood), one box each.
     std::map<Cell, bool> seen;

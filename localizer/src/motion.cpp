@@ -27,31 +27,79 @@ MotionModel::MotionModel(const MotionConfig& config, const LocalizerInit& init)
       T_last_(init.T_map_lidar0),
       v_map_(init.v_map0),
       has_velocity_(init.v_map0.squaredNorm() > 0.0),
-      still_until_(init.t0 + (config.bias.static_init && init.still_s >= config.bias.min_still_s
-                                  ? init.still_s
-                                  : 0.0)),
-      aligned_(still_until_ <= init.t0),
+      // The start hold is found in the IMU data (a platform started at rest, by its known
+      // start velocity): still until the latest samples leave the hold's statistics.
+      detecting_(config.use_imu && config.bias.static_init && init.v_map0.norm() < 0.05),
+      still_until_(init.t0),
+      aligned_(!detecting_),
       init_t0_(init.t0),
       bias_(config.bias),
       R_map_imu0_(init.T_map_lidar0.rotation() * init.T_imu_lidar.rotation().transpose()) {}
 
+bool MotionModel::Moved(std::size_t window_begin) const {
+    // The trailing window's mean against the hold's before it, per axis, in units of the noise
+    // model's standard error of the difference; and the window's own spread.
+    const std::size_t nh = window_begin, n = still_samples_.size() - window_begin;
+    if (nh < 10 || n < 10) return false;
+    const double T = still_samples_.back().t - still_samples_[window_begin].t;
+    const double rate = (n - 1.0) / std::max(T, 1e-9);
+    const double sg = config_.bias.gyro_noise_density * std::sqrt(rate);
+    const double sa = config_.bias.accel_noise_density * std::sqrt(rate);
+    Eigen::Vector3d wg = Eigen::Vector3d::Zero(), wa = Eigen::Vector3d::Zero();
+    for (std::size_t i = window_begin; i < still_samples_.size(); ++i) {
+        wg += still_samples_[i].gyro, wa += still_samples_[i].accel;
+    }
+    wg /= double(n), wa /= double(n);
+    // 5 standard errors: the test runs at every sample on six axes, for as long as the hold
+    // lasts; at 5 sigma a still platform is taken for moving about once in 10^5 windows.
+    const double k = 5.0 * std::sqrt(1.0 / n + 1.0 / nh);
+    if (((wg - hold_gyro_sum_ / double(nh)).array().abs() > k * sg).any()) return true;
+    if (((wa - hold_accel_sum_ / double(nh)).array().abs() > k * sa).any()) return true;
+    const std::vector<ImuSample> window(still_samples_.begin() + window_begin, still_samples_.end());
+    const StaticAlignment w = AlignStatic(window, R_map_imu0_, config_.gravity_mps2, config_.bias);
+    return !w.ok;
+}
+
 ImuSample MotionModel::Unbiased(const ImuSample& s) {
-    if (!aligned_ && s.t <= still_until_) {
-        // In the hold: the running means (the estimate the hold's frames are predicted with).
+    if (detecting_) {
         still_samples_.push_back(s);
-        const StaticAlignment a =
-            AlignStatic(still_samples_, R_map_imu0_, config_.gravity_mps2, config_.bias);
-        if (a.samples >= 3) b_gyro_ = a.gyro_bias, b_accel_ = a.accel_bias;
-    } else if (!aligned_) {
-        aligned_ = true;
-        alignment_ = AlignStatic(still_samples_, R_map_imu0_, config_.gravity_mps2, config_.bias);
-        if (alignment_.ok) {
-            b_gyro_ = alignment_.gyro_bias, b_accel_ = alignment_.accel_bias;
-            bias_.Set(b_gyro_, alignment_.gyro_bias_cov);
-        } else {
-            b_gyro_.setZero(), b_accel_.setZero();  // it moved: the filter starts from its prior
+        // Samples older than the window join the hold.
+        while (window_begin_ < still_samples_.size() &&
+               still_samples_[window_begin_].t < s.t - kHoldWindow_s) {
+            hold_gyro_sum_ += still_samples_[window_begin_].gyro;
+            hold_accel_sum_ += still_samples_[window_begin_].accel;
+            ++window_begin_;
         }
-        still_samples_.clear();
+        if (!Moved(window_begin_)) {
+            // A hold once it lasts min_still_s (the start of a take-off looks still for a
+            // moment): held at zero velocity, predicted with the running means.
+            if (s.t - still_samples_.front().t < config_.bias.min_still_s) {
+                return {s.t, s.gyro - b_gyro_, s.accel - b_accel_};
+            }
+            still_until_ = s.t;
+            if (window_begin_ >= 3) {
+                b_gyro_ = hold_gyro_sum_ / double(window_begin_);
+                b_accel_ = hold_accel_sum_ / double(window_begin_) -
+                           R_map_imu0_.transpose() * Eigen::Vector3d(0.0, 0.0, config_.gravity_mps2);
+            }
+        } else {
+            // It moved within the window: the hold is what came before.
+            detecting_ = false;
+            aligned_ = true;
+            const std::vector<ImuSample> hold(still_samples_.begin(),
+                                              still_samples_.begin() + window_begin_);
+            alignment_ = AlignStatic(hold, R_map_imu0_, config_.gravity_mps2, config_.bias);
+            alignment_.ok = alignment_.ok && alignment_.duration_s >= config_.bias.min_still_s;
+            if (alignment_.ok) {
+                b_gyro_ = alignment_.gyro_bias, b_accel_ = alignment_.accel_bias;
+                bias_.Set(b_gyro_, alignment_.gyro_bias_cov);
+                still_until_ = hold.back().t;
+            } else {
+                b_gyro_.setZero(), b_accel_.setZero();  // too short: the filter's prior
+                still_until_ = init_t0_;
+            }
+            still_samples_.clear();
+        }
     }
     return {s.t, s.gyro - b_gyro_, s.accel - b_accel_};
 }

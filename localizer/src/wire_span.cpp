@@ -58,10 +58,10 @@ std::pair<int, int> SpannedTowers(const WireModel& w, const std::vector<TowerBox
     const double alpha2 = w.coefficients.size() > 2 ? w.coefficients[2] : 0.0;
     if (!(alpha2 > 0.0)) return {-1, -1};
     const double a = length * length / (8.0 * alpha2);
-    // Level-span sag s = L^2 / (8 a): a in [span / (8 s_max), span / (8 s_min)]; with one tower
-    // the span is only bounded below, and so is a.
-    if (a < c.min_catenary_m || a < span / (8.0 * c.max_sag_ratio)) return {-1, -1};
-    if (ia >= 0 && ib >= 0 && a > span / (8.0 * c.min_sag_ratio)) return {-1, -1};
+    // The tension a strung wire can have bounds a, whatever the span (its sag L^2 / (8 a) grows
+    // with the square of the span): a short fit may curve too little to bound it above.
+    if (a < c.min_catenary_m) return {-1, -1};
+    if (ia >= 0 && ib >= 0 && a > c.max_catenary_m) return {-1, -1};
     return {ia, ib};
 }
 

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -132,6 +133,71 @@ TEST(MotionModelGyroBias, YawFitsEstimateTheVerticalComponent) {
     EXPECT_LT(std::abs(est.z() - b.z()), 0.02 * kDeg);
     EXPECT_LT(std::abs(est.z() - b.z()), 4.0 * std::sqrt(P(2, 2)));
     EXPECT_GT(P(0, 0), 10.0 * P(2, 2));  // the level axes stay (nearly) unobserved
+}
+
+}  // namespace
+}  // namespace spanbench::localizer
+
+namespace spanbench::localizer {
+namespace {
+
+// IMU samples at 200 Hz with the noise model's white noise and a constant bias: at rest for
+// `hold_s`, then a minimum-jerk ramp along x (10 m/s over 10 s: the flights' take-off).
+std::vector<ImuSample> HoldThenRamp(double hold_s, double seconds, const ImuBiasConfig& c,
+                                    const Eigen::Vector3d& gyro_bias,
+                                    const Eigen::Vector3d& accel_bias) {
+    std::mt19937_64 rng(7);
+    std::normal_distribution<double> n(0.0, 1.0);
+    const double rate = 200.0, sg = c.gyro_noise_density * std::sqrt(rate),
+                 sa = c.accel_noise_density * std::sqrt(rate);
+    std::vector<ImuSample> out;
+    for (int k = 0; k < seconds * rate; ++k) {
+        const double t = k / rate, u = std::clamp((t - hold_s) / 10.0, 0.0, 1.0);
+        const double ax = 10.0 / 10.0 * (30 * u * u - 60 * u * u * u + 30 * u * u * u * u);
+        out.push_back({t, gyro_bias + sg * Eigen::Vector3d(n(rng), n(rng), n(rng)),
+                       Eigen::Vector3d(ax, 0.0, 9.80665) + accel_bias +
+                           sa * Eigen::Vector3d(n(rng), n(rng), n(rng))});
+    }
+    return out;
+}
+
+// The hold is found in the IMU data: it ends where the ramp begins (within the 0.25 s window
+// and the ramp's first detectable accelerations), and its alignment recovers the biases.
+TEST(StartHoldDetection, FindsTheHoldAndAlignsOverIt) {
+    MotionConfig c;
+    const Eigen::Vector3d bg(0.002, -0.003, 0.0035), ba(0.05, -0.02, 0.03);
+    for (double hold : {2.0, 5.0}) {
+        MotionModel m(c, LocalizerInit{});
+        m.AddImu(HoldThenRamp(hold, hold + 4.0, c.bias, bg, ba));
+        const StaticAlignment& a = m.alignment();
+        ASSERT_TRUE(a.ok) << hold;
+        EXPECT_GT(a.duration_s, hold - 0.3) << hold;
+        EXPECT_LE(a.duration_s, hold + 0.5) << hold;
+        EXPECT_LT((a.gyro_bias - bg).norm(), 1e-3) << hold;
+        EXPECT_LT((a.accel_bias - ba).norm(), 0.02) << hold;
+    }
+    // A minute at rest is never taken for motion: still in the hold, on its running means.
+    MotionModel still(c, LocalizerInit{});
+    still.AddImu(HoldThenRamp(100.0, 60.0, c.bias, bg, ba));
+    EXPECT_EQ(still.alignment().samples, 0);
+    EXPECT_LT((still.gyro_bias() - bg).norm(), 2e-4);
+}
+
+// No hold: a start in motion (a known start velocity) or a hold shorter than min_still_s gives
+// no alignment, and the biases stay the filter's prior.
+TEST(StartHoldDetection, NoHoldNoAlignment) {
+    MotionConfig c;
+    const Eigen::Vector3d bg(0.002, -0.003, 0.0035), ba(0.05, -0.02, 0.03);
+    LocalizerInit moving;
+    moving.v_map0 = Eigen::Vector3d(5.0, 0.0, 0.0);
+    MotionModel in_motion(c, moving);
+    in_motion.AddImu(HoldThenRamp(3.0, 6.0, c.bias, bg, ba));
+    EXPECT_FALSE(in_motion.alignment().ok);
+    EXPECT_EQ(in_motion.alignment().samples, 0);
+    MotionModel short_hold(c, LocalizerInit{});
+    short_hold.AddImu(HoldThenRamp(0.5, 4.0, c.bias, bg, ba));
+    EXPECT_FALSE(short_hold.alignment().ok);
+    EXPECT_EQ(short_hold.gyro_bias(), Eigen::Vector3d::Zero());
 }
 
 }  // namespace

@@ -23,7 +23,10 @@
 # occupied (not spanned) height, touching boxes merged, and the paper cloud's ground test also
 # local (the lattice-tower map fix, localizer/README.md): this map's separation precision
 # 0.974 -> 0.935, a wire of 72 B; ndt ATE 0.0392/0.0449 -> 0.0392/0.0452 m, gicp 0.133/0.103 ->
-# 0.129/0.130 m; csm, imu_csm and secant did not move. A change that moves a number must say so
+# 0.129/0.130 m; csm, imu_csm and secant did not move. Tower columns are counted without their
+# wire-like points (stacked conductors fill no column): the map's tower boxes moved, its wires
+# did not; ndt ATE 0.0392/0.0452 -> 0.0392/0.0452 m (5th digit), gicp 0.129/0.130 ->
+# 0.127/0.095 m; csm, imu_csm and secant did not move. A change that moves a number must say so
 # here.
 name: tiny
 # The ideal pipeline's regression: ideal conditions and per-frame map noise, named explicitly.

@@ -44,14 +44,7 @@ localizer::LocalizerInit LocalizerInitOf(const sim::FlightRecord& record) {
         init.v_map0 = (gt[1].T.translation() - gt[0].T.translation()) / (gt[1].t - gt[0].t);
     }
     init.T_imu_lidar = record.T_body_imu.inverse() * record.T_body_lidar;
-    // The start hold: how long the dense ground truth stays exactly at the start pose.
-    const auto& dense = record.trajectory;
-    for (std::size_t i = 1; i < dense.size(); ++i) {
-        const Eigen::Isometry3d d = dense.front().T.inverse() * dense[i].T;
-        if (d.translation().norm() > 1e-9 || Eigen::AngleAxisd(d.linear()).angle() > 1e-9) break;
-        init.still_s = dense[i].t - dense.front().t;
-    }
-    return init;
+    return init;  // a start hold is for the methods to find in the IMU data
 }
 
 }  // namespace spanbench::loop

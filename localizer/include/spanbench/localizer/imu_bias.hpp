@@ -13,7 +13,9 @@ namespace spanbench::localizer {
 
 /// Defaults: the ADIS16448's Kalibr densities (configs/imus/adis16448.yaml).
 struct ImuBiasConfig {
-    bool static_init = true;   ///< align over LocalizerInit::still_s when it is long enough
+    /// Align over a start hold found in the IMU data (a platform started at rest stays still
+    /// until a 0.25 s window's mean or spread leaves the hold's) when it is long enough.
+    bool static_init = true;
     double min_still_s = 1.0;  ///< shorter holds are not used
     /// Alignment refused when a gyro or accel axis's sample spread exceeds this multiple of the
     /// noise model's (the platform moved).

@@ -43,9 +43,12 @@ struct MapBuildConfig {
     // A conductor hangs from tower to tower (wire_span.cpp).
     double tower_reach_m = 15.0;     ///< cross-arm reach: wire line to tower footprint
     double min_span_fraction = 0.5;  ///< of the tower-to-tower distance the fit must cover
-    double min_sag_ratio = 0.01;     ///< plausible sag / span: a in span / (8 [max, min])
-    double max_sag_ratio = 0.06;
-    double min_catenary_m = 500.0;  ///< a = H / (m g) of a strung conductor, whatever the span
+    /// The catenary parameter a = H / (m g) of a strung wire, whatever the span: a conductor
+    /// at high temperature still keeps some 6 % of its strength as tension (a >= 500 m for an
+    /// ACSR, whose breaking length RTS / (m g) is 7-9 km); no wire is strung above half its
+    /// strength, and the longest breaking length strung is a steel shield wire's (about 19 km).
+    double min_catenary_m = 500.0;
+    double max_catenary_m = 10000.0;
     double tower_voxel_m = 0.3;     ///< voxel of the stored cloud
     MapContent content = MapContent::kFull;
     double min_tower_point_height_m = 1.0;  ///< paper: tower points above the ground only

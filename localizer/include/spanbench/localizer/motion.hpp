@@ -84,6 +84,9 @@ class MotionModel {
     bool Covers(double t_a, double t_b) const;
     /// Running means during the start hold, the alignment at its end; the sample corrected.
     ImuSample Unbiased(const ImuSample& s);
+    /// True when the samples from `window_begin` on are not at rest like the ones before.
+    bool Moved(std::size_t window_begin) const;
+    static constexpr double kHoldWindow_s = 0.25;  ///< motion is looked for over this window
 
     struct Anchor {
         double t;
@@ -101,8 +104,11 @@ class MotionModel {
     Eigen::Vector3d w_lidar_ = Eigen::Vector3d::Zero();  ///< [rad/s], lidar frame
     Eigen::Vector3d a_lin_ = Eigen::Vector3d::Zero();    ///< dv/dt of the last Correct [m/s^2]
     bool has_velocity_;
+    bool detecting_;      ///< in a start hold, as far as the IMU tells
     double still_until_;  ///< end of the start hold (t0 without one)
     std::vector<ImuSample> still_samples_;
+    std::size_t window_begin_ = 0;  ///< still_samples_ before it are the hold, after it the window
+    Eigen::Vector3d hold_gyro_sum_ = Eigen::Vector3d::Zero(), hold_accel_sum_ = Eigen::Vector3d::Zero();
     StaticAlignment alignment_;
     bool aligned_ = false;
     double init_t0_;

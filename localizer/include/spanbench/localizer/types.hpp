@@ -54,9 +54,8 @@ struct LocalizerInit {
     double t0 = 0.0;                                   ///< [s]
     Eigen::Vector3d v_map0 = Eigen::Vector3d::Zero();  ///< start velocity [m/s], for deskewing
     Eigen::Isometry3d T_imu_lidar = Eigen::Isometry3d::Identity();  ///< extrinsic
-    /// The platform is held still from t0 for this long (the start hold): the IMU-aided
-    /// predictions align the IMU over it (static alignment) and hold the velocity at zero.
-    double still_s = 0.0;
+    // A start hold is not given: the IMU-aided predictions find it in the IMU data when the
+    // start velocity is zero (motion.hpp), align the IMU over it and hold the velocity at zero.
 };
 
 }  // namespace spanbench::localizer
