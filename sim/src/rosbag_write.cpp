@@ -213,10 +213,7 @@ void WriteAll(rosbag::Bag& bag, const FlightReader& flight) {
 void ExportRosbag(const FlightReader& flight, const std::string& bag_path) {
     namespace fs = std::filesystem;
     std::error_code ec;
-    if (fs::is_directory(bag_path, ec)) {
-        throw io::WriteError("cannot write " + bag_path + ": is a directory");
-    }
-    const std::string tmp = bag_path + ".tmp-" + std::to_string(::getpid());
+    const std::string tmp = io::FileStage(bag_path);
     try {
         rosbag::Bag bag;
         bag.open(tmp, rosbag::bagmode::Write);
@@ -229,11 +226,7 @@ void ExportRosbag(const FlightReader& flight, const std::string& bag_path) {
         fs::remove(tmp, ec);
         throw;
     }
-    fs::rename(tmp, bag_path, ec);
-    if (ec) {
-        fs::remove(tmp, ec);
-        throw io::WriteError("cannot write " + bag_path + ": " + ec.message());
-    }
+    io::CommitFileStage(tmp, bag_path);
 }
 
 }  // namespace spanbench::sim

@@ -1,8 +1,12 @@
 // The strict data readers in process, also under ASan/UBSan: truncated, lying, empty, text and
 // directory PCDs, TUM, imu.csv, map.yaml + towers.pcd and world.yaml + world.ply are
 // io::DataError or config::ConfigError naming the file, never a crash or an allocation the
-// file cannot back; StagedDir and checked writes keep finished outputs.
+// file cannot back; StagedDir and checked writes keep finished outputs and never replace a
+// device, a FIFO, a symbolic link or an input, and remove the stages of killed processes.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstring>
@@ -180,7 +184,134 @@ TEST_F(DataReaders, WritesToAFullDeviceFailNamingThePath) {
     } catch (const io::WriteError& e) {
         EXPECT_NE(std::string(e.what()).find("/dev/full"), std::string::npos) << e.what();
     }
-    EXPECT_TRUE(fs::is_character_file("/dev/full"));  // written in place, never renamed over
+    EXPECT_TRUE(fs::is_character_file("/dev/full"));  // refused, never renamed over
+}
+
+// The message of the WriteError `f` throws ("" when it does not throw one).
+template <class F>
+std::string WriteErrorOf(F&& f) {
+    try {
+        f();
+    } catch (const io::WriteError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST_F(DataReaders, OutputsNeverReplaceOrWriteThroughAFifoOrASymlink) {
+    // A FIFO: once written in place (blocking without a reader), or renamed over.
+    ASSERT_EQ(::mkfifo(P("fifo").c_str(), 0600), 0);
+    const std::string fifo =
+        WriteErrorOf([&] { io::WriteTextAtomically(P("fifo"), "x\n"); });
+    EXPECT_NE(fifo.find(P("fifo") + ": is a FIFO"), std::string::npos) << fifo;
+    EXPECT_TRUE(fs::is_fifo(P("fifo")));
+    EXPECT_NE(WriteErrorOf([&] { io::StagedDir s(P("fifo"), "meta.yaml"); }).find("is a FIFO"),
+              std::string::npos);
+    EXPECT_TRUE(fs::is_fifo(P("fifo")));
+    // A symbolic link, to a file and to an output folder: neither the link nor its target is
+    // replaced.
+    Put("target.txt", "keep\n");
+    fs::create_symlink(P("target.txt"), P("link.txt"));
+    const std::string link =
+        WriteErrorOf([&] { io::WriteTextAtomically(P("link.txt"), "new\n"); });
+    EXPECT_NE(link.find(P("link.txt") + ": is a symbolic link"), std::string::npos) << link;
+    EXPECT_TRUE(fs::is_symlink(P("link.txt")));
+    EXPECT_EQ(Get(P("target.txt")), "keep\n");
+    fs::create_directories(dir_ / "real");
+    Put("real/meta.yaml", "old\n");
+    fs::create_directory_symlink(dir_ / "real", dir_ / "linked");
+    EXPECT_NE(WriteErrorOf([&] {
+                  io::StagedDir s(P("linked"), "meta.yaml");
+                  s.Commit();
+              }).find("is a symbolic link"),
+              std::string::npos);
+    EXPECT_TRUE(fs::is_symlink(P("linked")));
+    EXPECT_EQ(Get(P("real/meta.yaml")), "old\n");
+    // A regular file is still replaced, and a new one written.
+    Put("plain.txt", "old\n");
+    io::WriteTextAtomically(P("plain.txt"), "new\n");
+    io::WriteTextAtomically(P("fresh.txt"), "new\n");
+    EXPECT_EQ(Get(P("plain.txt")), "new\n");
+    EXPECT_EQ(Get(P("fresh.txt")), "new\n");
+}
+
+TEST_F(DataReaders, ADeviceNodeIsNeverReplaced) {
+    if (::geteuid() != 0) {
+        GTEST_SKIP() << "not root: mknod cannot make a device node here (the /dev/full check "
+                        "above still runs)";
+    }
+    // A copy of /dev/null's node (1, 3) in the scratch folder: as root, the old rename turned
+    // such a node into a regular file.
+    ASSERT_EQ(::mknod(P("null").c_str(), S_IFCHR | 0600, makedev(1, 3)), 0) << std::strerror(errno);
+    const std::string e = WriteErrorOf([&] { io::WriteTextAtomically(P("null"), "x\n"); });
+    EXPECT_NE(e.find(P("null") + ": is a device"), std::string::npos) << e;
+    EXPECT_TRUE(fs::is_character_file(P("null")));
+    EXPECT_NE(WriteErrorOf([&] { io::StagedDir s(P("null"), "meta.yaml"); }).find("is a device"),
+              std::string::npos);
+    EXPECT_TRUE(fs::is_character_file(P("null")));
+    for (const auto& entry : fs::directory_iterator(dir_)) {  // no stage left beside it
+        EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos);
+    }
+}
+
+TEST_F(DataReaders, StagesOfDeadProcessesAreRemovedAtTheNextStart) {
+    // A process id that no longer runs: a child that has exited and been reaped.
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) ::_exit(0);
+    ASSERT_EQ(::waitpid(child, nullptr, 0), child);
+    const std::string dead = std::to_string(child), live = std::to_string(::getppid());
+    fs::create_directories(dir_ / (".out.partial-" + dead) / "scans");
+    Put(".out.partial-" + dead + "/scans/000000.pcd", "junk");
+    fs::create_directories(dir_ / (".out.partial-" + live));  // its process still runs
+    fs::create_directories(dir_ / (".other.partial-" + dead));  // another output's
+    Put("est.tum.tmp-" + dead, "junk");
+    Put("est.tum.tmp-" + live, "junk");
+    Put("clip.avi.tmp-" + dead + ".avi", "junk");
+    {
+        io::StagedDir stage(P("out"), "meta.yaml");
+        std::ofstream(stage.path() + "/meta.yaml") << "new\n";
+        stage.Commit();
+    }
+    io::WriteTextAtomically(P("est.tum"), "new\n");
+    EXPECT_EQ(io::FileStage(P("clip.avi"), ".avi"), P("clip.avi") + ".tmp-" +
+                                                        std::to_string(::getpid()) + ".avi");
+    EXPECT_FALSE(fs::exists(dir_ / (".out.partial-" + dead)));
+    EXPECT_TRUE(fs::exists(dir_ / (".out.partial-" + live)));
+    EXPECT_TRUE(fs::exists(dir_ / (".other.partial-" + dead)));
+    EXPECT_FALSE(fs::exists(P("est.tum.tmp-" + dead)));
+    EXPECT_TRUE(fs::exists(P("est.tum.tmp-" + live)));
+    EXPECT_FALSE(fs::exists(P("clip.avi.tmp-" + dead + ".avi")));
+    EXPECT_EQ(Get(P("out/meta.yaml")), "new\n");
+    EXPECT_EQ(Get(P("est.tum")), "new\n");
+}
+
+TEST_F(DataReaders, AnOutputNeverReplacesAnInputOfTheSameCommand) {
+    fs::create_directories(dir_ / "flight" / "scans");
+    Put("flight/groundtruth.tum", "gt\n");
+    const std::string flight = P("flight");
+    auto refused = [&](const std::string& out, const std::string& input) {
+        return DataErrorOf([&] { io::RequireNotInput(out, input, "--flight"); });
+    };
+    const std::string gt = refused(flight + "/groundtruth.tum", flight);
+    EXPECT_NE(gt.find(flight + "/groundtruth.tum: is a file of the input --flight " + flight),
+              std::string::npos)
+        << gt;
+    EXPECT_NE(refused(flight + "/../flight/./groundtruth.tum", flight).find("is a file of"),
+              std::string::npos);
+    EXPECT_NE(refused(flight, flight + "/").find(": is the input"), std::string::npos);
+    EXPECT_NE(refused(P(""), flight).find(": holds the input"), std::string::npos);
+    EXPECT_NE(refused(flight + "/groundtruth.tum", flight + "/groundtruth.tum").find("is the"),
+              std::string::npos);
+    fs::create_directory_symlink(dir_ / "flight", dir_ / "alias");  // the same folder
+    EXPECT_NE(refused(P("alias/groundtruth.tum"), flight).find("is a file of"),
+              std::string::npos);
+    // New files beside or inside an input, and sub-folders (their own outputs), are fine.
+    EXPECT_EQ(refused(flight + "/flight.bag", flight), "");
+    EXPECT_EQ(refused(flight + "/scans", flight), "");
+    EXPECT_EQ(refused(P("flight.bag"), flight), "");
+    EXPECT_EQ(refused(P("flight2"), flight), "");
+    EXPECT_EQ(Get(P("flight/groundtruth.tum")), "gt\n");
 }
 
 localizer::PriorMap SomeMap() {

@@ -7,6 +7,8 @@
 #include <opencv2/videoio.hpp>
 #include <stdexcept>
 
+#include "spanbench/common/atomic_file.hpp"
+
 namespace spanbench::render {
 
 struct VideoFile::Impl {
@@ -18,11 +20,13 @@ struct VideoFile::Impl {
 VideoFile::VideoFile(const std::string& path, double fps, int width_px, int height_px)
     : impl_(std::make_unique<Impl>()) {
     impl_->path = path;
-    impl_->tmp = path + ".tmp-" + std::to_string(::getpid()) + ".avi";
+    impl_->tmp = io::FileStage(path, ".avi");  // OpenCV picks the container by extension
     impl_->size = cv::Size(width_px, height_px);
     impl_->writer.open(impl_->tmp, cv::CAP_OPENCV_MJPEG,
                        cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps, impl_->size, true);
-    if (!impl_->writer.isOpened()) throw std::runtime_error("cannot write video " + path);
+    if (!impl_->writer.isOpened()) {
+        throw io::WriteError("cannot write " + path + ": the video writer does not open it");
+    }
 }
 
 VideoFile::~VideoFile() {
@@ -45,7 +49,7 @@ void VideoFile::Write(const Image& image) {
 
 void VideoFile::Close() {
     impl_->writer.release();
-    std::filesystem::rename(impl_->tmp, impl_->path);
+    io::CommitFileStage(impl_->tmp, impl_->path);
     impl_.reset();
 }
 

@@ -1,11 +1,13 @@
-// Safe file output. WriteAtomically writes "<path>.tmp-<pid>" and renames it over <path>, so a
-// reader never sees a half-written file; every write is checked (a full disk is a WriteError
-// naming the path). StagedDir builds an output directory in a hidden sibling and swaps it into
-// place only when complete, so a failed or interrupted re-run leaves a finished output as it
-// was.
+// Safe file output. WriteAtomically writes "<path>.tmp-<pid>" beside <path> and renames it into
+// place, so a reader never sees a half-written file; every write is checked (a full disk is a
+// WriteError naming the path). StagedDir builds an output directory in a hidden sibling and
+// swaps it into place only when complete, so a failed or interrupted re-run leaves a finished
+// output as it was. Neither ever replaces a device, a FIFO or a symbolic link (nor writes
+// through one), and each removes the stages a killed earlier process left beside the output.
 #pragma once
 
 #include <fcntl.h>
+#include <signal.h>
 #include <stdio.h>
 #include <unistd.h>
 
@@ -22,7 +24,8 @@
 
 namespace spanbench::io {
 
-/// An output that could not be written (full disk, no permission): the CLI exits 1 with it.
+/// An output that could not be written (full disk, no permission, a device, FIFO or symbolic
+/// link where the output would go): the CLI exits 3 with it. The message names the path.
 class WriteError : public std::runtime_error {
   public:
     using std::runtime_error::runtime_error;
@@ -30,18 +33,150 @@ class WriteError : public std::runtime_error {
 
 namespace detail {
 inline std::string Errno() { return errno ? std::strerror(errno) : "write failed"; }
+
+/// Why `path` must not be replaced by an output (empty: it may). Not followed: a symbolic link
+/// is refused as such, whatever it points to.
+inline std::string NotReplaceable(const std::filesystem::path& path, bool want_directory) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::file_status st = fs::symlink_status(path, ec);
+    if (ec || !fs::exists(st)) return "";
+    if (fs::is_symlink(st)) return "is a symbolic link; refusing to write through or replace it";
+    if (fs::is_character_file(st) || fs::is_block_file(st)) {
+        return "is a device; refusing to write to or replace it";
+    }
+    if (fs::is_fifo(st)) return "is a FIFO; refusing to write to or replace it";
+    if (fs::is_socket(st)) return "is a socket; refusing to replace it";
+    if (!want_directory && fs::is_directory(st)) return "is a directory";
+    return "";
+}
+
+/// The process id a stage name "<prefix><pid>[.anything]" carries, or -1.
+inline long StagePid(const std::string& name, const std::string& prefix) {
+    if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) return -1;
+    std::size_t i = prefix.size();
+    long pid = 0;
+    for (; i < name.size() && name[i] >= '0' && name[i] <= '9'; ++i) {
+        if (pid > 1L << 40) return -1;
+        pid = pid * 10 + (name[i] - '0');
+    }
+    if (i == prefix.size() || (i < name.size() && name[i] != '.')) return -1;
+    return pid;
+}
+
+/// Whether process `pid` still runs (EPERM: it does, as another user's).
+inline bool ProcessAlive(long pid) {
+    if (pid <= 0) return false;
+    if (pid == static_cast<long>(::getpid())) return true;
+    return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
+}
+
+/// Removes the stages "<prefix><pid>..." in `dir` that a process no longer running left (a
+/// killed earlier run of the same output); a live process's stage is left alone.
+inline void RemoveStaleStages(const std::filesystem::path& dir, const std::string& prefix) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::directory_iterator it(dir.empty() ? fs::path(".") : dir, ec), end;
+    std::vector<fs::path> stale;
+    for (; !ec && it != end; it.increment(ec)) {
+        const long pid = StagePid(it->path().filename().string(), prefix);
+        if (pid > 0 && !ProcessAlive(pid)) stale.push_back(it->path());
+    }
+    for (const fs::path& p : stale) fs::remove_all(p, ec);
+}
+
+/// rename(2) that never replaces anything but what `may_replace` allows: onto a path that does
+/// not exist (RENAME_NOREPLACE, so nothing appearing meanwhile is replaced), or onto a regular
+/// file or directory. Returns an error text, empty on success.
+inline std::string RenameInto(const std::filesystem::path& from, const std::filesystem::path& to,
+                              bool want_directory) {
+    for (int attempt = 0; attempt < 2; ++attempt) {
+        const std::string why = NotReplaceable(to, want_directory);
+        if (!why.empty()) return why;
+        std::error_code ec;
+        if (!std::filesystem::exists(std::filesystem::symlink_status(to, ec))) {
+            if (::renameat2(AT_FDCWD, from.c_str(), AT_FDCWD, to.c_str(), RENAME_NOREPLACE) == 0) {
+                return "";
+            }
+            if (errno == EEXIST) continue;  // appeared meanwhile: check it again
+            if (errno != EINVAL && errno != ENOSYS) return Errno();
+        }
+        if (::rename(from.c_str(), to.c_str()) == 0) return "";
+        return Errno();
+    }
+    return "appeared while it was written";
+}
 }  // namespace detail
 
-/// Calls `write(stream)` on a temporary file and renames it to `path` when it succeeded. A
-/// `path` that is a device or FIFO (/dev/null, /dev/full) is written in place, still checked.
+/// Throws WriteError when `path` cannot receive a file output: a directory, a device, a FIFO,
+/// a socket or a symbolic link. Nothing there, or a regular file, is fine.
+inline void RequireFileOutput(const std::string& path) {
+    const std::string why = detail::NotReplaceable(path, false);
+    if (!why.empty()) throw WriteError("cannot write " + path + ": " + why);
+}
+
+/// Throws DataError when an output at `out` would replace the input `input` of the same
+/// command, an existing file inside it, or a folder that holds it (`export --out
+/// FLIGHT/groundtruth.tum`, `localize --flight OUT/flight --out OUT`). `option` names the input
+/// in the message ("--flight").
+inline void RequireNotInput(const std::string& out, const std::string& input,
+                            const std::string& option) {
+    namespace fs = std::filesystem;
+    if (out.empty() || input.empty()) return;
+    std::error_code ec;
+    const fs::path o = fs::weakly_canonical(fs::absolute(out, ec), ec);
+    if (ec) return;
+    const fs::path i = fs::weakly_canonical(fs::absolute(input, ec), ec);
+    if (ec) return;
+    auto inside = [](const fs::path& a, const fs::path& b) {  // a within b (or equal)
+        auto ia = a.begin(), ib = b.begin();
+        for (; ib != b.end() && !ib->empty(); ++ia, ++ib) {
+            if (ia == a.end() || *ia != *ib) return false;
+        }
+        return true;
+    };
+    std::string how;
+    if (o == i) {
+        how = "is";
+    } else if (inside(o, i) && fs::is_regular_file(fs::symlink_status(out, ec))) {
+        how = "is a file of";
+    } else if (inside(i, o)) {
+        how = "holds";
+    }
+    if (how.empty()) return;
+    throw DataError(out, 0,
+                    how + " the input " + option + " " + input +
+                        " of this command; refusing to replace an input");
+}
+
+/// The stage of a file output: "<path>.tmp-<pid>" (`suffix` appended, e.g. ".avi" for a writer
+/// that picks its format by extension), after RequireFileOutput and with stale stages of the
+/// same path removed.
+inline std::string FileStage(const std::string& path, const std::string& suffix = "") {
+    namespace fs = std::filesystem;
+    RequireFileOutput(path);
+    const fs::path p(path);
+    detail::RemoveStaleStages(p.parent_path(), p.filename().string() + ".tmp-");
+    return path + ".tmp-" + std::to_string(::getpid()) + suffix;
+}
+
+/// Moves a complete stage from FileStage into place (see detail::RenameInto); removes the stage
+/// and throws WriteError when it cannot.
+inline void CommitFileStage(const std::string& stage, const std::string& path) {
+    const std::string why = detail::RenameInto(stage, path, false);
+    if (why.empty()) return;
+    std::error_code ec;
+    std::filesystem::remove(stage, ec);
+    throw WriteError("cannot write " + path + ": " + why);
+}
+
+/// Calls `write(stream)` on a stage beside `path` and moves it into place when it succeeded.
+/// A `path` that is a device, FIFO or symbolic link is refused (WriteError), never written.
 inline void WriteAtomically(const std::string& path,
                             const std::function<void(std::ostream&)>& write, bool binary = false) {
     namespace fs = std::filesystem;
     std::error_code ec;
-    const fs::file_status st = fs::status(path, ec);
-    if (fs::is_directory(st)) throw WriteError("cannot write " + path + ": is a directory");
-    const bool in_place = fs::exists(st) && !fs::is_regular_file(st);
-    const std::string tmp = in_place ? path : path + ".tmp-" + std::to_string(::getpid());
+    const std::string tmp = FileStage(path);
     const auto mode = binary ? std::ios::binary | std::ios::out : std::ios::out;
     errno = 0;
     std::ofstream out(tmp, mode);
@@ -55,19 +190,14 @@ inline void WriteAtomically(const std::string& path,
         if (failure.empty() && out.fail()) failure = detail::Errno();
     } catch (...) {
         out.close();
-        if (!in_place) fs::remove(tmp, ec);
+        fs::remove(tmp, ec);
         throw;
     }
     if (!failure.empty()) {
-        if (!in_place) fs::remove(tmp, ec);
+        fs::remove(tmp, ec);
         throw WriteError("cannot write " + path + ": " + failure);
     }
-    if (in_place) return;
-    fs::rename(tmp, path, ec);
-    if (ec) {
-        fs::remove(tmp, ec);
-        throw WriteError("cannot write " + path + ": rename failed");
-    }
+    CommitFileStage(tmp, path);
 }
 
 inline void WriteTextAtomically(const std::string& path, const std::string& text) {
@@ -78,7 +208,8 @@ inline void WriteTextAtomically(const std::string& path, const std::string& text
 /// final name by Commit(). Destroyed uncommitted (an error), it removes the sibling and leaves
 /// any earlier output untouched. An existing `final_dir` is replaced only when it is empty or
 /// holds `marker` (the file that makes it an output of this kind); anything else is refused so
-/// a mistyped --out never deletes a user's directory.
+/// a mistyped --out never deletes a user's directory, and a device, FIFO or symbolic link is a
+/// WriteError. Stages that killed earlier processes left for the same output are removed.
 class StagedDir {
   public:
     /// `keep` copies the existing output's files into the stage first (outputs that collect
@@ -88,6 +219,8 @@ class StagedDir {
         namespace fs = std::filesystem;
         if (final_.filename().empty()) final_ = final_.parent_path();
         std::error_code ec;
+        const std::string why = detail::NotReplaceable(final_, true);
+        if (!why.empty()) throw WriteError("cannot write " + final_.string() + ": " + why);
         if (fs::exists(final_, ec)) {
             if (!fs::is_directory(final_, ec)) {
                 throw DataError(final_.string(), 0, "exists and is not a directory");
@@ -100,8 +233,9 @@ class StagedDir {
         }
         const fs::path parent = final_.has_parent_path() ? final_.parent_path() : fs::path(".");
         fs::create_directories(parent, ec);
-        stage_ =
-            parent / ("." + final_.filename().string() + ".partial-" + std::to_string(::getpid()));
+        const std::string prefix = "." + final_.filename().string() + ".partial-";
+        detail::RemoveStaleStages(parent, prefix);
+        stage_ = parent / (prefix + std::to_string(::getpid()));
         fs::remove_all(stage_, ec);
         if (!fs::create_directories(stage_, ec)) {
             throw WriteError("cannot create " + stage_.string() + ": " + ec.message());
@@ -123,11 +257,18 @@ class StagedDir {
     const std::filesystem::path& final_path() const { return final_; }
 
     /// Swaps the stage into place (atomically when the kernel can), then removes the old one.
+    /// What appeared at the final path meanwhile is checked again, never blindly replaced.
     void Commit() {
         namespace fs = std::filesystem;
         std::error_code ec;
-        if (!fs::exists(final_, ec)) {
-            fs::rename(stage_, final_, ec);
+        const std::string why = detail::NotReplaceable(final_, true);
+        if (!why.empty()) throw WriteError("cannot write " + final_.string() + ": " + why);
+        if (!fs::exists(fs::symlink_status(final_, ec))) {
+            const std::string failed = detail::RenameInto(stage_, final_, true);
+            if (!failed.empty()) {
+                throw WriteError("cannot move " + stage_.string() + " to " + final_.string() +
+                                 ": " + failed);
+            }
         } else if (::renameat2(AT_FDCWD, stage_.c_str(), AT_FDCWD, final_.c_str(),
                                RENAME_EXCHANGE) == 0) {
             // stage_ now holds the old output.
@@ -135,10 +276,9 @@ class StagedDir {
             const fs::path old = stage_.string() + ".old";
             fs::rename(final_, old, ec);
             if (!ec) fs::rename(stage_, final_, ec);
-            if (!ec) fs::remove_all(old, ec);
-            ec.clear();
+            if (ec) throw WriteError("cannot move " + stage_.string() + " to " + final_.string());
+            fs::remove_all(old, ec);
         }
-        if (ec) throw WriteError("cannot move " + stage_.string() + " to " + final_.string());
         committed_ = true;
         fs::remove_all(stage_, ec);
     }
