@@ -1,6 +1,6 @@
-# The bad-input corpus (issue 12): every class of malformed config, data file, command line and
-# output ends with exit 2 and one line naming file and key (or option), or exit 1 naming the
-# path for a failed write; the readers on truncated and lying files in process.
+# The bad-input corpus: every class of malformed config, data file, command line and output
+# ends with exit 2 and one line naming file and key (or option), or exit 3 naming the path for
+# an output that cannot be written; the readers on truncated and lying files in process.
 find_package(PCL 1.10 REQUIRED COMPONENTS common io)
 spanbench_add_test(bad_input_readers_test SOURCES readers_test.cpp
                    LIBS spanbench_sim spanbench_localizer pcl_io pcl_common)

@@ -1,9 +1,14 @@
-// Safe outputs: a failed or killed re-run (fly, run) leaves the finished output as it was, writes
-// to a full device are exit 1 naming the path, and a recording is byte-identical on 1 and 2 threads
-// except timing.yaml (the wall-clock figures).
+// Safe outputs: a failed or killed re-run (fly, run, merge) leaves the finished output as it was
+// and the next start removes its stage; an --out that is a device, a FIFO or a symbolic link is
+// exit 3 naming the path, one that would replace an input of the same command exit 2; a
+// recording is byte-identical on 1 and 2 threads except timing.yaml (the wall-clock figures).
 #include <signal.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <map>
 #include <thread>
 
@@ -98,18 +103,164 @@ TEST_F(OutputCases, FailedOrKilledReRunKeepsTheFinishedExperiment) {
     EXPECT_EQ(Files(out), before);
 }
 
-TEST_F(OutputCases, FullDeviceIsExitOneNamingThePath) {
+TEST_F(OutputCases, FullDeviceIsExitThreeNamingThePath) {
     const std::string gt = Path("flight") + "/groundtruth.tum";
     const CliRun plot =
         Cli("plot --flight " + Path("flight") + " --estimate " + gt + " --out /dev/full");
-    EXPECT_EQ(plot.code, 1) << plot.output;
-    EXPECT_NE(plot.output.find("cannot write /dev/full"), std::string::npos) << plot.output;
+    EXPECT_EQ(plot.code, 3) << plot.output;
+    EXPECT_NE(plot.output.find("cannot write /dev/full: is a device"), std::string::npos)
+        << plot.output;
     EXPECT_EQ(plot.output.find("wrote"), std::string::npos) << plot.output;
     const CliRun render = Cli("render --world " + Path("world") + " --flight " + Path("flight") +
                               " --width 64 --height 48 --supersample 1 --out /dev/full");
-    EXPECT_EQ(render.code, 1) << render.output;
+    EXPECT_EQ(render.code, 3) << render.output;
     EXPECT_NE(render.output.find("cannot write /dev/full"), std::string::npos) << render.output;
     EXPECT_TRUE(fs::is_character_file("/dev/full"));
+}
+
+// `spanbench ARGS` under a time limit: an output that blocks on a FIFO fails, never hangs.
+CliRun Limited(const std::string& args) {
+    return Shell("timeout 120 " + std::string(SPANBENCH_CLI) + " " + args);
+}
+
+// Exit 3 with one line naming `path` and `why`.
+void ExpectOutputFailure(const CliRun& r, const std::string& path, const std::string& why) {
+    EXPECT_EQ(r.code, 3) << r.output;
+    EXPECT_NE(r.output.find("cannot write " + path + ": " + why), std::string::npos) << r.output;
+    const std::string text = r.output.substr(0, r.output.find_last_not_of('\n') + 1);
+    EXPECT_EQ(text.find('\n'), std::string::npos) << "more than one line:\n" << r.output;
+}
+
+TEST_F(OutputCases, ExportAndPlotNeverReplaceAFifoOrASymlink) {
+    fs::create_directories(dir_ / "special");
+    const std::string fifo = Path("special/flight.bag");
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    // Once renamed over (exit 0, the FIFO gone); plot wrote into it and blocked.
+    ExpectOutputFailure(
+        Limited("export --flight " + Path("flight") + " --format rosbag --out " + fifo), fifo,
+        "is a FIFO");
+    ExpectOutputFailure(Limited("plot --flight " + Path("flight") + " --estimate " +
+                                Path("flight") + "/groundtruth.tum --out " + fifo),
+                        fifo, "is a FIFO");
+    EXPECT_TRUE(fs::is_fifo(fifo));
+    // A symbolic link: neither replaced nor written through.
+    Write(dir_ / "special" / "notes.txt", "keep me\n");
+    fs::create_symlink(dir_ / "special" / "notes.txt", dir_ / "special" / "link.bag");
+    const std::string link = Path("special/link.bag");
+    ExpectOutputFailure(
+        Limited("export --flight " + Path("flight") + " --format rosbag --out " + link), link,
+        "is a symbolic link");
+    EXPECT_TRUE(fs::is_symlink(link));
+    EXPECT_EQ(Read(dir_ / "special" / "notes.txt"), "keep me\n");
+    ExpectOutputFailure(
+        Limited("export --flight " + Path("flight") + " --format kitti --out " + fifo), fifo,
+        "is a FIFO");
+    EXPECT_TRUE(fs::is_fifo(fifo));
+    for (const auto& e : fs::directory_iterator(dir_ / "special")) {  // no stage left
+        EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+        EXPECT_EQ(e.path().filename().string().find(".partial-"), std::string::npos) << e.path();
+    }
+}
+
+TEST_F(OutputCases, ExportOntoADeviceNodeIsRefused) {
+    if (::geteuid() != 0) {
+        GTEST_SKIP() << "not root: mknod cannot make a device node here (the /dev/full case "
+                        "covers devices)";
+    }
+    fs::create_directories(dir_ / "dev");
+    const std::string node = Path("dev/full");  // a copy of /dev/full's node (1, 7)
+    ASSERT_EQ(::mknod(node.c_str(), S_IFCHR | 0600, makedev(1, 7)), 0) << std::strerror(errno);
+    // As root the bag was renamed over the node: a regular file replaced the device.
+    ExpectOutputFailure(
+        Limited("export --flight " + Path("flight") + " --format rosbag --out " + node), node,
+        "is a device");
+    EXPECT_TRUE(fs::is_character_file(node));
+    ExpectOutputFailure(Limited("plot --flight " + Path("flight") + " --estimate " +
+                                Path("flight") + "/groundtruth.tum --out " + node),
+                        node, "is a device");
+    EXPECT_TRUE(fs::is_character_file(node));
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir_ / "dev"), fs::directory_iterator()), 1);
+}
+
+TEST_F(OutputCases, AnOutputNeverReplacesAnInputOfTheSameCommand) {
+    const std::string f = CopyFlight("own_input");
+    const auto before = Files(f);
+    // The bag over the flight's own ground truth, its meta.yaml still saying complete.
+    ExpectRefused(Cli("export --flight " + f + " --format rosbag --out " + f + "/groundtruth.tum"),
+                  {f + "/groundtruth.tum", "is a file of the input --flight " + f});
+    ExpectRefused(Cli("export --flight " + f + " --format kitti --out " + f),
+                  {f, "is the input --flight"});
+    const std::string gt = f + "/groundtruth.tum";
+    ExpectRefused(Cli("plot --flight " + f + " --estimate " + gt + " --out " + gt),
+                  {gt, "is a file of the input --flight"});
+    ExpectRefused(Cli("plot --flight " + Path("flight") + " --estimate " + gt + " --out " + gt),
+                  {gt, "is the input --estimate"});
+    ExpectRefused(Cli("render --world " + Path("world") + " --flight " + f + " --out " + f +
+                      "/meta.yaml"),
+                  {f + "/meta.yaml", "is a file of the input --flight"});
+    ExpectRefused(Cli("localize --map " + Path("some_map") + " --flight " + f +
+                      " --method csm --out " + Path("")),
+                  {"holds the input --map " + Path("some_map")});
+    EXPECT_EQ(Files(f), before);
+    for (const auto& e : fs::directory_iterator(f)) {
+        EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+    }
+    // A new file inside an input folder replaces nothing: still written.
+    const CliRun bag =
+        Cli("export --flight " + f + " --format rosbag --out " + f + "/flight.bag");
+    EXPECT_EQ(bag.code, 0) << bag.output;
+    EXPECT_TRUE(fs::is_regular_file(f + "/flight.bag"));
+}
+
+TEST_F(OutputCases, StagesOfKilledRunsAreRemovedByTheNextStart) {
+    fs::create_directories(dir_ / "stale");
+    const fs::path out = dir_ / "stale" / "flight";
+    KillWhileStaged(out, Fly(out.string(), "--frames 200"));
+    ASSERT_TRUE(HasPartialSibling(out));  // the killed run's stage (≈ 7 MB for a real flight)
+    // A file stage of a process that is gone: a child that has exited.
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) ::_exit(0);
+    ::waitpid(child, nullptr, 0);
+    const fs::path stale_png = dir_ / "stale" / ("errors.png.tmp-" + std::to_string(child));
+    Write(stale_png, "half a png");
+    const CliRun fly = Cli(Fly(out.string(), "--frames 2"));
+    ASSERT_EQ(fly.code, 0) << fly.output;
+    EXPECT_FALSE(HasPartialSibling(out));
+    const CliRun plot = Cli("plot --flight " + out.string() + " --estimate " + out.string() +
+                            "/groundtruth.tum --out " + (dir_ / "stale" / "errors.png").string());
+    ASSERT_EQ(plot.code, 0) << plot.output;
+    EXPECT_FALSE(fs::exists(stale_png));
+    EXPECT_TRUE(fs::is_regular_file(dir_ / "stale" / "errors.png"));
+}
+
+TEST_F(OutputCases, MergeIsStagedAndNeverWritesIntoAUsersFolder) {
+    fs::create_directories(dir_ / "merge");
+    const fs::path d = dir_ / "merge";
+    Write(d / "two.yaml", "name: two\nworld: " + Path("tiny.yaml") +
+                              "\nsensor: configs/sensors/vlp16_single.yaml\nmapping_frames: 10"
+                              "\nframes: 2\nsnapshot_frame: -1\nmethods: [imu_csm]\nruns:\n"
+                              "  - {name: a}\n  - {name: b, seed: 2}\n");
+    for (const char* k : {"1", "2"}) {
+        const CliRun r = Cli("run --experiment " + (d / "two.yaml").string() + " --shard " + k +
+                             "/2 --out " + (d / ("shard" + std::string(k))).string());
+        ASSERT_EQ(r.code, 0) << r.output;
+    }
+    const std::string shards = (d / "shard1").string() + " " + (d / "shard2").string();
+    // A user's folder: once written into (run folders, report.json beside the notes).
+    fs::create_directories(d / "notes");
+    Write(d / "notes" / "todo.txt", "keep me\n");
+    ExpectRefused(Cli("merge " + shards + " --out " + (d / "notes").string()),
+                  {(d / "notes").string(), "refusing to replace it"});
+    EXPECT_EQ(Files(d / "notes").size(), 1u);
+    EXPECT_EQ(Read(d / "notes" / "todo.txt"), "keep me\n");
+    // The folder that holds the shards would be replaced with them in it.
+    ExpectRefused(Cli("merge " + shards + " --out " + d.string()), {"holds the input argument"});
+    const CliRun ok = Cli("merge " + shards + " --out " + (d / "merged").string());
+    ASSERT_EQ(ok.code, 0) << ok.output;
+    EXPECT_TRUE(fs::is_regular_file(d / "merged" / "report.json"));
+    EXPECT_TRUE(fs::is_regular_file(d / "merged" / "a" / "run.json"));
+    EXPECT_FALSE(HasPartialSibling(d / "merged"));
 }
 
 TEST_F(OutputCases, RecordingIsByteIdenticalOnOneAndTwoThreads) {

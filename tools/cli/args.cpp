@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "spanbench/common/atomic_file.hpp"
+
 namespace spanbench::cli {
 
 Args::Args(int argc, char** argv, const std::vector<std::string>& options,
@@ -132,6 +134,19 @@ int ThreadsOf(const Args& args) {
 }
 
 }  // namespace
+
+void RefuseOutputOverInputs(const Args& args, const std::string& output,
+                            const std::vector<std::string>& inputs) {
+    if (!args.Has(output)) return;
+    const std::string out = args.Get(output, "");
+    for (const std::string& option : inputs) {
+        const std::vector<std::string> paths =
+            option.empty() ? args.positional() : args.GetAll(option);
+        for (const std::string& in : paths) {
+            io::RequireNotInput(out, in, option.empty() ? "argument" : "--" + option);
+        }
+    }
+}
 
 ThreadLimit::ThreadLimit(const Args& args)
     : threads_(ThreadsOf(args)),

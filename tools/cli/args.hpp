@@ -50,6 +50,12 @@ class Args {
     bool help_ = false;
 };
 
+/// Refuses an output that would replace an input of the same command: the path given to
+/// option `output` must not be, hold, or be a file inside a path given to one of `inputs`
+/// (options; "" stands for the positional arguments). An io::DataError (exit 2) naming both.
+void RefuseOutputOverInputs(const Args& args, const std::string& output,
+                            const std::vector<std::string>& inputs);
+
 /// --threads N (default: every core), in [1, 256], and the TBB limit it sets while this object
 /// lives.
 class ThreadLimit {

@@ -50,6 +50,7 @@ int RunBound(int argc, char** argv) {
                "                      rms over the bound's\n";
         return 0;
     }
+    RefuseOutputOverInputs(args, "out", {"world", "flight", "map"});
     const ThreadLimit threads(args);
     const worlds::World world = worlds::LoadWorld(args.Require("world"));
     const std::string dir = args.Require("flight");

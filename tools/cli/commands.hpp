@@ -1,5 +1,6 @@
 // The spanbench subcommands. Each takes the arguments after its name and returns the exit code;
-// bad input throws config::ConfigError or cli::UsageError (exit 2), anything else is exit 1.
+// bad input throws config::ConfigError or cli::UsageError (exit 2), an output that cannot be
+// written io::WriteError (exit 3); anything else is a bug (exit 1).
 #pragma once
 
 namespace spanbench::cli {

@@ -32,6 +32,7 @@ int RunExport(int argc, char** argv) {
         throw UsageError("--format '" + format + "': expected rosbag or kitti");
     }
     const std::string out = args.Require("out");
+    RefuseOutputOverInputs(args, "out", {"flight"});
     const std::unique_ptr<sim::FlightReader> flight = OpenRecordedFlight(args.Require("flight"));
     if (format == "rosbag") {
         sim::ExportRosbag(*flight, out);

@@ -31,6 +31,8 @@ int RunFly(int argc, char** argv) {
                "file's inspection: section); without it, ideal.\n";
         return 0;
     }
+    RefuseOutputOverInputs(args, "out",
+                           {"world", "flight", "sensor", "imu", "faults", "conditions"});
     const std::string world_dir = args.Require("world");
     if (!std::filesystem::exists(std::filesystem::path(world_dir) / "world.yaml")) {
         throw UsageError("--world " + world_dir + ": no world.yaml there (run spanbench world)");

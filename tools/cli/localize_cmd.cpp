@@ -41,6 +41,7 @@ int RunLocalize(int argc, char** argv) {
     }
     const std::string method = args.Require("method");
     const std::string out = args.Require("out");
+    RefuseOutputOverInputs(args, "out", {"map", "flight", "bag", "config"});
     const ThreadLimit threads(args);
     const localizer::PriorMap map = localizer::LoadMap(args.Require("map"));
     if (args.Has("flight") == args.Has("bag")) throw UsageError("give one of --flight and --bag");

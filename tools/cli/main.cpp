@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <filesystem>
 #include <string>
 
 #include "args.hpp"
@@ -41,16 +42,28 @@ const Command kCommands[] = {
      "error-vs-distance curves of estimates, or x/y series from CSV"},
 };
 
-void PrintUsage() {
-    std::fprintf(stderr, "usage: spanbench <command> [options]   (spanbench <command> --help)\n\n");
-    for (const Command& c : kCommands) std::fprintf(stderr, "  %-10s %s\n", c.name, c.help);
+// The exit-code contract every verb keeps (docs/design.md, "Exit codes").
+constexpr const char* kExitCodes =
+    "\nexit codes:\n"
+    "  0  done\n"
+    "  2  bad input: a config, data file or option, named with file, line and key (or the\n"
+    "     option); also an --out that would replace an input or a folder that is not an\n"
+    "     output of that verb\n"
+    "  3  an output or I/O failure, naming the path: a full disk, no permission, an --out\n"
+    "     that is a device, FIFO or symbolic link\n"
+    "  1  a bug (\"internal error\"): please report it with the command line\n";
+
+void PrintUsage(std::FILE* to) {
+    std::fprintf(to, "usage: spanbench <command> [options]   (spanbench <command> --help)\n\n");
+    for (const Command& c : kCommands) std::fprintf(to, "  %-10s %s\n", c.name, c.help);
+    std::fputs(kExitCodes, to);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
     if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
-        PrintUsage();
+        PrintUsage(argc < 2 ? stderr : stdout);
         return argc < 2 ? 2 : 0;
     }
     for (const Command& c : kCommands) {
@@ -77,13 +90,17 @@ int main(int argc, char** argv) {
             return 2;
         } catch (const spanbench::io::WriteError& e) {
             std::fprintf(stderr, "spanbench %s: error: %s\n", c.name, e.what());
-            return 1;
+            return 3;
+        } catch (const std::filesystem::filesystem_error& e) {  // an I/O failure on a path
+            std::fprintf(stderr, "spanbench %s: error: %s\n", c.name, e.what());
+            return 3;
         } catch (const std::exception& e) {
-            std::fprintf(stderr, "spanbench %s: internal error: %s\n", c.name, e.what());
+            std::fprintf(stderr, "spanbench %s: internal error (a bug, please report it): %s\n",
+                         c.name, e.what());
             return 1;
         }
     }
     std::fprintf(stderr, "spanbench: unknown command '%s'\n\n", argv[1]);
-    PrintUsage();
+    PrintUsage(stderr);
     return 2;
 }

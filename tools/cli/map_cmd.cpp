@@ -45,6 +45,7 @@ int RunMap(int argc, char** argv) {
     }
     if (args.Has("world") == args.Has("flight")) throw UsageError("give one of --world, --flight");
     const std::string out = args.Require("out");
+    RefuseOutputOverInputs(args, "out", {"world", "flight", "config"});
     const ThreadLimit threads(args);
     loop::MapOptions o;
     config::Reader r = config::Reader::FromFile(args.Get("config", "configs/localizer/map.yaml"));

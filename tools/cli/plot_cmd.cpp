@@ -145,6 +145,7 @@ int RunPlot(int argc, char** argv) {
         std::fputs(kHelp, stdout);
         return 0;
     }
+    RefuseOutputOverInputs(args, "out", {"flight", "groundtruth", "estimate", "world", "csv"});
     try {
         return args.Has("csv") ? Series(args) : Errors(args);
     } catch (const plot::InputError& e) {

@@ -210,6 +210,9 @@ int RunRender(int argc, char** argv) {
         std::fputs(kHelp, stdout);
         return 0;
     }
+    for (const char* output : {"out", "video"}) {
+        RefuseOutputOverInputs(args, output, {"world", "flight", "estimate"});
+    }
     try {
         return Render(args);
     } catch (const InputError& e) {

@@ -81,6 +81,7 @@ int RunRun(int argc, char** argv) {
     }
     const std::string experiment =
         args.positional().empty() ? args.Require("experiment") : args.positional().front();
+    RefuseOutputOverInputs(args, "out", {"experiment", ""});
     return RunAndSummarize(args, experiment, args.Require("out"));
 }
 
@@ -107,6 +108,7 @@ int RunMerge(int argc, char** argv) {
     }
     if (args.positional().empty()) throw UsageError("merge needs the shards' directories");
     const std::string out = args.Require("out");
+    RefuseOutputOverInputs(args, "out", {""});
     loop::MergeReports(args.positional(), out);
     std::cout << "merged " << args.positional().size() << " shards into " << out << "/report.json, "
               << out << "/report.md\n";

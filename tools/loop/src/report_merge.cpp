@@ -4,6 +4,7 @@
 #include <map>
 #include <sstream>
 
+#include "spanbench/common/atomic_file.hpp"
 #include "spanbench/loop/errors.hpp"
 #include "spanbench/loop/report.hpp"
 
@@ -140,20 +141,22 @@ void Merge(const std::vector<std::string>& dirs, const std::string& out) {
                          " grid points missing:" + missing + (n_missing > 5 ? " ..." : ""));
     }
     // The merged folder holds what the unsharded run's does: copies of every run, world, map.
-    fs::create_directories(out);
-    fs::remove(fs::path(out) / "report.json");
-    fs::remove(fs::path(out) / "report.md");
+    // Built in a hidden sibling like run's output and renamed into place when complete, so a
+    // failed merge leaves an earlier one as it was and a folder that is not a report is refused.
+    io::StagedDir stage(out, "report.json");
+    const fs::path staged = stage.path();
     std::map<std::string, bool> copied;
     for (auto& [p, run] : runs) {
         const fs::path from = source[p];
-        CopyDir(from / run.name, fs::path(out) / run.name);
+        CopyDir(from / run.name, staged / run.name);
         for (const char* key : {"world_dir", "map_dir"}) {
             const std::string d = run.parsed[key].as<std::string>();
-            if (!copied[d]) CopyDir(from / d, fs::path(out) / d), copied[d] = true;
+            if (!copied[d]) CopyDir(from / d, staged / d), copied[d] = true;
         }
         doc.runs.push_back(std::move(run));
     }
-    WriteReport(doc, out);
+    WriteReport(doc, staged.string());
+    stage.Commit();
 }
 
 }  // namespace
