@@ -234,7 +234,7 @@ TEST_F(OutputCases, StagesOfKilledRunsAreRemovedByTheNextStart) {
     EXPECT_TRUE(fs::is_regular_file(dir_ / "stale" / "errors.png"));
 }
 
-TEST_F(OutputCases, MergeIsStagedAndNeverWritesIntoAUsersFolder) {
+TEST_F(OutputCases, MergeIsStagedAndCopiesOnlyCompleteRunsFromInsideItsShards) {
     fs::create_directories(dir_ / "merge");
     const fs::path d = dir_ / "merge";
     Write(d / "two.yaml", "name: two\nworld: " + Path("tiny.yaml") +
@@ -256,6 +256,26 @@ TEST_F(OutputCases, MergeIsStagedAndNeverWritesIntoAUsersFolder) {
     EXPECT_EQ(Read(d / "notes" / "todo.txt"), "keep me\n");
     // The folder that holds the shards would be replaced with them in it.
     ExpectRefused(Cli("merge " + shards + " --out " + d.string()), {"holds the input argument"});
+    // A run.json whose world escapes its shard (copied from outside --out before), and a run
+    // folder without its estimate (merged as if complete before).
+    auto broken = [&](const std::string& name, const std::string& from, const std::string& to) {
+        fs::copy(d / "shard2", d / name, fs::copy_options::recursive);
+        const fs::path json = d / name / "b" / "run.json";
+        std::string text = Read(json);
+        if (!from.empty()) text.replace(text.find(from), from.size(), to);
+        Write(json, text);
+        return (d / "shard1").string() + " " + (d / name).string();
+    };
+    const std::string escaping =
+        broken("escape", "\"world_dir\": \"world\"", "\"world_dir\": \"../../x\"");
+    ExpectRefused(Cli("merge " + escaping + " --out " + (d / "m_escape").string()),
+                  {"b/run.json: world_dir '../../x' is not a folder inside its shard"});
+    const std::string incomplete = broken("incomplete", "", "");
+    fs::remove(d / "incomplete" / "b" / "estimate_imu_csm.tum");
+    ExpectRefused(Cli("merge " + incomplete + " --out " + (d / "m_incomplete").string()),
+                  {"incomplete/b: an incomplete run folder (no estimate_imu_csm.tum)"});
+    ExpectNothingLeft(d / "m_escape");
+    ExpectNothingLeft(d / "m_incomplete");
     const CliRun ok = Cli("merge " + shards + " --out " + (d / "merged").string());
     ASSERT_EQ(ok.code, 0) << ok.output;
     EXPECT_TRUE(fs::is_regular_file(d / "merged" / "report.json"));

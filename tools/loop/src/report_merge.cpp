@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "spanbench/common/atomic_file.hpp"
+#include "spanbench/common/config_reader.hpp"
 #include "spanbench/loop/errors.hpp"
 #include "spanbench/loop/report.hpp"
 
@@ -64,6 +65,41 @@ void CopyDir(const fs::path& from, const fs::path& to) {
     fs::copy(from, to, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
 }
 
+// A folder a shard's run.json names (`world_dir`, `map_dir`): a relative path that stays inside
+// the shard, also once symbolic links are resolved; "../../x" or "/x" would copy from outside.
+std::string InsideShard(const fs::path& shard, const std::string& rel, const fs::path& file,
+                        const char* key) {
+    const fs::path p = fs::path(rel).lexically_normal();
+    bool inside = !rel.empty() && p.is_relative() && !p.empty() && *p.begin() != "..";
+    if (inside) {
+        std::error_code ec;
+        const fs::path base = fs::weakly_canonical(fs::absolute(shard), ec);
+        const fs::path real = fs::weakly_canonical(fs::absolute(shard / p), ec);
+        auto b = base.begin(), r = real.begin();
+        for (; b != base.end() && !b->empty(); ++b, ++r) {
+            if (r == real.end() || *r != *b) inside = false;
+        }
+        inside = inside && !ec && real != base;
+    }
+    if (!inside) {
+        throw InputError(file.string() + ": " + key + " '" + rel +
+                         "' is not a folder inside its shard " + shard.string());
+    }
+    return p.string();
+}
+
+// A run folder is complete when it holds its ground truth and every method's estimate.
+void RequireCompleteRun(const fs::path& run_dir, const YAML::Node& parsed) {
+    std::vector<std::string> files = {"groundtruth.tum"};
+    for (const auto& m : parsed["methods"]) files.push_back("estimate_" + m.first.Scalar() + ".tum");
+    for (const std::string& f : files) {
+        if (!fs::is_regular_file(run_dir / f)) {
+            throw InputError(run_dir.string() + ": an incomplete run folder (no " + f +
+                             "); re-run its shard");
+        }
+    }
+}
+
 void Merge(const std::vector<std::string>& dirs, const std::string& out);
 
 }  // namespace
@@ -115,6 +151,9 @@ void Merge(const std::vector<std::string>& dirs, const std::string& out) {
         }
         for (const auto& entry : r["runs"]) {
             const std::string name = entry["name"].as<std::string>();
+            if (!config::Reader::IsId(name)) {  // a run's name is its folder: never "../x"
+                throw InputError(dirs[i] + "/report.json: run name '" + name + "' is not an id");
+            }
             const fs::path file = fs::path(dirs[i]) / name / "run.json";
             std::string json = Slurp(file);
             if (!json.empty() && json.back() == '\n') json.pop_back();
@@ -122,6 +161,10 @@ void Merge(const std::vector<std::string>& dirs, const std::string& out) {
             if (run.name != name || run.point != entry["point"].as<int>()) {
                 throw InputError(file.string() + ": does not match its shard's report.json");
             }
+            for (const char* key : {"world_dir", "map_dir"}) {
+                InsideShard(dirs[i], run.parsed[key].as<std::string>(), file, key);
+            }
+            RequireCompleteRun(fs::path(dirs[i]) / name, run.parsed);
             if (source.count(run.point)) {
                 throw InputError("point " + std::to_string(run.point) + " (" + name + ") in " +
                                  source[run.point] + " and in " + dirs[i] + " (overlap)");
