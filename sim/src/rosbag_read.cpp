@@ -10,11 +10,14 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 
 #include "rosbag_cloud.hpp"
 #include "rosbag_names.hpp"
+#include "spanbench/common/config_reader.hpp"
 #include "spanbench/sim/rosbag.hpp"
 
 namespace spanbench::sim {
@@ -235,7 +238,7 @@ void BagReader::Impl::ReadSetup(const StaticTree& tree) {
         const std::string where = path + ":" + kMetaTopic;
         try {
             FlightRecord setup;
-            ReadFlightSetup(YAML::Load(text->data), where, setup);
+            ReadFlightSetup(config::Reader::FromString(text->data, where).node(), where, setup);
             record.scan_period_s = setup.scan_period_s;
             record.T_body_lidar = setup.T_body_lidar;
             record.T_body_imu = setup.T_body_imu;

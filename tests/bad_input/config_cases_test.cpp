@@ -1,5 +1,7 @@
 // Bad configs and command lines (issue 12's classes, one case per loader and per class): exit
 // 2 with one line naming file, line and key (or the option), and nothing complete left.
+#include <chrono>
+
 #include "cli.hpp"
 
 namespace spanbench::bad_input {
@@ -57,6 +59,47 @@ TEST_F(ConfigCases, FlightSensorAndImuLoaders) {
     Write(cfg, "dropout_rate: 2\n");
     ExpectRefused(fly("--flight configs/flights/inspect.yaml --faults " + cfg.string()),
                   {cfg.string() + ":1: dropout_rate"});
+    ExpectNothingLeft(out);
+}
+
+TEST_F(ConfigCases, EmptyFlightSensorImuAndRecipeFilesAreNotAllDefaults) {
+    const fs::path empty = dir_ / "empty.yaml", out = dir_ / "e_bad";
+    Write(empty, "# nothing set yet\n");
+    const std::string fly = "fly --world " + Path("world") + " --out " + out.string() + " ";
+    for (const std::string& option :
+         {std::string("--flight ") + empty.string(),
+          "--flight configs/flights/inspect.yaml --sensor " + empty.string(),
+          "--flight configs/flights/inspect.yaml --imu " + empty.string(),
+          "--flight configs/flights/inspect.yaml --conditions " + empty.string()}) {
+        ExpectRefused(Cli(fly + option), {empty.string() + ":1: empty file"});
+    }
+    Write(empty, "");
+    ExpectRefused(Cli("world --config " + empty.string() + " --out " + out.string()),
+                  {empty.string() + ":1: empty file"});
+    ExpectNothingLeft(out);
+}
+
+TEST_F(ConfigCases, AliasBombAndDeepNestingAreRefusedAtOnce) {
+    // 1 KB, ten levels of ten aliases each of the level before: 10^10 nodes to walk.
+    std::string bomb = "name: x\na0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+    for (int i = 1; i <= 10; ++i) {
+        bomb += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+        for (int k = 0; k < 10; ++k) bomb += (k ? ", *a" : "*a") + std::to_string(i - 1);
+        bomb += "]\n";
+    }
+    const fs::path cfg = dir_ / "bomb.yaml", out = dir_ / "b_bad";
+    Write(cfg, bomb);
+    const auto t0 = std::chrono::steady_clock::now();
+    // Under a time limit: the duplicate-key walk of before never ended.
+    const CliRun r = Shell("timeout 60 " + std::string(SPANBENCH_CLI) + " fly --world " +
+                           Path("world") + " --flight " + cfg.string() + " --out " + out.string());
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ExpectRefused(r, {cfg.string() + ":7: a5[7]", "1000000 YAML nodes"});
+    EXPECT_LT(s, 10.0);  // the refusal itself takes microseconds (common_test times it)
+    Write(cfg, "name: x\nlead_m: " + std::string(20000, '[') + std::string(20000, ']') + "\n");
+    ExpectRefused(Cli("fly --world " + Path("world") + " --flight " + cfg.string() + " --out " +
+                      out.string()),
+                  {cfg.string() + ":2: lead_m", "nested 65 levels deep; at most 64"});
     ExpectNothingLeft(out);
 }
 

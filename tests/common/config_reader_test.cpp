@@ -1,12 +1,15 @@
 // The one validation layer of every config loader: non-finite numbers, invalid UTF-8, control
-// characters, names that are not ids and duplicate keys are bad input naming file, line and key.
+// characters, names that are not ids and duplicate keys are bad input naming file, line and key;
+// so are empty files, alias bombs, alias cycles and nesting deeper than 64 levels.
 #include "spanbench/common/config_reader.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
+#include <fstream>
 
 namespace spanbench::config {
 namespace {
@@ -107,6 +110,70 @@ TEST(ConfigReader, DuplicateKeysAreRefusedAtAnyDepth) {
     EXPECT_EQ(ErrorOf("name: x\n? [b, c]\n: 3\n", "x"), "f.yaml:2: a key must be a plain scalar");
     EXPECT_EQ(ErrorOf("faults:\n  ? {a: 1}\n  : 2\n", "x"),
               "f.yaml:2: faults: a key must be a plain scalar");
+}
+
+// Ten levels of ten aliases each of the level before: 1 KB of text, 10^10 nodes expanded.
+std::string AliasBomb() {
+    std::string y = "name: bomb\na0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+    for (int i = 1; i <= 10; ++i) {
+        y += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+        for (int k = 0; k < 10; ++k) y += (k ? ", *a" : "*a") + std::to_string(i - 1);
+        y += "]\n";
+    }
+    return y;
+}
+
+TEST(ConfigReader, AliasBombIsRefusedAtOnceNamingLineAndKey) {
+    const std::string bomb = AliasBomb();
+    ASSERT_LT(bomb.size(), 1024u);
+    const auto dir =
+        std::filesystem::temp_directory_path() / ("spanbench_bomb_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const std::string file = (dir / "bomb.yaml").string();
+    std::ofstream(file) << bomb;
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::string e = FileErrorOf(file);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_LT(s, 1.0);
+    // Level 5 holds 10^5 nodes per item: its 8th alias passes the 10^6-node budget.
+    EXPECT_EQ(e, file + ":7: a5[7]: more than 1000000 YAML nodes with every alias expanded (an "
+                        "alias bomb?)");
+    std::filesystem::remove_all(dir);
+    // Aliases within the budget still load, each expanded.
+    Reader r = Reader::FromString("base: &b {speed_kmh: 20}\nfaults: *b\nlist: [*b, *b]\n");
+    EXPECT_EQ(r.Child("faults").node()["speed_kmh"].as<int>(), 20);
+    // An alias inside the node it names is a cycle that no walk would finish.
+    EXPECT_EQ(ErrorOf("a: &x {b: 1, c: *x}\n", "x"),
+              "f.yaml:1: a.c: an alias inside the node it names (a cycle)");
+}
+
+TEST(ConfigReader, NestingDeeperThan64LevelsNamesTheDepth) {
+    // 20 000 levels were yaml-cpp's "bad file"; the check stops at level 65, at once.
+    const std::string deep = "x: " + std::string(20000, '[') + std::string(20000, ']') + "\n";
+    const std::string e = ErrorOf(deep, "x");
+    EXPECT_EQ(e.rfind("f.yaml:1: x", 0), 0u) << e;
+    EXPECT_NE(e.find("nested 65 levels deep; at most 64 mappings and sequences may nest"),
+              std::string::npos)
+        << e;
+    std::string block;  // mappings: the key path names where
+    for (int i = 0; i < 64; ++i) block += std::string(2 * i, ' ') + "k" + std::to_string(i) + ":\n";
+    EXPECT_EQ(ErrorOf(block, "x"), "");  // 64 levels: the root and 63 nested mappings, null leaf
+    block += std::string(128, ' ') + "k64: {a: 1}\n";
+    const std::string m = ErrorOf(block, "x");
+    EXPECT_NE(m.find("f.yaml:65: k0.k1.k2."), std::string::npos) << m;
+    EXPECT_NE(m.find(".k62.k63: nested 65 levels deep"), std::string::npos) << m;
+}
+
+TEST(ConfigReader, AnEmptyFileIsRefusedNotAllDefaults) {
+    const auto dir =
+        std::filesystem::temp_directory_path() / ("spanbench_empty_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    for (const std::string text : {"", "\n", "# only a comment\n", "---\n...\n"}) {
+        const std::string file = (dir / "empty.yaml").string();
+        std::ofstream(file) << text;
+        EXPECT_EQ(FileErrorOf(file), file + ":1: empty file: no settings in it") << text;
+    }
+    std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -5,11 +5,15 @@
 // plain config structs these loaders fill.
 #pragma once
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -48,30 +52,50 @@ class Reader {
         if (!node_.IsMap()) Fail("", "expected a mapping");
     }
 
+    /// Reads `file`: a regular file holding one YAML mapping (an empty document is refused:
+    /// no loader reads "all defaults" from an empty file), within the limits of CheckBounds.
     static Reader FromFile(const std::string& file) {
+        std::string text;
         try {
-            io::RequireRegularFile(file);
+            text = io::ReadFileBytes(file, kMaxFileBytes);
         } catch (const io::DataError& e) {
             throw ConfigError(file, 0, "",
                               e.what() + io::OneLine(file).size() + 2);  // less "file: "
         }
-        try {
-            const YAML::Node root = YAML::LoadFile(file);
-            RejectDuplicateKeys(root, file, "");
-            return Reader(root, file);
-        } catch (const YAML::BadFile&) {
-            throw ConfigError(file, 0, "", "cannot open file");
-        } catch (const YAML::ParserException& e) {
-            throw ConfigError(file, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
-        }
+        const YAML::Node root = Parse(text, file);
+        if (root.IsNull()) throw ConfigError(file, 1, "", "empty file: no settings in it");
+        return Reader(root, file);
     }
     static Reader FromString(const std::string& text, const std::string& name = "<string>") {
+        return Reader(Parse(text, name), name);
+    }
+
+    /// Limits every document is checked against before it is loaded and walked.
+    static constexpr std::uint64_t kMaxNodes = 1000000;  ///< nodes, aliases expanded
+    static constexpr int kMaxDepth = 64;                ///< nested mappings and sequences
+    static constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t(1) << 28;
+
+    /// Refuses a document whose nodes, every alias expanded (each counts the nodes of its
+    /// anchor), exceed kMaxNodes — ten levels of ten aliases each would be 10^10 nodes to walk
+    /// — whose mappings and sequences nest deeper than kMaxDepth, or with an alias inside the
+    /// node it names (a cycle). One pass over the parser's events, before any node exists; a
+    /// ConfigError names file, line and key.
+    static void CheckBounds(const std::string& text, const std::string& file) {
+        BoundsCheck check(file);
+        std::istringstream in(text);
+        YAML::Parser parser(in);
+        parser.HandleNextDocument(check);  // only the first document is loaded
+    }
+
+    /// Parses the first document of `text` after CheckBounds; every key unique.
+    static YAML::Node Parse(const std::string& text, const std::string& file) {
         try {
+            CheckBounds(text, file);
             const YAML::Node root = YAML::Load(text);
-            RejectDuplicateKeys(root, name, "");
-            return Reader(root, name);
+            RejectDuplicateKeys(root, file, "");
+            return root;
         } catch (const YAML::ParserException& e) {
-            throw ConfigError(name, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
+            throw ConfigError(file, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
         }
     }
 
@@ -248,6 +272,111 @@ class Reader {
         if constexpr (std::is_same_v<T, std::string>) return "a string";
         return "a list";
     }
+
+    // The event handler of CheckBounds: one frame per open mapping or sequence.
+    class BoundsCheck : public YAML::EventHandler {
+      public:
+        explicit BoundsCheck(std::string file) : file_(std::move(file)) {}
+        void OnDocumentStart(const YAML::Mark&) override {}
+        void OnDocumentEnd() override {}
+        void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+            Leaf(mark, anchor, 1, "");
+        }
+        void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                      const std::string& value) override {
+            Leaf(mark, anchor, 1, value);
+        }
+        void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+            const auto it = size_.find(anchor);
+            if (it == size_.end()) {
+                throw ConfigError(file_, mark.line + 1, Where(), "an alias inside the node it "
+                                  "names (a cycle)");
+            }
+            Leaf(mark, 0, it->second, "");
+        }
+        void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                             YAML::EmitterStyle::value) override {
+            Open(mark, anchor, false);
+        }
+        void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                        YAML::EmitterStyle::value) override {
+            Open(mark, anchor, true);
+        }
+        void OnSequenceEnd() override { Close(); }
+        void OnMapEnd() override { Close(); }
+
+      private:
+        struct Frame {
+            bool map = false;
+            std::string path;
+            YAML::anchor_t anchor = 0;
+            std::uint64_t nodes = 1;  // itself
+            bool at_key = true;       // maps: the next node is a key
+            std::string key;          // maps: the last key
+            std::size_t index = 0;    // sequences: the next item
+        };
+        // The dotted key of the node the next event starts.
+        std::string Where() const {
+            if (stack_.empty()) return "";
+            const Frame& f = stack_.back();
+            if (!f.map) return f.path + "[" + std::to_string(f.index) + "]";
+            const std::string& k = f.at_key ? std::string() : f.key;
+            if (k.empty()) return f.path;
+            return f.path.empty() ? k : f.path + "." + k;
+        }
+        void Count(const YAML::Mark& mark, std::uint64_t nodes) {
+            total_ = nodes > kMaxNodes ? kMaxNodes + 1 : total_ + nodes;
+            if (total_ > kMaxNodes) {
+                throw ConfigError(file_, mark.line + 1, Where(),
+                                  "more than " + std::to_string(kMaxNodes) +
+                                      " YAML nodes with every alias expanded (an alias bomb?)");
+            }
+        }
+        // A node complete in one event (scalar, null, alias) of `nodes` nodes.
+        void Leaf(const YAML::Mark& mark, YAML::anchor_t anchor, std::uint64_t nodes,
+                  const std::string& value) {
+            Count(mark, nodes);
+            if (anchor) size_[anchor] = nodes;
+            Advance(nodes, &value);
+        }
+        // The node just finished (`nodes` of them) becomes part of the enclosing frame.
+        void Advance(std::uint64_t nodes, const std::string* key) {
+            if (stack_.empty()) return;
+            Frame& f = stack_.back();
+            f.nodes = std::min<std::uint64_t>(f.nodes + nodes, kMaxNodes + 1);
+            if (!f.map) {
+                ++f.index;
+            } else {
+                if (f.at_key) f.key = key ? *key : std::string();
+                f.at_key = !f.at_key;
+            }
+        }
+        void Open(const YAML::Mark& mark, YAML::anchor_t anchor, bool map) {
+            Count(mark, 1);
+            if (static_cast<int>(stack_.size()) >= kMaxDepth) {
+                throw ConfigError(file_, mark.line + 1, Where(),
+                                  "nested " + std::to_string(stack_.size() + 1) +
+                                      " levels deep; at most " + std::to_string(kMaxDepth) +
+                                      " mappings and sequences may nest");
+            }
+            Frame f;
+            f.map = map;
+            f.path = Where();
+            f.anchor = anchor;
+            stack_.push_back(std::move(f));
+        }
+        void Close() {
+            const Frame f = std::move(stack_.back());
+            stack_.pop_back();
+            if (f.anchor) size_[f.anchor] = f.nodes;
+            Advance(f.nodes, nullptr);
+        }
+
+        std::string file_;
+        std::vector<Frame> stack_;
+        std::map<YAML::anchor_t, std::uint64_t> size_;
+        std::uint64_t total_ = 0;
+    };
 
     YAML::Node node_;
     std::string file_;
