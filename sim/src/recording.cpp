@@ -56,6 +56,21 @@ bool ParseImuLine(std::string line, ImuRecord& r, std::string* why = nullptr) {
 
 constexpr const char* kImuHeader = "t,gx,gy,gz,ax,ay,az";
 
+// A mount transform of meta.yaml, `section.key` with both its fields: the recorder always
+// writes them, so a missing one is a damaged file, not an identity mount.
+Eigen::Isometry3d ReadMount(config::Reader& meta, const std::string& section,
+                            const std::string& key) {
+    const std::string what = "missing required value (the " + section + "'s mount " + key + ")";
+    if (!meta.Has(section)) meta.Fail(section, what);
+    config::Reader s = meta.Child(section);
+    if (!s.Has(key)) s.Fail(key, what);
+    config::Reader pose = s.Child(key);
+    for (const char* field : {"translation_m", "rpy_deg"}) {
+        if (!pose.Has(field)) pose.Fail(field, "missing required value");
+    }
+    return ReadPose(pose);
+}
+
 }  // namespace
 
 io::StampedPose StoredPose(const io::StampedPose& pose) {
@@ -144,8 +159,8 @@ void ReadFlightSetup(const YAML::Node& meta, const std::string& path, FlightReco
         r.Check(record.scan_period_s > 0.0, "scan_period_s", "> 0");
         config::Reader world = r.Child("world");
         world.Required("dir", &record.world_dir);
-        record.T_body_lidar = ReadPose(r.Child("sensor").Child("T_body_lidar"));
-        record.T_body_imu = ReadPose(r.Child("imu").Child("T_body_imu"));
+        record.T_body_lidar = ReadMount(r, "sensor", "T_body_lidar");
+        record.T_body_imu = ReadMount(r, "imu", "T_body_imu");
         record.wire_gaps.clear();
         for (config::Reader& g : r.ChildList("wire_gaps")) {
             worlds::WireSection w;

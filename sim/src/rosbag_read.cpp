@@ -324,6 +324,18 @@ RecordedFrame BagReader::Next() {
             d.Fail("topic '" + d.topics.lidar + "': scan " + std::to_string(d.next) +
                    " is no PointCloud2");
         f.points = rosbag_io::ToScanPoints(*cloud, d.layouts[d.next], f.t_start);
+        // A point's time places it on the trajectory: NaN, or a time far outside its scan (a
+        // driver's stamps read with the wrong unit), would move the points, not fail.
+        const double limit = 1.5 * d.record.scan_period_s;
+        for (std::size_t i = 0; i < f.points.size(); ++i) {
+            const double t = f.points[i].time;
+            if (std::isfinite(t) && std::abs(t) <= limit) continue;
+            char what[160];
+            std::snprintf(what, sizeof(what),
+                          "point %zu: time %g s is %s (|time| <= 1.5 scan periods, %g s)", i, t,
+                          std::isfinite(t) ? "outside its scan" : "not a finite number", limit);
+            d.Fail("topic '" + d.topics.lidar + "': scan " + std::to_string(d.next) + " " + what);
+        }
     } catch (const rosbag::BagException& e) {
         d.Fail(std::string("not a readable ROS 1 bag, truncated or corrupt (") + e.what() + ")");
     } catch (const ros::Exception& e) {

@@ -1,6 +1,9 @@
-// Corrupt data files under every consumer (localize, score, render, plot, map): exit 2 with
-// one line naming the file (and line or key) — never a signal, a hang or an internal error.
+// Corrupt data files under every consumer (localize, score, render, plot, map, bound): exit 2
+// with one line naming the file (and line or key) — never a signal, a hang or an internal error.
 #include <sys/stat.h>
+#include <yaml-cpp/yaml.h>
+
+#include <utility>
 
 #include "cli.hpp"
 #include "spanbench/localizer/map_io.hpp"
@@ -50,6 +53,30 @@ TEST_F(DataCases, MetaYamlMustSayComplete) {
     ExpectRefused(Cli("score --world " + Path("world") + " --flight " + f + " --estimate " + f +
                       "/groundtruth.tum"),
                   {"no meta.yaml"});
+}
+
+TEST_F(DataCases, MetaYamlWithoutAMountTransformIsRefused) {
+    // Read as an identity mount before: a lidar mounted anywhere became one at the body origin.
+    for (const auto& [section, key] : {std::pair{"sensor", "T_body_lidar"}, {"imu", "T_body_imu"}}) {
+        const std::string f = CopyFlight(std::string("no_") + key);
+        YAML::Node meta = YAML::LoadFile(f + "/meta.yaml");
+        ASSERT_TRUE(meta[section][key]) << "the recorder writes " << section << "." << key;
+        meta[section].remove(key);
+        YAML::Emitter text;
+        text << meta;
+        Write(f + "/meta.yaml", std::string(text.c_str()) + "\n");
+        const std::string needle = std::string(section) + "." + key + ": missing required value";
+        ExpectEveryConsumerRefuses(f, needle);
+        ExpectRefused(Cli("bound --world " + Path("world") + " --flight " + f),
+                      {f + "/meta.yaml", needle});
+        // The whole section gone (bound's "internal error" before).
+        meta.remove(section);
+        YAML::Emitter none;
+        none << meta;
+        Write(f + "/meta.yaml", std::string(none.c_str()) + "\n");
+        ExpectRefused(Cli("bound --world " + Path("world") + " --flight " + f),
+                      {f + "/meta.yaml:1: " + section + ": missing required value"});
+    }
 }
 
 TEST_F(DataCases, ScansEmptyTextLyingTruncatedOrADirectory) {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <tuple>
 
 #include "bag_fixture.hpp"
 #include "spanbench/sim/kitti.hpp"
@@ -166,6 +167,52 @@ TEST_F(BadBag, MissingFieldIsExit2NamingTopicAndField) {
         return c;
     });
     EXPECT_THROW(sim::BagReader(Path("outside.bag"), kOuster), io::DataError);
+}
+
+// A Velodyne-like cloud (time: float32 seconds after the stamp) whose point 1 has time `t1`.
+sensor_msgs::PointCloud2 TimedCloud(int k, float t1) {
+    return Cloud(100.0 + 0.1 * k,
+                 {{"x", 0, PointField::FLOAT32},
+                  {"y", 4, PointField::FLOAT32},
+                  {"z", 8, PointField::FLOAT32},
+                  {"time", 12, PointField::FLOAT32}},
+                 16, 3, [k, t1](int i, std::uint8_t* p) {
+                     const float v[4] = {1.0f + i, 2.0f, 3.0f, k == 1 && i == 1 ? t1 : 0.01f * i};
+                     std::memcpy(p, v, 16);
+                 });
+}
+
+TEST_F(BadBag, NaNOrOutOfScanPointTimesAreExit2NamingScanAndPoint) {
+    // Once read as they came: a NaN time moved the point along the trajectory's extrapolation.
+    for (const auto& [name, t1, what] :
+         {std::tuple{"nan_time.bag", kNaN, "time nan s is not a finite number"},
+          std::tuple{"late_time.bag", 5.0f, "time 5 s is outside its scan"},
+          std::tuple{"early_time.bag", -0.2f, "time -0.2 s is outside its scan"}}) {
+        const float t = t1;
+        WriteBag(Path(name), [t](int k) { return TimedCloud(k, t); });
+        sim::BagReader bag(Path(name), kOuster);
+        bag.Next();
+        try {
+            bag.Next();
+            ADD_FAILURE() << name << ": scan 1 read";
+        } catch (const io::DataError& e) {
+            const std::string m = e.what();
+            EXPECT_NE(m.find(Path(name) + ": topic '/os_cloud': scan 1 point 1: " + what),
+                      std::string::npos)
+                << m;
+        }
+        const CliRun r = Cli("localize --bag " + Path(name) +
+                             " --lidar-topic /os_cloud --imu-topic /os_imu --gt-topic /gt --map " +
+                             Shared("map") + " --method csm --out " + Path("est_time"));
+        EXPECT_EQ(r.code, 2) << r.output;
+        EXPECT_NE(r.output.find("scan 1 point 1: " + std::string(what)), std::string::npos)
+            << r.output;
+    }
+    // Times within the scan (up to 1.5 periods either side of the stamp) are read.
+    WriteBag(Path("in_scan.bag"), [](int k) { return TimedCloud(k, -0.1f); });
+    sim::BagReader bag(Path("in_scan.bag"), kOuster);
+    bag.Next();
+    EXPECT_FLOAT_EQ(bag.Next().points[1].time, -0.1f);
 }
 
 TEST_F(BadBag, TruncatedOrForeignFileIsExit2NamingTheFile) {
