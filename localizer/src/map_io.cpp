@@ -145,6 +145,7 @@ PriorMap LoadMap(const std::string& dir) {
             "spanbench.map/2 for a full map (a /1 full map mixes the wire points into "
             "towers.pcd; rebuild it with spanbench map)");
     r.Required("voxel_m", &map.voxel_m);
+    r.Check(map.voxel_m >= 0.0, "voxel_m", ">= 0 (the clouds' voxel size; 0: not thinned)");
     map.towers = ReadCloud(r, dir, "towers", "tower_points");
     if (schema != "spanbench.map/1" && map.content == MapContent::kFull) {
         map.wire_points = ReadCloud(r, dir, "wire_cloud", "wire_cloud_points");

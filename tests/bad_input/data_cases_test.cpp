@@ -156,6 +156,12 @@ TEST_F(DataCases, MapAndWorldFiles) {
     std::string yaml = Read(map + "/map.yaml");
     Write(map + "/map.yaml", yaml + "voxel_m: 0.7\n");
     ExpectRefused(localize(), {map + "/map.yaml", "voxel_m", "duplicate"});
+    std::string negative = yaml;
+    const std::size_t v = negative.find("voxel_m: ");
+    negative.replace(v, negative.find('\n', v) - v, "voxel_m: -1");
+    Write(map + "/map.yaml", negative);
+    ExpectRefused(localize(), {map + "/map.yaml:4: voxel_m", "out of range: must be >= 0"});
+    Write(map + "/map.yaml", yaml);
     ExpectNothingLeft(dir_ / "est_map");
     // world.yaml and world.ply under a consumer of the world.
     fs::copy(shared_ / "world", dir_ / "world2", fs::copy_options::recursive);

@@ -362,6 +362,8 @@ TEST_F(DataReaders, MapYamlRoundTripsAndRefusesWhatDoesNotAgree) {
               std::string::npos);
     EXPECT_NE(error("voxel_m: 0.5", "voxel_m: .nan").find("not a finite number"),
               std::string::npos);
+    EXPECT_NE(error("voxel_m: 0.5", "voxel_m: -1").find(file + ":4: voxel_m: out of range"),
+              std::string::npos);
     Put("map/map.yaml", good);
     const std::string pcd = Get(P("map/towers.pcd"));
     Put("map/towers.pcd", pcd.substr(0, pcd.size() - 3));
