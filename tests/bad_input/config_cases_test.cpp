@@ -103,6 +103,15 @@ TEST_F(ConfigCases, AliasBombAndDeepNestingAreRefusedAtOnce) {
     ExpectNothingLeft(out);
 }
 
+TEST_F(ConfigCases, HelpStatesTheExitCodeContract) {
+    const CliRun r = Cli("--help");
+    EXPECT_EQ(r.code, 0) << r.output;
+    for (const char* line : {"exit codes:", "  2  bad input", "  3  an output or I/O failure",
+                             "  1  a bug (\"internal error\")"}) {
+        EXPECT_NE(r.output.find(line), std::string::npos) << line << " not in:\n" << r.output;
+    }
+}
+
 TEST_F(ConfigCases, MethodParametersThatBreakTheMethod) {
     // A map whose box needs more NDT cells at 0.06 m than PCL's 32-bit index holds.
     const fs::path map = dir_ / "map";
