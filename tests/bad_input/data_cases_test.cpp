@@ -79,6 +79,27 @@ TEST_F(DataCases, MetaYamlWithoutAMountTransformIsRefused) {
     }
 }
 
+TEST_F(DataCases, AWorldOtherThanTheFlightsIsRefused) {
+    // Another world (same layout, another name): bound, score, render and plot gave its figures
+    // for the flight and exited 0.
+    Write(dir_ / "other.yaml", Read(dir_ / "tiny.yaml").replace(0, 10, "name: other"));
+    const CliRun w = Cli("world --config " + Path("other.yaml") + " --out " + Path("other"));
+    ASSERT_EQ(w.code, 0) << w.output;
+    const std::string flight = " --flight " + Path("flight"), gt = Path("flight/groundtruth.tum");
+    const std::string other = " --world " + Path("other");
+    for (const std::string& args :
+         {"bound" + other + flight, "score" + other + flight + " --estimate " + gt,
+          "render" + other + flight + " --out " + Path("o.png"),
+          "plot" + other + flight + " --estimate " + gt + " --out " + Path("o.png")}) {
+        ExpectRefused(Cli(args), {"--world " + Path("other") + ": world 'other' (seed 1), but " +
+                                  Path("flight") + "/meta.yaml was recorded over 'tiny' (seed 1)"});
+    }
+    EXPECT_FALSE(fs::exists(dir_ / "o.png"));
+    const CliRun same =
+        Cli("score --world " + Path("world") + flight + " --estimate " + gt);  // its own world
+    EXPECT_EQ(same.code, 0) << same.output;
+}
+
 TEST_F(DataCases, ScansEmptyTextLyingTruncatedOrADirectory) {
     const std::string map = MakeMap();
     auto localize = [&](const std::string& f) {

@@ -55,6 +55,7 @@ int RunBound(int argc, char** argv) {
     const worlds::World world = worlds::LoadWorld(args.Require("world"));
     const std::string dir = args.Require("flight");
     const std::unique_ptr<sim::FlightReader> flight = OpenRecordedFlight(dir);
+    RequireWorldOfFlight(world, args.Require("world"), *flight);
     const std::string meta_path = dir + "/meta.yaml";
     const YAML::Node meta = YAML::LoadFile(meta_path);
     config::Reader imu_reader(meta["imu"], meta_path);

@@ -79,11 +79,12 @@ int Errors(const Args& args) {
     plot::PlotInput in;
     const std::string out = args.Require("out");
     std::string world_dir = args.Get("world", "");
+    std::unique_ptr<sim::FlightReader> reader;
     if (args.Has("flight")) {
         const std::string dir = args.Get("flight", "");
         if (!std::filesystem::is_directory(dir))
             throw plot::InputError(dir + ": no such directory");
-        const std::unique_ptr<sim::FlightReader> reader = OpenRecordedFlight(dir);
+        reader = OpenRecordedFlight(dir);
         const sim::FlightReader& flight = *reader;
         in.groundtruth = flight.groundtruth();
         // The flight's own world gives the zones when it is still where the flight was made.
@@ -108,7 +109,9 @@ int Errors(const Args& args) {
         if (!std::filesystem::is_directory(world_dir)) {
             throw plot::InputError(world_dir + ": no such world directory");
         }
-        in.tower_zones = plot::TowerZoneIntervals(worlds::LoadWorld(world_dir), in.groundtruth);
+        const worlds::World world = worlds::LoadWorld(world_dir);
+        if (reader && args.Has("world")) RequireWorldOfFlight(world, world_dir, *reader);
+        in.tower_zones = plot::TowerZoneIntervals(world, in.groundtruth);
     }
     in.match_tolerance_s = args.GetDouble("tolerance-s", in.match_tolerance_s, 1e-6, 10.0);
     in.title = args.Get("title", "");

@@ -11,6 +11,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "flight_input.hpp"
 #include "render_options.hpp"
 #include "spanbench/loop/snapshot.hpp"
 #include "spanbench/render/renderer.hpp"
@@ -85,6 +86,7 @@ Inputs LoadInputs(const Args& args) {
         } catch (const std::runtime_error& e) {
             throw InputError(e.what());
         }
+        RequireWorldOfFlight(in.world, world_dir, *in.flight);
     }
     for (const std::string& path : args.GetAll("estimate")) {
         if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such file");

@@ -31,6 +31,7 @@ int RunScore(int argc, char** argv) {
     const worlds::World world = worlds::LoadWorld(args.Require("world"));
     // The whole recording is checked (meta.yaml complete: true, every file), not only its TUM.
     const auto flight = OpenRecordedFlight(args.Require("flight"));
+    RequireWorldOfFlight(world, args.Require("world"), *flight);
     const std::vector<io::StampedPose>& gt = flight->groundtruth();
     const std::vector<std::string> estimates = args.GetAll("estimate");
     if (estimates.empty()) throw UsageError("missing required option --estimate");
