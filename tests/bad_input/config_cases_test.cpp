@@ -103,6 +103,14 @@ TEST_F(ConfigCases, AliasBombAndDeepNestingAreRefusedAtOnce) {
     ExpectNothingLeft(out);
 }
 
+TEST_F(ConfigCases, AMapWithoutAWireIsRefused) {
+    // Three frames of the mapping flight see no conductor: a 0-wire map exited 0.
+    const fs::path out = dir_ / "map_3";
+    ExpectRefused(Cli("map --world " + Path("world") + " --frames 3 --out " + out.string()),
+                  {"the map holds no wire (3 frames aggregated, --frames 3)"});
+    ExpectNothingLeft(out);
+}
+
 TEST_F(ConfigCases, HelpStatesTheExitCodeContract) {
     const CliRun r = Cli("--help");
     EXPECT_EQ(r.code, 0) << r.output;

@@ -93,6 +93,14 @@ int RunMap(int argc, char** argv) {
         }
         map = loop::BuildMap(*flight, world.get(), o);
     }
+    // A map without a wire localizes nothing along the spans: not an output (a mapping flight
+    // too short or beside the corridor).
+    if (map.map.wires.empty()) {
+        throw UsageError("the map holds no wire (" + std::to_string(map.stats.frames) +
+                         " frames aggregated" +
+                         (args.Has("frames") ? ", --frames " + args.Get("frames", "") : "") +
+                         "): map more of the corridor");
+    }
     loop::SaveMapResult(map, stage.path());
     stage.Commit();
     const loop::MapStats& s = map.stats;
