@@ -10,6 +10,7 @@ add_executable(spanbench
   cli/bench_render_cmd.cpp
   cli/bench_sim_cmd.cpp
   cli/bound_cmd.cpp
+  cli/clean_cmd.cpp
   cli/export_cmd.cpp
   cli/flight_input.cpp
   cli/fly_cmd.cpp

@@ -234,6 +234,37 @@ TEST_F(OutputCases, StagesOfKilledRunsAreRemovedByTheNextStart) {
     EXPECT_TRUE(fs::is_regular_file(dir_ / "stale" / "errors.png"));
 }
 
+TEST_F(OutputCases, CleanRemovesTheStagesOfInterruptedRunsOnDemand) {
+    fs::create_directories(dir_ / "clean" / "deep");
+    const fs::path out = dir_ / "clean" / "deep" / "flight";
+    KillWhileStaged(out, Fly(out.string(), "--frames 200"));
+    ASSERT_TRUE(HasPartialSibling(out));
+    const pid_t child = ::fork();  // a process id that no longer runs
+    ASSERT_GE(child, 0);
+    if (child == 0) ::_exit(0);
+    ::waitpid(child, nullptr, 0);
+    const fs::path dead = dir_ / "clean" / ("est.png.tmp-" + std::to_string(child));
+    const fs::path live = dir_ / "clean" / ("est.png.tmp-" + std::to_string(::getpid()));
+    Write(dead, "half a png");
+    Write(live, "being written");
+    Write(dir_ / "clean" / "notes.tmp-draft", "not a stage");
+    const std::string clean = "clean " + (dir_ / "clean").string();
+    const CliRun listed = Cli(clean + " --dry-run");
+    EXPECT_EQ(listed.code, 0) << listed.output;
+    EXPECT_NE(listed.output.find("stale " + dead.string()), std::string::npos) << listed.output;
+    EXPECT_NE(listed.output.find("found 2 stale stage(s)"), std::string::npos) << listed.output;
+    EXPECT_TRUE(HasPartialSibling(out));
+    const CliRun r = Cli(clean);
+    EXPECT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("removed 2 stale stage(s)"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("1 of running processes kept"), std::string::npos) << r.output;
+    EXPECT_FALSE(HasPartialSibling(out));
+    EXPECT_FALSE(fs::exists(dead));
+    EXPECT_TRUE(fs::exists(live));
+    EXPECT_TRUE(fs::exists(dir_ / "clean" / "notes.tmp-draft"));
+    ExpectRefused(Cli("clean " + Path("nowhere")), {Path("nowhere"), "not a directory"});
+}
+
 TEST_F(OutputCases, MergeIsStagedAndCopiesOnlyCompleteRunsFromInsideItsShards) {
     fs::create_directories(dir_ / "merge");
     const fs::path d = dir_ / "merge";

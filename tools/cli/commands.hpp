@@ -9,6 +9,7 @@ int RunWorld(int argc, char** argv);
 int RunDemo(int argc, char** argv);
 int RunRun(int argc, char** argv);
 int RunMerge(int argc, char** argv);
+int RunClean(int argc, char** argv);
 int RunFly(int argc, char** argv);
 int RunBench(int argc, char** argv);
 int RunBenchSim(int argc, char** argv);

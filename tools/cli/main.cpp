@@ -27,6 +27,7 @@ const Command kCommands[] = {
     {"demo", spanbench::cli::RunDemo, "run the default closed-loop experiment"},
     {"run", spanbench::cli::RunRun, "run a closed-loop experiment (configs/experiments/*.yaml)"},
     {"merge", spanbench::cli::RunMerge, "merge the partial reports of sharded runs (run --shard)"},
+    {"clean", spanbench::cli::RunClean, "remove the stages interrupted runs left (.NAME.partial-PID)"},
     {"fly", spanbench::cli::RunFly, "record a simulated flight (VLP-16 scans, IMU, ground truth)"},
     {"map", spanbench::cli::RunMap, "build the prior map (tower cloud + parametric wires)"},
     {"localize", spanbench::cli::RunLocalize,
