@@ -284,6 +284,12 @@ TEST_F(DataReaders, StagesOfDeadProcessesAreRemovedAtTheNextStart) {
     EXPECT_FALSE(fs::exists(P("clip.avi.tmp-" + dead + ".avi")));
     EXPECT_EQ(Get(P("out/meta.yaml")), "new\n");
     EXPECT_EQ(Get(P("est.tum")), "new\n");
+    // Inside a stage this process builds, nothing is looked for (a recording writes thousands
+    // of files into one): only its own files are there.
+    io::StagedDir own(P("own"), "meta.yaml");
+    std::ofstream(own.path() + "/scan.pcd.tmp-" + dead) << "left alone";
+    io::WriteTextAtomically(own.path() + "/scan.pcd", "new\n");
+    EXPECT_TRUE(fs::exists(own.path() + "/scan.pcd.tmp-" + dead));
 }
 
 TEST_F(DataReaders, AnOutputNeverReplacesAnInputOfTheSameCommand) {

@@ -11,11 +11,13 @@
 #include <stdio.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -71,10 +73,46 @@ inline bool ProcessAlive(long pid) {
     return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
 }
 
+/// The stage folders this process is building: nothing but its own files is in them, so the
+/// thousands of files a recording writes there need no look for stale stages.
+class OwnStages {
+  public:
+    static void Add(const std::filesystem::path& stage) {
+        const std::lock_guard<std::mutex> lock(Mutex());
+        Stages().push_back(stage.string());
+    }
+    static void Remove(const std::filesystem::path& stage) {
+        const std::lock_guard<std::mutex> lock(Mutex());
+        auto& v = Stages();
+        v.erase(std::remove(v.begin(), v.end(), stage.string()), v.end());
+    }
+    static bool Holds(const std::filesystem::path& dir) {
+        const std::string d = dir.string();
+        const std::lock_guard<std::mutex> lock(Mutex());
+        for (const std::string& s : Stages()) {
+            if (d.compare(0, s.size(), s) == 0 && (d.size() == s.size() || d[s.size()] == '/')) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+  private:
+    static std::mutex& Mutex() {
+        static std::mutex m;
+        return m;
+    }
+    static std::vector<std::string>& Stages() {
+        static std::vector<std::string> v;
+        return v;
+    }
+};
+
 /// Removes the stages "<prefix><pid>..." in `dir` that a process no longer running left (a
 /// killed earlier run of the same output); a live process's stage is left alone.
 inline void RemoveStaleStages(const std::filesystem::path& dir, const std::string& prefix) {
     namespace fs = std::filesystem;
+    if (OwnStages::Holds(dir)) return;
     std::error_code ec;
     fs::directory_iterator it(dir.empty() ? fs::path(".") : dir, ec), end;
     std::vector<fs::path> stale;
@@ -240,6 +278,7 @@ class StagedDir {
         if (!fs::create_directories(stage_, ec)) {
             throw WriteError("cannot create " + stage_.string() + ": " + ec.message());
         }
+        detail::OwnStages::Add(stage_);
         if (keep && fs::is_directory(final_, ec)) {
             fs::copy(final_, stage_, fs::copy_options::recursive, ec);
             if (ec) throw WriteError("cannot copy " + final_.string() + ": " + ec.message());
@@ -249,6 +288,7 @@ class StagedDir {
     StagedDir& operator=(const StagedDir&) = delete;
     ~StagedDir() {
         std::error_code ec;
+        detail::OwnStages::Remove(stage_);
         if (!committed_) std::filesystem::remove_all(stage_, ec);
     }
 
@@ -280,7 +320,8 @@ class StagedDir {
             fs::remove_all(old, ec);
         }
         committed_ = true;
-        fs::remove_all(stage_, ec);
+        detail::OwnStages::Remove(stage_);
+        fs::remove_all(stage_, ec);  // the old output, swapped out
     }
 
   private:
