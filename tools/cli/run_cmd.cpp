@@ -102,8 +102,10 @@ int RunMerge(int argc, char** argv) {
         std::cout << "usage: spanbench merge SHARD_DIR... --out DIR\n"
                      "Merges the partial reports of spanbench run --shard K/N into the report\n"
                      "the unsharded run writes (same scores); copies every run folder, world\n"
-                     "and map into DIR. Refuses shards of different experiments, overlapping\n"
-                     "or missing grid points (exit 2).\n";
+                     "and map into DIR, built in a hidden sibling and renamed into place when\n"
+                     "complete. Refuses shards of different experiments, overlapping or\n"
+                     "missing grid points, run folders without their estimates, a world or map\n"
+                     "folder outside its shard, and a DIR that is not a report (exit 2).\n";
         return 0;
     }
     if (args.positional().empty()) throw UsageError("merge needs the shards' directories");
