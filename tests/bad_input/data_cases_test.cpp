@@ -57,7 +57,8 @@ TEST_F(DataCases, MetaYamlMustSayComplete) {
 
 TEST_F(DataCases, MetaYamlWithoutAMountTransformIsRefused) {
     // Read as an identity mount before: a lidar mounted anywhere became one at the body origin.
-    for (const auto& [section, key] : {std::pair{"sensor", "T_body_lidar"}, {"imu", "T_body_imu"}}) {
+    for (const auto& [section, key] :
+         {std::pair{"sensor", "T_body_lidar"}, {"imu", "T_body_imu"}}) {
         const std::string f = CopyFlight(std::string("no_") + key);
         YAML::Node meta = YAML::LoadFile(f + "/meta.yaml");
         ASSERT_TRUE(meta[section][key]) << "the recorder writes " << section << "." << key;

@@ -195,9 +195,9 @@ TEST_F(OutputCases, AnOutputNeverReplacesAnInputOfTheSameCommand) {
                   {gt, "is a file of the input --flight"});
     ExpectRefused(Cli("plot --flight " + Path("flight") + " --estimate " + gt + " --out " + gt),
                   {gt, "is the input --estimate"});
-    ExpectRefused(Cli("render --world " + Path("world") + " --flight " + f + " --out " + f +
-                      "/meta.yaml"),
-                  {f + "/meta.yaml", "is a file of the input --flight"});
+    ExpectRefused(
+        Cli("render --world " + Path("world") + " --flight " + f + " --out " + f + "/meta.yaml"),
+        {f + "/meta.yaml", "is a file of the input --flight"});
     ExpectRefused(Cli("localize --map " + Path("some_map") + " --flight " + f +
                       " --method csm --out " + Path("")),
                   {"holds the input --map " + Path("some_map")});
@@ -206,8 +206,7 @@ TEST_F(OutputCases, AnOutputNeverReplacesAnInputOfTheSameCommand) {
         EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
     }
     // A new file inside an input folder replaces nothing: still written.
-    const CliRun bag =
-        Cli("export --flight " + f + " --format rosbag --out " + f + "/flight.bag");
+    const CliRun bag = Cli("export --flight " + f + " --format rosbag --out " + f + "/flight.bag");
     EXPECT_EQ(bag.code, 0) << bag.output;
     EXPECT_TRUE(fs::is_regular_file(f + "/flight.bag"));
 }

@@ -136,8 +136,9 @@ TEST(ConfigReader, AliasBombIsRefusedAtOnceNamingLineAndKey) {
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_LT(s, 1.0);
     // Level 5 holds 10^5 nodes per item: its 8th alias passes the 10^6-node budget.
-    EXPECT_EQ(e, file + ":7: a5[7]: more than 1000000 YAML nodes with every alias expanded (an "
-                        "alias bomb?)");
+    EXPECT_EQ(e, file +
+                     ":7: a5[7]: more than 1000000 YAML nodes with every alias expanded (an "
+                     "alias bomb?)");
     std::filesystem::remove_all(dir);
     // Aliases within the budget still load, each expanded.
     Reader r = Reader::FromString("base: &b {speed_kmh: 20}\nfaults: *b\nlist: [*b, *b]\n");

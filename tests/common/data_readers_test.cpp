@@ -201,8 +201,7 @@ std::string WriteErrorOf(F&& f) {
 TEST_F(DataReaders, OutputsNeverReplaceOrWriteThroughAFifoOrASymlink) {
     // A FIFO: once written in place (blocking without a reader), or renamed over.
     ASSERT_EQ(::mkfifo(P("fifo").c_str(), 0600), 0);
-    const std::string fifo =
-        WriteErrorOf([&] { io::WriteTextAtomically(P("fifo"), "x\n"); });
+    const std::string fifo = WriteErrorOf([&] { io::WriteTextAtomically(P("fifo"), "x\n"); });
     EXPECT_NE(fifo.find(P("fifo") + ": is a FIFO"), std::string::npos) << fifo;
     EXPECT_TRUE(fs::is_fifo(P("fifo")));
     EXPECT_NE(WriteErrorOf([&] { io::StagedDir s(P("fifo"), "meta.yaml"); }).find("is a FIFO"),
@@ -212,8 +211,7 @@ TEST_F(DataReaders, OutputsNeverReplaceOrWriteThroughAFifoOrASymlink) {
     // replaced.
     Put("target.txt", "keep\n");
     fs::create_symlink(P("target.txt"), P("link.txt"));
-    const std::string link =
-        WriteErrorOf([&] { io::WriteTextAtomically(P("link.txt"), "new\n"); });
+    const std::string link = WriteErrorOf([&] { io::WriteTextAtomically(P("link.txt"), "new\n"); });
     EXPECT_NE(link.find(P("link.txt") + ": is a symbolic link"), std::string::npos) << link;
     EXPECT_TRUE(fs::is_symlink(P("link.txt")));
     EXPECT_EQ(Get(P("target.txt")), "keep\n");
@@ -263,7 +261,7 @@ TEST_F(DataReaders, StagesOfDeadProcessesAreRemovedAtTheNextStart) {
     const std::string dead = std::to_string(child), live = std::to_string(::getppid());
     fs::create_directories(dir_ / (".out.partial-" + dead) / "scans");
     Put(".out.partial-" + dead + "/scans/000000.pcd", "junk");
-    fs::create_directories(dir_ / (".out.partial-" + live));  // its process still runs
+    fs::create_directories(dir_ / (".out.partial-" + live));    // its process still runs
     fs::create_directories(dir_ / (".other.partial-" + dead));  // another output's
     Put("est.tum.tmp-" + dead, "junk");
     Put("est.tum.tmp-" + live, "junk");
@@ -274,8 +272,8 @@ TEST_F(DataReaders, StagesOfDeadProcessesAreRemovedAtTheNextStart) {
         stage.Commit();
     }
     io::WriteTextAtomically(P("est.tum"), "new\n");
-    EXPECT_EQ(io::FileStage(P("clip.avi"), ".avi"), P("clip.avi") + ".tmp-" +
-                                                        std::to_string(::getpid()) + ".avi");
+    EXPECT_EQ(io::FileStage(P("clip.avi"), ".avi"),
+              P("clip.avi") + ".tmp-" + std::to_string(::getpid()) + ".avi");
     EXPECT_FALSE(fs::exists(dir_ / (".out.partial-" + dead)));
     EXPECT_TRUE(fs::exists(dir_ / (".out.partial-" + live)));
     EXPECT_TRUE(fs::exists(dir_ / (".other.partial-" + dead)));
@@ -310,8 +308,7 @@ TEST_F(DataReaders, AnOutputNeverReplacesAnInputOfTheSameCommand) {
     EXPECT_NE(refused(flight + "/groundtruth.tum", flight + "/groundtruth.tum").find("is the"),
               std::string::npos);
     fs::create_directory_symlink(dir_ / "flight", dir_ / "alias");  // the same folder
-    EXPECT_NE(refused(P("alias/groundtruth.tum"), flight).find("is a file of"),
-              std::string::npos);
+    EXPECT_NE(refused(P("alias/groundtruth.tum"), flight).find("is a file of"), std::string::npos);
     // New files beside or inside an input, and sub-folders (their own outputs), are fine.
     EXPECT_EQ(refused(flight + "/flight.bag", flight), "");
     EXPECT_EQ(refused(flight + "/scans", flight), "");

@@ -59,8 +59,7 @@ int RunClean(int argc, char** argv) {
         std::error_code ec;
         if (!fs::is_directory(dir, ec)) throw io::DataError(dir, 0, "not a directory");
         std::vector<fs::path> stale;
-        fs::recursive_directory_iterator it(dir, fs::directory_options::skip_permission_denied,
-                                            ec);
+        fs::recursive_directory_iterator it(dir, fs::directory_options::skip_permission_denied, ec);
         for (const fs::recursive_directory_iterator end; !ec && it != end; it.increment(ec)) {
             const long pid = StageOf(it->path().filename().string());
             if (pid <= 0) continue;

@@ -91,7 +91,9 @@ std::string InsideShard(const fs::path& shard, const std::string& rel, const fs:
 // A run folder is complete when it holds its ground truth and every method's estimate.
 void RequireCompleteRun(const fs::path& run_dir, const YAML::Node& parsed) {
     std::vector<std::string> files = {"groundtruth.tum"};
-    for (const auto& m : parsed["methods"]) files.push_back("estimate_" + m.first.Scalar() + ".tum");
+    for (const auto& m : parsed["methods"]) {
+        files.push_back("estimate_" + m.first.Scalar() + ".tum");
+    }
     for (const std::string& f : files) {
         if (!fs::is_regular_file(run_dir / f)) {
             throw InputError(run_dir.string() + ": an incomplete run folder (no " + f +

@@ -72,7 +72,7 @@ class Reader {
 
     /// Limits every document is checked against before it is loaded and walked.
     static constexpr std::uint64_t kMaxNodes = 1000000;  ///< nodes, aliases expanded
-    static constexpr int kMaxDepth = 64;                ///< nested mappings and sequences
+    static constexpr int kMaxDepth = 64;                 ///< nested mappings and sequences
     static constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t(1) << 28;
 
     /// Refuses a document whose nodes, every alias expanded (each counts the nodes of its
@@ -289,8 +289,8 @@ class Reader {
         void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
             const auto it = size_.find(anchor);
             if (it == size_.end()) {
-                throw ConfigError(file_, mark.line + 1, Where(), "an alias inside the node it "
-                                  "names (a cycle)");
+                throw ConfigError(file_, mark.line + 1, Where(),
+                                  "an alias inside the node it names (a cycle)");
             }
             Leaf(mark, 0, it->second, "");
         }
