@@ -146,7 +146,7 @@ TEST_F(CliTest, ClearErrorWhenTheForcedBackendFails) {
     const CliRun r =
         Cli("render --world " + P("world") + " --view top --backend egl --out " + P("never.png"),
             "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json");
-    EXPECT_EQ(r.code, 1);
+    EXPECT_EQ(r.code, 3);  // the output cannot be made; not a bug (exit 1)
     EXPECT_NE(r.err.find("no headless OpenGL backend works"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(P("never.png")));
 }
@@ -182,6 +182,16 @@ TEST_F(CliTest, SeriesPlotFromCsv) {
         Cli("plot --csv " + P("sweep.csv") + " --x speed --y ate_csm --out " + P("bad.png"));
     EXPECT_EQ(bad.code, 2);
     EXPECT_NE(bad.err.find("sweep.csv:1: speed: no such column"), std::string::npos) << bad.err;
+}
+
+TEST_F(CliTest, MissingGnuplotIsExitThreeNotABug) {
+    const CliRun r = Cli("plot --flight " + P("flight") + " --estimate " +
+                         P("estimate_shifted.tum") + " --out " + P("no_gnuplot.png"),
+                         "PATH=/nonexistent");
+    EXPECT_EQ(r.code, 3) << r.err;  // was exit 1, "internal error"
+    EXPECT_NE(r.err.find("cannot run gnuplot (install gnuplot-nox)"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(P("no_gnuplot.png")));
 }
 
 TEST_F(CliTest, MissingPlotInputExitsTwoNamingTheFile) {

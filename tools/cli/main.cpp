@@ -52,7 +52,8 @@ constexpr const char* kExitCodes =
     "     option); also an --out that would replace an input or a folder that is not an\n"
     "     output of that verb\n"
     "  3  an output or I/O failure, naming the path: a full disk, no permission, an --out\n"
-    "     that is a device, FIFO or symbolic link\n"
+    "     that is a device, FIFO or symbolic link; or a tool the output needs is missing\n"
+    "     (gnuplot, a headless OpenGL)\n"
     "  1  a bug (\"internal error\"): please report it with the command line\n";
 
 void PrintUsage(std::FILE* to) {
@@ -94,6 +95,9 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "spanbench %s: error: %s\n", c.name, e.what());
             return 3;
         } catch (const std::filesystem::filesystem_error& e) {  // an I/O failure on a path
+            std::fprintf(stderr, "spanbench %s: error: %s\n", c.name, e.what());
+            return 3;
+        } catch (const spanbench::plot::PlotError& e) {  // gnuplot missing or failing
             std::fprintf(stderr, "spanbench %s: error: %s\n", c.name, e.what());
             return 3;
         } catch (const std::exception& e) {

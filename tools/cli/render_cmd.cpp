@@ -220,9 +220,9 @@ int RunRender(int argc, char** argv) {
     } catch (const InputError& e) {
         std::fprintf(stderr, "spanbench render: error: %s\n", e.what());
         return 2;
-    } catch (const render::RenderError& e) {
+    } catch (const render::RenderError& e) {  // no headless OpenGL: the output cannot be made
         std::fprintf(stderr, "spanbench render: error: %s\n", e.what());
-        return 1;
+        return 3;
     }
 }
 
