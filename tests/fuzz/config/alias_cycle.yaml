@@ -1,0 +1,2 @@
+name: cycle
+faults: &x {rate: 1, again: *x}
