@@ -10,11 +10,14 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 
 #include "rosbag_cloud.hpp"
 #include "rosbag_names.hpp"
+#include "spanbench/common/config_reader.hpp"
 #include "spanbench/sim/rosbag.hpp"
 
 namespace spanbench::sim {
@@ -235,7 +238,7 @@ void BagReader::Impl::ReadSetup(const StaticTree& tree) {
         const std::string where = path + ":" + kMetaTopic;
         try {
             FlightRecord setup;
-            ReadFlightSetup(YAML::Load(text->data), where, setup);
+            ReadFlightSetup(config::Reader::FromString(text->data, where).node(), where, setup);
             record.scan_period_s = setup.scan_period_s;
             record.T_body_lidar = setup.T_body_lidar;
             record.T_body_imu = setup.T_body_imu;
@@ -321,6 +324,18 @@ RecordedFrame BagReader::Next() {
             d.Fail("topic '" + d.topics.lidar + "': scan " + std::to_string(d.next) +
                    " is no PointCloud2");
         f.points = rosbag_io::ToScanPoints(*cloud, d.layouts[d.next], f.t_start);
+        // A point's time places it on the trajectory: NaN, or a time far outside its scan (a
+        // driver's stamps read with the wrong unit), would move the points, not fail.
+        const double limit = 1.5 * d.record.scan_period_s;
+        for (std::size_t i = 0; i < f.points.size(); ++i) {
+            const double t = f.points[i].time;
+            if (std::isfinite(t) && std::abs(t) <= limit) continue;
+            char what[160];
+            std::snprintf(what, sizeof(what),
+                          "point %zu: time %g s is %s (|time| <= 1.5 scan periods, %g s)", i, t,
+                          std::isfinite(t) ? "outside its scan" : "not a finite number", limit);
+            d.Fail("topic '" + d.topics.lidar + "': scan " + std::to_string(d.next) + " " + what);
+        }
     } catch (const rosbag::BagException& e) {
         d.Fail(std::string("not a readable ROS 1 bag, truncated or corrupt (") + e.what() + ")");
     } catch (const ros::Exception& e) {

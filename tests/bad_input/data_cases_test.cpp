@@ -1,6 +1,9 @@
-// Corrupt data files under every consumer (localize, score, render, plot, map): exit 2 with
-// one line naming the file (and line or key) — never a signal, a hang or an internal error.
+// Corrupt data files under every consumer (localize, score, render, plot, map, bound): exit 2
+// with one line naming the file (and line or key) — never a signal, a hang or an internal error.
 #include <sys/stat.h>
+#include <yaml-cpp/yaml.h>
+
+#include <utility>
 
 #include "cli.hpp"
 #include "spanbench/localizer/map_io.hpp"
@@ -50,6 +53,52 @@ TEST_F(DataCases, MetaYamlMustSayComplete) {
     ExpectRefused(Cli("score --world " + Path("world") + " --flight " + f + " --estimate " + f +
                       "/groundtruth.tum"),
                   {"no meta.yaml"});
+}
+
+TEST_F(DataCases, MetaYamlWithoutAMountTransformIsRefused) {
+    // Read as an identity mount before: a lidar mounted anywhere became one at the body origin.
+    for (const auto& [section, key] :
+         {std::pair{"sensor", "T_body_lidar"}, {"imu", "T_body_imu"}}) {
+        const std::string f = CopyFlight(std::string("no_") + key);
+        YAML::Node meta = YAML::LoadFile(f + "/meta.yaml");
+        ASSERT_TRUE(meta[section][key]) << "the recorder writes " << section << "." << key;
+        meta[section].remove(key);
+        YAML::Emitter text;
+        text << meta;
+        Write(f + "/meta.yaml", std::string(text.c_str()) + "\n");
+        const std::string needle = std::string(section) + "." + key + ": missing required value";
+        ExpectEveryConsumerRefuses(f, needle);
+        ExpectRefused(Cli("bound --world " + Path("world") + " --flight " + f),
+                      {f + "/meta.yaml", needle});
+        // The whole section gone (bound's "internal error" before).
+        meta.remove(section);
+        YAML::Emitter none;
+        none << meta;
+        Write(f + "/meta.yaml", std::string(none.c_str()) + "\n");
+        ExpectRefused(Cli("bound --world " + Path("world") + " --flight " + f),
+                      {f + "/meta.yaml:1: " + section + ": missing required value"});
+    }
+}
+
+TEST_F(DataCases, AWorldOtherThanTheFlightsIsRefused) {
+    // Another world (same layout, another name): bound, score, render and plot gave its figures
+    // for the flight and exited 0.
+    Write(dir_ / "other.yaml", Read(dir_ / "tiny.yaml").replace(0, 10, "name: other"));
+    const CliRun w = Cli("world --config " + Path("other.yaml") + " --out " + Path("other"));
+    ASSERT_EQ(w.code, 0) << w.output;
+    const std::string flight = " --flight " + Path("flight"), gt = Path("flight/groundtruth.tum");
+    const std::string other = " --world " + Path("other");
+    for (const std::string& args :
+         {"bound" + other + flight, "score" + other + flight + " --estimate " + gt,
+          "render" + other + flight + " --out " + Path("o.png"),
+          "plot" + other + flight + " --estimate " + gt + " --out " + Path("o.png")}) {
+        ExpectRefused(Cli(args), {"--world " + Path("other") + ": world 'other' (seed 1), but " +
+                                  Path("flight") + "/meta.yaml was recorded over 'tiny' (seed 1)"});
+    }
+    EXPECT_FALSE(fs::exists(dir_ / "o.png"));
+    const CliRun same =
+        Cli("score --world " + Path("world") + flight + " --estimate " + gt);  // its own world
+    EXPECT_EQ(same.code, 0) << same.output;
 }
 
 TEST_F(DataCases, ScansEmptyTextLyingTruncatedOrADirectory) {
@@ -129,6 +178,12 @@ TEST_F(DataCases, MapAndWorldFiles) {
     std::string yaml = Read(map + "/map.yaml");
     Write(map + "/map.yaml", yaml + "voxel_m: 0.7\n");
     ExpectRefused(localize(), {map + "/map.yaml", "voxel_m", "duplicate"});
+    std::string negative = yaml;
+    const std::size_t v = negative.find("voxel_m: ");
+    negative.replace(v, negative.find('\n', v) - v, "voxel_m: -1");
+    Write(map + "/map.yaml", negative);
+    ExpectRefused(localize(), {map + "/map.yaml:4: voxel_m", "out of range: must be >= 0"});
+    Write(map + "/map.yaml", yaml);
     ExpectNothingLeft(dir_ / "est_map");
     // world.yaml and world.ply under a consumer of the world.
     fs::copy(shared_ / "world", dir_ / "world2", fs::copy_options::recursive);

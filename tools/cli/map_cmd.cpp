@@ -49,6 +49,7 @@ int RunMap(int argc, char** argv) {
     }
     if (args.Has("world") == args.Has("flight")) throw UsageError("give one of --world, --flight");
     const std::string out = args.Require("out");
+    RefuseOutputOverInputs(args, "out", {"world", "flight", "config"});
     const ThreadLimit threads(args);
     loop::MapOptions o;
     config::Reader r = config::Reader::FromFile(args.Get("config", "configs/localizer/map.yaml"));
@@ -97,6 +98,14 @@ int RunMap(int argc, char** argv) {
             world = std::make_unique<worlds::World>(worlds::LoadWorld(flight->world_dir()));
         }
         map = loop::BuildMap(*flight, world.get(), o);
+    }
+    // A map without a wire localizes nothing along the spans: not an output (a mapping flight
+    // too short or beside the corridor).
+    if (map.map.wires.empty()) {
+        throw UsageError("the map holds no wire (" + std::to_string(map.stats.frames) +
+                         " frames aggregated" +
+                         (args.Has("frames") ? ", --frames " + args.Get("frames", "") : "") +
+                         "): map more of the corridor");
     }
     loop::SaveMapResult(map, stage.path());
     stage.Commit();

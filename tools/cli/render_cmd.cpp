@@ -11,6 +11,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "flight_input.hpp"
 #include "render_options.hpp"
 #include "spanbench/loop/snapshot.hpp"
 #include "spanbench/render/renderer.hpp"
@@ -85,6 +86,7 @@ Inputs LoadInputs(const Args& args) {
         } catch (const std::runtime_error& e) {
             throw InputError(e.what());
         }
+        RequireWorldOfFlight(in.world, world_dir, *in.flight);
     }
     for (const std::string& path : args.GetAll("estimate")) {
         if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such file");
@@ -210,14 +212,17 @@ int RunRender(int argc, char** argv) {
         std::fputs(kHelp, stdout);
         return 0;
     }
+    for (const char* output : {"out", "video"}) {
+        RefuseOutputOverInputs(args, output, {"world", "flight", "estimate"});
+    }
     try {
         return Render(args);
     } catch (const InputError& e) {
         std::fprintf(stderr, "spanbench render: error: %s\n", e.what());
         return 2;
-    } catch (const render::RenderError& e) {
+    } catch (const render::RenderError& e) {  // no headless OpenGL: the output cannot be made
         std::fprintf(stderr, "spanbench render: error: %s\n", e.what());
-        return 1;
+        return 3;
     }
 }
 

@@ -88,6 +88,7 @@ int RunRun(int argc, char** argv) {
     }
     const std::string experiment =
         args.positional().empty() ? args.Require("experiment") : args.positional().front();
+    RefuseOutputOverInputs(args, "out", {"experiment", ""});
     return RunAndSummarize(args, experiment, args.Require("out"));
 }
 
@@ -108,12 +109,15 @@ int RunMerge(int argc, char** argv) {
         std::cout << "usage: spanbench merge SHARD_DIR... --out DIR\n"
                      "Merges the partial reports of spanbench run --shard K/N into the report\n"
                      "the unsharded run writes (same scores); copies every run folder, world\n"
-                     "and map into DIR. Refuses shards of different experiments, overlapping\n"
-                     "or missing grid points (exit 2).\n";
+                     "and map into DIR, built in a hidden sibling and renamed into place when\n"
+                     "complete. Refuses shards of different experiments, overlapping or\n"
+                     "missing grid points, run folders without their estimates, a world or map\n"
+                     "folder outside its shard, and a DIR that is not a report (exit 2).\n";
         return 0;
     }
     if (args.positional().empty()) throw UsageError("merge needs the shards' directories");
     const std::string out = args.Require("out");
+    RefuseOutputOverInputs(args, "out", {""});
     loop::MergeReports(args.positional(), out);
     std::cout << "merged " << args.positional().size() << " shards into " << out << "/report.json, "
               << out << "/report.md\n";
