@@ -142,6 +142,15 @@ TEST(Generator, LoadWorldRoundTripsExactly) {
         EXPECT_EQ(back.wires[i].curve.p0(), w.wires[i].curve.p0());
     }
     EXPECT_EQ(back.mesh.vertices, w.mesh.vertices);
+    // A key SaveWorld never writes is refused, naming it (file, line, key).
+    std::ofstream(dir + "/world.yaml", std::ios::app) << "wind_mps: 5\n";
+    try {
+        LoadWorld(dir);
+        ADD_FAILURE() << "an unknown key was accepted";
+    } catch (const config::ConfigError& e) {
+        EXPECT_EQ(e.key(), "wind_mps");
+        EXPECT_GT(e.line(), 1);
+    }
     std::filesystem::remove_all(dir);
 }
 

@@ -253,6 +253,15 @@ World LoadWorld(const std::string& dir) {
     if (!std::filesystem::is_directory(dir, ec))
         throw io::DataError(dir, 0, "no such world directory");
     config::Reader root = config::Reader::FromFile(path);
+    // The file is an output of SaveWorld: a key it never writes is a hand edit or a typo.
+    for (const auto& kv : root.node()) {
+        const std::string key = kv.first.Scalar();
+        if (key != "schema" && key != "recipe" && key != "towers" && key != "wires" &&
+            key != "trees" && key != "zones") {
+            root.Fail(key, "unknown key (world.yaml holds schema, recipe, towers, wires, trees, "
+                           "zones)");
+        }
+    }
     config::Reader recipe_reader = root.Child("recipe");
     World w = GenerateWorld(LoadWorldRecipe(recipe_reader));
     std::vector<config::Reader> wires = root.ChildList("wires");
