@@ -48,7 +48,10 @@ class BagFlight : public ::testing::Test {
         Must("world --config " + (stage / "tiny.yaml").string() + " --out " + world);
         Must("fly --world " + world + " --flight configs/flights/inspect.yaml --frames 20" +
              sensor + " --out " + (stage / "flight").string());
-        Must("map --world " + world + " --frames 40" + sensor + " --out " +
+        // 40 mapping scans map a few wires in ideal conditions with per-frame map noise (the
+        // realistic default maps none from so short a pass, and a map without wires is refused).
+        Must("map --world " + world + " --frames 40" + sensor +
+             " --conditions configs/conditions/ideal.yaml --map-noise iid --out " +
              (stage / "map").string());
         Must("export --flight " + (stage / "flight").string() + " --format rosbag --out " +
              (stage / "flight.bag").string());
