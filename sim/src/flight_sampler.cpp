@@ -126,8 +126,10 @@ FlightConfig ClearFlight(FlightConfig f, const worlds::World& world,
         if (trees && !ground && f.pattern == FlightPattern::kInspection &&
             f.lateral_offset_m > 8.0) {
             f.lateral_offset_m = std::max(8.0, f.lateral_offset_m - 2.0);
-        } else {
+        } else if (f.height_offset_m + 1.0 <= 50.0) {  // the flight files' limit
             f.height_offset_m += 1.0;
+        } else {
+            break;
         }
     }
     throw std::invalid_argument("flight sampler: no clear path for " + f.name + " in world '" +

@@ -276,6 +276,15 @@ TEST(PaperMarkdown, HeatmapOfTwoGridKeysMarksFailures) {
     GridHeatmaps(one,
                  {Entry("\"speed_kmh\": 10", 1, 1, 1, 0), Entry("\"speed_kmh\": 20", 1, 1, 1, 0)});
     EXPECT_EQ(one.str(), "");
+    // A text key (a flight pattern) is no axis: with one numeric key left, no heat-map.
+    std::ostringstream text;
+    GridHeatmaps(text, {Entry("\"world_sample\": 0, \"flight_pattern\": \"beside\"", 1, 1, 1, 0),
+                        Entry("\"world_sample\": 0, \"flight_pattern\": \"hover\"", 1, 1, 1, 0),
+                        Entry("\"world_sample\": 1, \"flight_pattern\": \"beside\"", 1, 1, 1, 0),
+                        Entry("\"world_sample\": 1, \"flight_pattern\": \"hover\"", 1, 1, 1, 0)});
+    EXPECT_EQ(text.str(), "");
+    EXPECT_FALSE(HeatmapOf({Entry("\"world_sample\": 0, \"flight_pattern\": \"beside\"", 1, 1, 1, 0),
+                            Entry("\"world_sample\": 1, \"flight_pattern\": \"hover\"", 1, 1, 1, 0)}));
 }
 
 }  // namespace

@@ -92,5 +92,46 @@ TEST(RecipeCli, PresetWritesAWorld) {
     std::filesystem::remove_all(out);
 }
 
+// world --sample: the recipes, worlds and flights into one folder, each recipe loadable by
+// world --config (the same world byte for byte); bad option combinations exit 2, writing nothing.
+TEST(RecipeCli, SampleWritesRecipesWorldsAndFlights) {
+    namespace fs = std::filesystem;
+    const fs::path tmp = fs::temp_directory_path() / ("spanbench_sample_cli_" + std::to_string(::getpid()));
+    fs::remove_all(tmp);
+    fs::create_directories(tmp);
+    const std::string cli = std::string(SPANBENCH_CLI) + " world ";
+    const fs::path out = tmp / "samples";
+    ASSERT_EQ(std::system((cli + "--sample 2 --seed 3 --flights 2 --flight " + SPANBENCH_SOURCE_DIR +
+                           "/configs/flights/inspect_three_towers.yaml --out " + out.string() +
+                           " > /dev/null")
+                              .c_str()),
+              0);
+    EXPECT_TRUE(fs::exists(out / "samples.yaml"));
+    for (const std::string idx : {"0", "1"}) {
+        const std::string name = "sample-3-00" + idx;
+        EXPECT_TRUE(fs::exists(out / name / "world.ply")) << name;
+        EXPECT_TRUE(fs::exists(out / name / ("flight-beside-" + idx + ".yaml"))) << name;
+        EXPECT_TRUE(fs::exists(out / name / ("flight-above-" + idx + ".yaml"))) << name;
+        const fs::path again = tmp / (name + "_again");
+        ASSERT_EQ(std::system((cli + "--config " + (out / name / "recipe.yaml").string() +
+                               " --out " + again.string() + " > /dev/null")
+                                  .c_str()),
+                  0);
+        std::ifstream a(out / name / "world.yaml"), b(again / "world.yaml");
+        const std::string ta((std::istreambuf_iterator<char>(a)), std::istreambuf_iterator<char>());
+        const std::string tb((std::istreambuf_iterator<char>(b)), std::istreambuf_iterator<char>());
+        EXPECT_EQ(ta, tb) << name;
+    }
+    for (const std::string bad : {"--sample 2 --flights 6 --out " + (tmp / "b1").string(),
+                                  "--sample 2 --config x.yaml --out " + (tmp / "b2").string(),
+                                  "--sample 0 --out " + (tmp / "b3").string()}) {
+        const int status = std::system((cli + bad + " 2> /dev/null").c_str());
+        ASSERT_TRUE(WIFEXITED(status));
+        EXPECT_EQ(WEXITSTATUS(status), 2) << bad;
+    }
+    EXPECT_FALSE(fs::exists(tmp / "b1"));
+    fs::remove_all(tmp);
+}
+
 }  // namespace
 }  // namespace spanbench::worlds

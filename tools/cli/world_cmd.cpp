@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 
 #include "args.hpp"
 #include "commands.hpp"
@@ -21,7 +22,8 @@ namespace {
 int SampleWorlds(const Args& args) {
     const int count = args.GetInt("sample", 1, 1, 10000);
     const std::uint64_t seed = args.GetSeed("seed", 1);
-    const int flights = args.GetInt("flights", 0, 0, 100);
+    // One flight per pattern at most: a pattern's draw is keyed by (seed, world, pattern).
+    const int flights = args.GetInt("flights", 0, 0, static_cast<int>(sim::AllFlightKinds().size()));
     const std::string out = args.Require("out");
     sim::FlightConfig base;
     if (flights > 0) {
@@ -49,7 +51,13 @@ int SampleWorlds(const Args& args) {
         for (int k = 0; k < flights; ++k) {
             const auto& kinds = sim::AllFlightKinds();
             const sim::FlightKind kind = kinds[static_cast<std::size_t>(k) % kinds.size()];
-            const sim::FlightConfig f = sim::SampleFlight(base, world, seed, i, kind);
+            sim::FlightConfig f;
+            try {
+                f = sim::SampleFlight(base, world, seed, i, kind);
+            } catch (const std::invalid_argument& e) {
+                throw UsageError("--flight " + args.Get("flight", "(default)") + " in " +
+                                 s.recipe.name + ": " + e.what());
+            }
             YAML::Emitter e;
             e << sim::FlightConfigToYaml(f);
             io::WriteTextAtomically(dir + "/flight-" + f.name + ".yaml",
@@ -81,7 +89,7 @@ int RunWorld(int argc, char** argv) {
                "bundle, shield wires, conductor at its everyday tension, spans 150-900 m,\n"
                "turns, flat to steep terrain, no trees to forest), reproducible from (S, index);\n"
                "each into DIR/sample-S-III/ (recipe.yaml, loadable by --config, and the world),\n"
-               "indexed in DIR/samples.yaml. --flights K adds K inspection flights per world\n"
+               "indexed in DIR/samples.yaml. --flights K (<= 5) adds K inspection flights per world\n"
                "(patterns beside, above, below, over_axis, hover in turn; sides, offsets and\n"
                "10-60 km/h drawn, moved clear of ground and trees) from BASE.yaml's towers,\n"
                "ramps and faults (default configs/flights/inspect_three_towers.yaml).\n";

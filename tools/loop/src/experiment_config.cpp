@@ -208,8 +208,13 @@ ExperimentConfig LoadExperimentConfigFile(const std::string& path, std::size_t m
         }
     }
     // Worlds are saved by their file's stem: two presets of one stem would share a folder.
-    std::map<std::string, std::string> stems;
+    std::map<std::string, std::string> stems, condition_stems;
     for (const GridPoint& p : c.points) {
+        // Maps are saved by the conditions file's stem too.
+        const std::string cond = p.settings.conditions.value_or(c.conditions);
+        const auto [ct, cfresh] = condition_stems.emplace(fs::path(cond).stem().string(), cond);
+        r.Check(cfresh || ct->second == cond, "conditions",
+                "files with distinct file names (" + ct->second + ", " + cond + ")");
         r.Check(!(p.settings.world && p.settings.world_sample), "world_sample",
                 "not beside `world` in one point (a point flies one world)");
         if (p.settings.world_sample) continue;

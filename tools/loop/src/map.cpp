@@ -21,8 +21,9 @@ Eigen::Matrix3d SmallRotation(const Eigen::Vector3d& r) {
 Eigen::Isometry3d RandomPose(random::Stream& rng, double sigma_m, double sigma_deg) {
     Eigen::Vector3d t(rng.Normal(), rng.Normal(), rng.Normal());
     Eigen::Vector3d r(rng.Normal(), rng.Normal(), rng.Normal());
+    r *= sigma_deg * M_PI / 180.0;  // as the per-frame model always computed it
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = SmallRotation(r * sigma_deg * kDeg);
+    T.linear() = SmallRotation(r);
     T.translation() = sigma_m * t;
     return T;
 }

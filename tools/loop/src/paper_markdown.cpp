@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "spanbench/loop/grid.hpp"
 #include "spanbench/loop/paper.hpp"
 #include "spanbench/loop/report.hpp"
 
@@ -146,6 +147,19 @@ void PaperMarkdown(std::ostringstream& o, const PaperReference& paper,
     if (!quotes.empty()) o << "\n";
 }
 
+namespace {
+
+// A grid key whose values are numbers (not "run", a world, a map content, a flight pattern or
+// a conditions file).
+bool NumericGridKey(const std::string& key) {
+    for (const auto& [k, type] : GridKeys()) {
+        if (k == key) return type != GridType::kString;
+    }
+    return false;
+}
+
+}  // namespace
+
 std::optional<Heatmap> HeatmapOf(const std::vector<YAML::Node>& runs) {
     if (runs.empty()) return std::nullopt;
     // The numeric grid keys (but the seed) in the order written, with their values in order.
@@ -153,7 +167,7 @@ std::optional<Heatmap> HeatmapOf(const std::vector<YAML::Node>& runs) {
     for (const YAML::Node& r : runs) {
         for (const auto& kv : r["grid"]) {
             const std::string k = kv.first.Scalar();
-            if (k == "seed" || k == "run" || k == "world" || k == "map_content") continue;
+            if (k == "seed" || !NumericGridKey(k)) continue;  // text keys make no axis
             auto it = keys.begin();
             while (it != keys.end() && it->first != k) ++it;
             if (it == keys.end()) it = keys.insert(keys.end(), {k, {}});
