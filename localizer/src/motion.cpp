@@ -71,16 +71,21 @@ ImuSample MotionModel::Unbiased(const ImuSample& s) {
             ++window_begin_;
         }
         if (!Moved(window_begin_)) {
-            // A hold once it lasts min_still_s (the start of a take-off looks still for a
-            // moment): held at zero velocity, predicted with the running means.
-            if (s.t - still_samples_.front().t < config_.bias.min_still_s) {
-                return {s.t, s.gyro - b_gyro_, s.accel - b_accel_};
+            // Predicted with the running means from the first sample (a start at rest): of
+            // the hold before the window once there is one (a take-off's first, small
+            // accelerations stay out of them), of every sample before. Held at zero velocity
+            // once the hold lasts min_still_s (the start of a take-off looks still a moment).
+            if (s.t - still_samples_.front().t >= config_.bias.min_still_s) still_until_ = s.t;
+            Eigen::Vector3d g = hold_gyro_sum_, a = hold_accel_sum_;
+            std::size_t n = window_begin_;
+            if (n < 3) {
+                g.setZero(), a.setZero(), n = still_samples_.size();
+                for (const ImuSample& x : still_samples_) g += x.gyro, a += x.accel;
             }
-            still_until_ = s.t;
-            if (window_begin_ >= 3) {
-                b_gyro_ = hold_gyro_sum_ / double(window_begin_);
-                b_accel_ = hold_accel_sum_ / double(window_begin_) -
-                           R_map_imu0_.transpose() * Eigen::Vector3d(0.0, 0.0, config_.gravity_mps2);
+            if (n >= 3) {
+                b_gyro_ = g / double(n);
+                b_accel_ = a / double(n) - R_map_imu0_.transpose() *
+                                               Eigen::Vector3d(0.0, 0.0, config_.gravity_mps2);
             }
         } else {
             // It moved within the window: the hold is what came before.
@@ -93,7 +98,7 @@ ImuSample MotionModel::Unbiased(const ImuSample& s) {
             if (alignment_.ok) {
                 b_gyro_ = alignment_.gyro_bias, b_accel_ = alignment_.accel_bias;
                 bias_.Set(b_gyro_, alignment_.gyro_bias_cov);
-                still_until_ = hold.back().t;
+                still_until_ = s.t;  // held until the motion was seen
             } else {
                 b_gyro_.setZero(), b_accel_.setZero();  // too short: the filter's prior
                 still_until_ = init_t0_;
@@ -249,7 +254,7 @@ void MotionModel::Correct(double t, const Eigen::Isometry3d& T_map_lidar) {
 void MotionModel::ObserveRotation(double t, const Eigen::Matrix3d& R_map_lidar, bool yaw_only) {
     if (!config_.use_imu || !config_.bias.online || history_.empty()) return;
     const Anchor now{t, GyroAt(t), R_map_lidar * T_imu_lidar_.rotation().transpose()};
-    if (anchor_ && t > anchor_->t && t > still_until_) {
+    if (anchor_ && t > anchor_->t && t > still_until_ && !detecting_) {
         // Integrated gyro from the previous fit against this fit, IMU frame.
         const Eigen::Matrix3d R_gyro =
             anchor_->R_map_imu * (anchor_->q_gyro.inverse() * now.q_gyro).toRotationMatrix();

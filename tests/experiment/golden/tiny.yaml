@@ -26,8 +26,11 @@
 # 0.129/0.130 m; csm, imu_csm and secant did not move. Tower columns are counted without their
 # wire-like points (stacked conductors fill no column): the map's tower boxes moved, its wires
 # did not; ndt ATE 0.0392/0.0452 -> 0.0392/0.0452 m (5th digit), gicp 0.129/0.130 ->
-# 0.127/0.095 m; csm, imu_csm and secant did not move. A change that moves a number must say so
-# here.
+# 0.127/0.095 m; csm, imu_csm and secant did not move. The start hold is found in the IMU data
+# (no longer read from the ground truth): a start at rest is predicted with the running means
+# of its first samples until the take-off is seen, here within the first second (no hold is
+# long enough to align): imu_csm and secant ATE 0.0074/0.0013 -> 0.011/0.004 m, ndt and gicp
+# moved with them; csm did not. A change that moves a number must say so here.
 name: tiny
 # The ideal pipeline's regression: ideal conditions and per-frame map noise, named explicitly.
 conditions: configs/conditions/ideal.yaml
