@@ -40,7 +40,7 @@ bool MotionModel::Moved(std::size_t window_begin) const {
     // The trailing window's mean against the hold's before it, per axis, in units of the noise
     // model's standard error of the difference; and the window's own spread.
     const std::size_t nh = window_begin, n = still_samples_.size() - window_begin;
-    if (nh < 10 || n < 10) return false;
+    if (n < 10) return false;
     const double T = still_samples_.back().t - still_samples_[window_begin].t;
     const double rate = (n - 1.0) / std::max(T, 1e-9);
     const double sg = config_.bias.gyro_noise_density * std::sqrt(rate);
@@ -50,8 +50,14 @@ bool MotionModel::Moved(std::size_t window_begin) const {
         wg += still_samples_[i].gyro, wa += still_samples_[i].accel;
     }
     wg /= double(n), wa /= double(n);
+    // At rest the gyro reads its bias (within 5 turn-on sigmas) and the accelerometer gravity
+    // (within 1 m/s^2, some 100 mg, far beyond a MEMS bias): a steady turn or climb is motion
+    // however still its readings are.
+    if (wg.norm() > 5.0 * config_.bias.turn_on_sigma_dps * M_PI / 180.0) return true;
+    if (std::abs(wa.norm() - config_.gravity_mps2) > 1.0) return true;
     // 5 standard errors: the test runs at every sample on six axes, for as long as the hold
     // lasts; at 5 sigma a still platform is taken for moving about once in 10^5 windows.
+    if (nh < 10) return false;  // no hold yet to compare the window with
     const double k = 5.0 * std::sqrt(1.0 / n + 1.0 / nh);
     if (((wg - hold_gyro_sum_ / double(nh)).array().abs() > k * sg).any()) return true;
     if (((wa - hold_accel_sum_ / double(nh)).array().abs() > k * sa).any()) return true;
