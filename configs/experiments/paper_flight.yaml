@@ -18,7 +18,7 @@ grid:
 paper:
   source: >-
     Paper: Shao, Li et al., "UAV positioning algorithm based on the secant slope characteristics
-    of transmission lines" (/work/shared/paper/secant-slope-positioning.txt), Sec. V-C, Tables
+    of transmission lines", Sec. V-C, Tables
     2-4. Its methods: CSM method [23] = our `csm`, IMU-aided CSM method [30] = `imu_csm`, "our
     method" = `secant`.
   rows:

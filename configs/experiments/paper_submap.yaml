@@ -22,7 +22,7 @@ grid:
 paper:
   source: >-
     Paper: Shao, Li et al., "UAV positioning algorithm based on the secant slope characteristics
-    of transmission lines" (/work/shared/paper/secant-slope-positioning.txt), Sec. V-B, Table 1.
+    of transmission lines", Sec. V-B, Table 1.
     Its methods: CSM method [23] = our `csm`, IMU-aided CSM method [30] = `imu_csm`, "our
     method" = `secant`.
   rows:
