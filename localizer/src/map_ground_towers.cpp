@@ -106,7 +106,8 @@ TowerMask::TowerMask(const std::vector<Eigen::Vector3f>& points, const std::vect
             ++n;
         }
         *top = float(1.0 + (hi + 1) * c.column_bin_m);
-        return n * c.column_bin_m >= c.column_min_extent_m && n >= c.column_min_fill * (hi - lo + 1);
+        return n * c.column_bin_m >= c.column_min_extent_m &&
+               n >= c.column_min_fill * (hi - lo + 1);
     };
     std::map<Cell, float> filled;  // column -> top [m above ground]
     for (const auto& [cell, b] : bins) {

@@ -61,7 +61,8 @@ bool MotionModel::Moved(std::size_t window_begin) const {
     const double k = 5.0 * std::sqrt(1.0 / n + 1.0 / nh);
     if (((wg - hold_gyro_sum_ / double(nh)).array().abs() > k * sg).any()) return true;
     if (((wa - hold_accel_sum_ / double(nh)).array().abs() > k * sa).any()) return true;
-    const std::vector<ImuSample> window(still_samples_.begin() + window_begin, still_samples_.end());
+    const std::vector<ImuSample> window(still_samples_.begin() + window_begin,
+                                        still_samples_.end());
     const StaticAlignment w = AlignStatic(window, R_map_imu0_, config_.gravity_mps2, config_.bias);
     return !w.ok;
 }

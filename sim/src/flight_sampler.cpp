@@ -23,9 +23,8 @@ double TreeClearance(const worlds::Tree& tree, const Eigen::Vector3d& p) {
     const double h = p.z() - tree.ground.z();
     if (h >= tree.height_m) return std::hypot(d, h - tree.height_m);
     const double crown = std::max(1e-6, tree.height_m - tree.crown_base_m);
-    const double r = h <= tree.crown_base_m
-                         ? tree.crown_radius_m
-                         : tree.crown_radius_m * (tree.height_m - h) / crown;
+    const double r = h <= tree.crown_base_m ? tree.crown_radius_m
+                                            : tree.crown_radius_m * (tree.height_m - h) / crown;
     return d - r;
 }
 
@@ -33,11 +32,16 @@ double TreeClearance(const worlds::Tree& tree, const Eigen::Vector3d& p) {
 
 const char* FlightKindName(FlightKind kind) {
     switch (kind) {
-        case FlightKind::kBeside: return "beside";
-        case FlightKind::kAbove: return "above";
-        case FlightKind::kBelow: return "below";
-        case FlightKind::kOverAxis: return "over_axis";
-        case FlightKind::kHover: return "hover";
+        case FlightKind::kBeside:
+            return "beside";
+        case FlightKind::kAbove:
+            return "above";
+        case FlightKind::kBelow:
+            return "below";
+        case FlightKind::kOverAxis:
+            return "over_axis";
+        case FlightKind::kHover:
+            return "hover";
     }
     return "?";
 }

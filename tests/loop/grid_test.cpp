@@ -202,10 +202,10 @@ TEST(ExperimentGrid, AGridTooLargeIsRefusedBeforeItIsExpanded) {
                             "map_missing_fraction", "seed"}) {
         body += std::string("  ") + key + ": [";
         for (int i = 0; i < 40; ++i) {
-            const double x = std::string(key) == "speed_kmh"          ? 10 + i
-                             : std::string(key) == "lateral_offset_m" ? 10 + i
+            const double x = std::string(key) == "speed_kmh"                         ? 10 + i
+                             : std::string(key) == "lateral_offset_m"                ? 10 + i
                              : std::string(key).find("missing") != std::string::npos ? 0.01 * i
-                                                                                       : i;
+                                                                                     : i;
             char text[32];
             std::snprintf(text, sizeof(text), "%g", x);
             body += (i ? ", " : "") + std::string(text);

@@ -57,10 +57,12 @@ TEST(MapNoise, BoresightAndLeverArmAreFixedPerMap) {
     n.horizontal_sigma_m = n.vertical_sigma_m = 0.0;
     n.roll_pitch_sigma_deg = n.heading_sigma_deg = 0.0;
     MapNoiseProcess p(n, 3);
-    const Eigen::Isometry3d B0 = SensorPose(0).inverse() * p.Next(0.0, SensorPose(0)) * SensorPose(0);
+    const Eigen::Isometry3d B0 =
+        SensorPose(0).inverse() * p.Next(0.0, SensorPose(0)) * SensorPose(0);
     for (int k = 1; k < 20; ++k) {
         const double t = 0.1 * k;
-        const Eigen::Isometry3d B = SensorPose(t).inverse() * p.Next(t, SensorPose(t)) * SensorPose(t);
+        const Eigen::Isometry3d B =
+            SensorPose(t).inverse() * p.Next(t, SensorPose(t)) * SensorPose(t);
         EXPECT_TRUE(B.isApprox(B0, 1e-9)) << k;
     }
     EXPECT_GT(B0.translation().norm(), 1e-4);  // a lever-arm error is there

@@ -283,8 +283,9 @@ TEST(PaperMarkdown, HeatmapOfTwoGridKeysMarksFailures) {
                         Entry("\"world_sample\": 1, \"flight_pattern\": \"beside\"", 1, 1, 1, 0),
                         Entry("\"world_sample\": 1, \"flight_pattern\": \"hover\"", 1, 1, 1, 0)});
     EXPECT_EQ(text.str(), "");
-    EXPECT_FALSE(HeatmapOf({Entry("\"world_sample\": 0, \"flight_pattern\": \"beside\"", 1, 1, 1, 0),
-                            Entry("\"world_sample\": 1, \"flight_pattern\": \"hover\"", 1, 1, 1, 0)}));
+    EXPECT_FALSE(
+        HeatmapOf({Entry("\"world_sample\": 0, \"flight_pattern\": \"beside\"", 1, 1, 1, 0),
+                   Entry("\"world_sample\": 1, \"flight_pattern\": \"hover\"", 1, 1, 1, 0)}));
 }
 
 }  // namespace

@@ -96,16 +96,18 @@ TEST(RecipeCli, PresetWritesAWorld) {
 // world --config (the same world byte for byte); bad option combinations exit 2, writing nothing.
 TEST(RecipeCli, SampleWritesRecipesWorldsAndFlights) {
     namespace fs = std::filesystem;
-    const fs::path tmp = fs::temp_directory_path() / ("spanbench_sample_cli_" + std::to_string(::getpid()));
+    const fs::path tmp =
+        fs::temp_directory_path() / ("spanbench_sample_cli_" + std::to_string(::getpid()));
     fs::remove_all(tmp);
     fs::create_directories(tmp);
     const std::string cli = std::string(SPANBENCH_CLI) + " world ";
     const fs::path out = tmp / "samples";
-    ASSERT_EQ(std::system((cli + "--sample 2 --seed 3 --flights 2 --flight " + SPANBENCH_SOURCE_DIR +
-                           "/configs/flights/inspect_three_towers.yaml --out " + out.string() +
-                           " > /dev/null")
-                              .c_str()),
-              0);
+    ASSERT_EQ(
+        std::system((cli + "--sample 2 --seed 3 --flights 2 --flight " + SPANBENCH_SOURCE_DIR +
+                     "/configs/flights/inspect_three_towers.yaml --out " + out.string() +
+                     " > /dev/null")
+                        .c_str()),
+        0);
     EXPECT_TRUE(fs::exists(out / "samples.yaml"));
     for (const std::string idx : {"0", "1"}) {
         const std::string name = "sample-3-00" + idx;

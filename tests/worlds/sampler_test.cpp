@@ -32,8 +32,8 @@ TEST(WorldSampler, RecipesAreReproducibleFromSeedAndIndex) {
 
 // Written out, a drawn recipe loads as it was drawn and builds the same world.
 TEST(WorldSampler, EveryDrawnRecipeLoadsAndBuilds) {
-    const fs::path file = fs::temp_directory_path() /
-                          ("spanbench_sample_" + std::to_string(::getpid()) + ".yaml");
+    const fs::path file =
+        fs::temp_directory_path() / ("spanbench_sample_" + std::to_string(::getpid()) + ".yaml");
     for (int i = 0; i < 8; ++i) {
         const WorldRecipe drawn = SampleWorldRecipe(3, i);
         std::ofstream(file) << RecipeYaml(drawn);
@@ -90,8 +90,8 @@ TEST(WorldSampler, ConductorsHangAtTheirTensionClearOfGroundAndTrees) {
         EXPECT_LE(s.everyday_tension_fraction, 0.25);
         for (const Wire& wire : w.wires) {
             if (wire.label != Label::kConductor) continue;
-            EXPECT_NEAR(wire.curve.a(),
-                        s.recipe.horizontal_tension_n / (c.mass_kg_per_m * 9.80665), 1e-6)
+            EXPECT_NEAR(wire.curve.a(), s.recipe.horizontal_tension_n / (c.mass_kg_per_m * 9.80665),
+                        1e-6)
                 << s.recipe.name;
             for (int k = 0; k <= 50; ++k) {
                 const Eigen::Vector3d p = wire.curve.Point(wire.curve.length() * k / 50.0);

@@ -23,7 +23,8 @@ int SampleWorlds(const Args& args) {
     const int count = args.GetInt("sample", 1, 1, 10000);
     const std::uint64_t seed = args.GetSeed("seed", 1);
     // One flight per pattern at most: a pattern's draw is keyed by (seed, world, pattern).
-    const int flights = args.GetInt("flights", 0, 0, static_cast<int>(sim::AllFlightKinds().size()));
+    const int flights =
+        args.GetInt("flights", 0, 0, static_cast<int>(sim::AllFlightKinds().size()));
     const std::string out = args.Require("out");
     sim::FlightConfig base;
     if (flights > 0) {
@@ -89,7 +90,8 @@ int RunWorld(int argc, char** argv) {
                "bundle, shield wires, conductor at its everyday tension, spans 150-900 m,\n"
                "turns, flat to steep terrain, no trees to forest), reproducible from (S, index);\n"
                "each into DIR/sample-S-III/ (recipe.yaml, loadable by --config, and the world),\n"
-               "indexed in DIR/samples.yaml. --flights K (<= 5) adds K inspection flights per world\n"
+               "indexed in DIR/samples.yaml. --flights K (<= 5) adds K inspection flights per "
+               "world\n"
                "(patterns beside, above, below, over_axis, hover in turn; sides, offsets and\n"
                "10-60 km/h drawn, moved clear of ground and trees) from BASE.yaml's towers,\n"
                "ramps and faults (default configs/flights/inspect_three_towers.yaml).\n";

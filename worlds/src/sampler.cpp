@@ -68,12 +68,14 @@ void DrawTrees(random::Stream& s, double corridor_m, double longest_sag_m, Sampl
     TreeRecipe& t = r.trees;
     t.min_height_m = s.Uniform(8.0, 15.0);
     t.max_height_m = t.min_height_m + s.Uniform(5.0, 13.0);
-    // The crown's edge (its radius is 0.22 of the height, as the generator grows it) outside the margin.
+    // The crown's edge (its radius is 0.22 of the height, as the generator grows it) outside the
+    // margin.
     t.min_offset_m = outer_m + 0.5 * longest_sag_m + 0.22 * t.max_height_m + s.Uniform(3.0, 12.0);
     t.max_offset_m = t.min_offset_m + s.Uniform(30.0, 70.0);
     const double hectares = 2.0 * (t.max_offset_m - t.min_offset_m) * corridor_m / 1e4;
-    t.count = std::min(10000, static_cast<int>(std::lround(
-                                  kPerHectare[static_cast<int>(out.vegetation)] * hectares)));
+    t.count = std::min(
+        10000,
+        static_cast<int>(std::lround(kPerHectare[static_cast<int>(out.vegetation)] * hectares)));
 }
 
 SampledWorld Draw(std::uint64_t seed, int index, const SampleSpace& space) {
@@ -168,20 +170,28 @@ WorldRecipe SampleWorldRecipe(std::uint64_t seed, int index, const SampleSpace& 
 
 const char* TerrainClassName(TerrainClass c) {
     switch (c) {
-        case TerrainClass::kFlat: return "flat";
-        case TerrainClass::kRolling: return "rolling";
-        case TerrainClass::kHilly: return "hilly";
-        case TerrainClass::kSteep: return "steep";
+        case TerrainClass::kFlat:
+            return "flat";
+        case TerrainClass::kRolling:
+            return "rolling";
+        case TerrainClass::kHilly:
+            return "hilly";
+        case TerrainClass::kSteep:
+            return "steep";
     }
     return "?";
 }
 
 const char* VegetationClassName(VegetationClass c) {
     switch (c) {
-        case VegetationClass::kNone: return "none";
-        case VegetationClass::kSparse: return "sparse";
-        case VegetationClass::kWoodland: return "woodland";
-        case VegetationClass::kForest: return "forest";
+        case VegetationClass::kNone:
+            return "none";
+        case VegetationClass::kSparse:
+            return "sparse";
+        case VegetationClass::kWoodland:
+            return "woodland";
+        case VegetationClass::kForest:
+            return "forest";
     }
     return "?";
 }

@@ -258,8 +258,9 @@ World LoadWorld(const std::string& dir) {
         const std::string key = kv.first.Scalar();
         if (key != "schema" && key != "recipe" && key != "towers" && key != "wires" &&
             key != "trees" && key != "zones") {
-            root.Fail(key, "unknown key (world.yaml holds schema, recipe, towers, wires, trees, "
-                           "zones)");
+            root.Fail(key,
+                      "unknown key (world.yaml holds schema, recipe, towers, wires, trees, "
+                      "zones)");
         }
     }
     config::Reader recipe_reader = root.Child("recipe");

@@ -40,9 +40,12 @@ const char* MapNoiseModelName(MapNoiseModel model) {
 }
 
 bool ParseMapNoiseModel(const std::string& name, MapNoiseModel* model) {
-    if (name == "survey") *model = MapNoiseModel::kSurvey;
-    else if (name == "iid") *model = MapNoiseModel::kIid;
-    else return false;
+    if (name == "survey")
+        *model = MapNoiseModel::kSurvey;
+    else if (name == "iid")
+        *model = MapNoiseModel::kIid;
+    else
+        return false;
     return true;
 }
 
@@ -73,8 +76,8 @@ MapNoiseProcess::MapNoiseProcess(const MapNoise& noise, std::uint64_t seed)
 Eigen::Isometry3d MapNoiseProcess::Next(double t, const Eigen::Isometry3d& T) {
     const int k = frame_++;
     random::Stream frame_rng(random::Key(seed_, 0x4D4150, k));
-    Eigen::Isometry3d E = boresight_ * RandomPose(frame_rng, noise_.frame_sigma_m,
-                                                  noise_.frame_sigma_deg);
+    Eigen::Isometry3d E =
+        boresight_ * RandomPose(frame_rng, noise_.frame_sigma_m, noise_.frame_sigma_deg);
     Eigen::Isometry3d N = T * E * T.inverse();
     if (noise_.model == MapNoiseModel::kIid) return N;
     // First-order Gauss-Markov, stationary from the first frame: e_k = φ e_k-1 + σ√(1-φ²) w.

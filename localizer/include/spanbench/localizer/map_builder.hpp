@@ -49,7 +49,7 @@ struct MapBuildConfig {
     /// strength, and the longest breaking length strung is a steel shield wire's (about 19 km).
     double min_catenary_m = 500.0;
     double max_catenary_m = 10000.0;
-    double tower_voxel_m = 0.3;     ///< voxel of the stored cloud
+    double tower_voxel_m = 0.3;  ///< voxel of the stored cloud
     MapContent content = MapContent::kFull;
     double min_tower_point_height_m = 1.0;  ///< paper: tower points above the ground only
 };

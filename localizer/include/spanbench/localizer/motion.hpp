@@ -108,7 +108,8 @@ class MotionModel {
     double still_until_;  ///< end of the start hold (t0 without one)
     std::vector<ImuSample> still_samples_;
     std::size_t window_begin_ = 0;  ///< still_samples_ before it are the hold, after it the window
-    Eigen::Vector3d hold_gyro_sum_ = Eigen::Vector3d::Zero(), hold_accel_sum_ = Eigen::Vector3d::Zero();
+    Eigen::Vector3d hold_gyro_sum_ = Eigen::Vector3d::Zero(),
+                    hold_accel_sum_ = Eigen::Vector3d::Zero();
     StaticAlignment alignment_;
     bool aligned_ = false;
     double init_t0_;
