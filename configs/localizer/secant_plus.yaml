@@ -10,8 +10,9 @@ imu:                                  # Kalibr continuous-time units (configs/im
   accelerometer_noise_density: 2.0e-3   # m/s^2/sqrt(Hz)
   accelerometer_random_walk: 3.0e-3     # m/s^3/sqrt(Hz)
   gravity_mps2: 9.80665                 # along -z (ENU), the IMU model's value
-  accel_bias_sigma_mps2: 0.03           # prior sigma of the accelerometer bias (starts at 0)
-  gyro_bias_sigma_radps: 5.0e-4         # prior sigma of the gyro bias (starts at 0)
+  accel_bias_sigma_mps2: 0.157          # prior sigma of the accelerometer bias (starts at 0):
+  gyro_bias_sigma_radps: 3.49e-3        # ... and the gyro's; the turn-on biases of the data
+                                        # sheet (ADIS16448 Rev. H: 16 mg, 0.2 deg/s, 1 sigma)
   position_sigma_m: 0.02                # the start pose is known, not exact
   velocity_sigma_mps: 0.05
   attitude_sigma_deg: 0.05

@@ -44,7 +44,8 @@ int RunBound(int argc, char** argv) {
                "                      independent map error at every scan)\n"
                "  --position-prior-m 0.01 --velocity-prior-mps 0.05 --attitude-prior-deg 0.01\n"
                "                      σ of the start state (the localizers start from the\n"
-               "                      true pose and a finite-difference velocity)\n"
+               "                      true pose and a finite-difference velocity); the IMU's\n"
+               "                      turn-on bias σ are the recording's (meta.yaml conditions)\n"
                "  --monte-carlo N     N sampled error realisations of the optimal estimator\n"
                "                      of this model: percentiles of one flight's along-span\n"
                "                      rms over the bound's\n";
@@ -68,6 +69,16 @@ int RunBound(int argc, char** argv) {
     o.velocity_prior_mps = args.GetDouble("velocity-prior-mps", o.velocity_prior_mps, 0.0, 1e6);
     o.attitude_prior_deg = args.GetDouble("attitude-prior-deg", o.attitude_prior_deg, 0.0, 180.0);
     o.monte_carlo_runs = args.GetInt("monte-carlo", 0, 0, 100000);
+    // The IMU's turn-on biases as the recording's conditions drew them (none when ideal).
+    if (meta["conditions"] && meta["conditions"]["imu"]) {
+        const YAML::Node imu = meta["conditions"]["imu"];
+        config::Reader r(imu, meta_path, "conditions.imu");
+        double gyro_dps = 0.0, accel_mg = 0.0;
+        r.Optional("gyro_bias_sigma_dps", &gyro_dps);
+        r.Optional("accel_bias_sigma_mg", &accel_mg);
+        o.gyro_bias_prior_radps = gyro_dps * M_PI / 180.0;
+        o.accel_bias_prior_mps2 = accel_mg * 1e-3 * 9.80665;
+    }
     if (args.Has("map")) {
         const localizer::PriorMap map = localizer::LoadMap(args.Get("map", ""));
         o.map = loop::MeasureMapErrors(map, world, o.tower_normal_search_m);

@@ -66,8 +66,8 @@ void Snapshot(const worlds::World& world, const sim::FlightRecord& record,
 sim::FlightSetup InspectionSetup(const ExperimentConfig& c, const Inputs& in, const GridPoint& p,
                                  const worlds::World& world, const std::string& world_dir) {
     const PointSettings& s = p.settings;
-    sim::FlightSetup setup{in.lidar, in.imu, FlightOf(c, in, p, world),
-                           s.frames.value_or(c.frames), world_dir};
+    sim::FlightSetup setup{in.lidar, in.imu, FlightOf(c, in, p, world), s.frames.value_or(c.frames),
+                           world_dir};
     sim::FlightConfig& f = setup.flight;
     f.speed_kmh = s.speed_kmh.value_or(f.speed_kmh);
     f.height_offset_m = s.height_offset_m.value_or(f.height_offset_m);
@@ -87,9 +87,8 @@ RunResult RunInspection(const ExperimentConfig& c, const Inputs& in, const GridP
     const std::pair<double, double> mapped = cached_map.map.stats.chainage_m;
     const std::string dir = out + "/" + point.name;
     fs::create_directories(dir);
-    const sim::FlightSetup setup =
-        InspectionSetup(c, in, point, world,
-                        (o.final_out.empty() ? out : o.final_out) + "/" + cached_world.dir);
+    const sim::FlightSetup setup = InspectionSetup(
+        c, in, point, world, (o.final_out.empty() ? out : o.final_out) + "/" + cached_world.dir);
     RunResult run;
     run.point = point;
     run.world_dir = cached_world.dir;
@@ -131,6 +130,9 @@ RunResult RunInspection(const ExperimentConfig& c, const Inputs& in, const GridP
     bound_options.map_error_m = std::hypot(
         noise.frame_sigma_m, noise.model == MapNoiseModel::kSurvey ? noise.vertical_sigma_m : 0.0);
     bound_options.terrain = cached_map.content == localizer::MapContent::kFull;
+    // The IMU's turn-on biases as the flight draws them: unknown to every estimator.
+    bound_options.accel_bias_prior_mps2 = setup.conditions.sensor.accel_bias_sigma_mps2;
+    bound_options.gyro_bias_prior_radps = setup.conditions.sensor.gyro_bias_sigma_radps;
     BoundRecursion bound(flight->world(), record, setup.imu, bound_options);
     const int snapshot = c.snapshot_frame < 0 ? -1 : std::min(c.snapshot_frame, record.frames - 1);
     sim::RecordedFrame kept;

@@ -205,9 +205,12 @@ struct EskfNoiseConfig {
     double accelerometer_noise_density = 2.0e-3;  ///< [m/s^2/sqrt(Hz)]
     double accelerometer_random_walk = 3.0e-3;    ///< [m/s^3/sqrt(Hz)]
     double gravity_mps2 = 9.80665;                ///< along -z (ENU), as the IMU model
-    double accel_bias_sigma_mps2 = 0.03;          ///< prior sigma of the accelerometer bias
-    double gyro_bias_sigma_radps = 5e-4;          ///< prior sigma of the gyro bias
-    double position_sigma_m = 0.02;               ///< start pose: known, not exact
+    /// Bias priors: the sensor's unknown turn-on biases, as its data sheet gives them
+    /// (ADIS16448 Rev. H, Table 1, initial bias error 1 sigma: 16 mg, 0.2 deg/s). Smaller
+    /// priors make the filter trust a gyro that drifts 0.2 deg/s from the first second.
+    double accel_bias_sigma_mps2 = 0.157;
+    double gyro_bias_sigma_radps = 3.49e-3;
+    double position_sigma_m = 0.02;  ///< start pose: known, not exact
     double velocity_sigma_mps = 0.05;
     double attitude_sigma_deg = 0.05;
 };

@@ -51,7 +51,8 @@ struct BoundOptions {
     double position_prior_m = 0.01;  ///< the known start pose (Sec. V)
     double velocity_prior_mps = 0.05;
     double attitude_prior_deg = 0.01;
-    double accel_bias_prior_mps2 = 0.0;  ///< the simulated biases start at zero
+    /// The IMU's turn-on biases (σ per axis): those the flight's conditions draw (0: ideal).
+    double accel_bias_prior_mps2 = 0.0;
     double gyro_bias_prior_radps = 0.0;
     double tower_normal_search_m = 1.0;  ///< a tower return's face must be this close
     /// Ground returns count too (along the terrain's normal), as for a map that holds the
