@@ -21,13 +21,13 @@ bool Inside(const TowerBox& b, const Eigen::Vector3f& p) {
 // a third of a tower's cloud was terrain under an autopilot's straight mapping flight).
 std::vector<Eigen::Vector3f> NonWireCloud(const std::vector<Eigen::Vector3f>& points,
                                           const std::vector<float>& height, const MapBuildResult& r,
-                                          const MapBuildConfig& c) {
+                                          const MapBuildConfig& c, MapContent content) {
     std::optional<LowestAround> lowest;
-    if (c.content == MapContent::kPaper) lowest.emplace(points, c.column_cell_m);
+    if (content == MapContent::kPaper) lowest.emplace(points, c.column_cell_m);
     std::vector<Eigen::Vector3f> rest;
     for (std::size_t i = 0; i < points.size(); ++i) {
         if (r.is_wire[i]) continue;
-        if (c.content == MapContent::kPaper) {
+        if (content == MapContent::kPaper) {
             if (height[i] < c.min_tower_point_height_m) continue;
             bool tower = false;
             for (const TowerBox& b : r.map.tower_boxes) tower = tower || Inside(b, points[i]);
@@ -41,8 +41,9 @@ std::vector<Eigen::Vector3f> NonWireCloud(const std::vector<Eigen::Vector3f>& po
 
 // The raw points of the mapped wires (full only; the paper stores the fitted curves alone).
 std::vector<Eigen::Vector3f> WireCloud(const std::vector<Eigen::Vector3f>& points,
-                                       const MapBuildResult& r, const MapBuildConfig& c) {
-    if (c.content == MapContent::kPaper) return {};
+                                       const MapBuildResult& r, const MapBuildConfig& c,
+                                       MapContent content) {
+    if (content == MapContent::kPaper) return {};
     std::vector<Eigen::Vector3f> wire;
     for (std::size_t i = 0; i < points.size(); ++i) {
         if (r.is_wire[i]) wire.push_back(points[i]);
@@ -53,6 +54,12 @@ std::vector<Eigen::Vector3f> WireCloud(const std::vector<Eigen::Vector3f>& point
 }  // namespace
 
 MapBuildResult BuildPriorMap(const std::vector<Eigen::Vector3f>& points, const MapBuildConfig& c) {
+    return std::move(BuildPriorMaps(points, c, {c.content}).front());
+}
+
+std::vector<MapBuildResult> BuildPriorMaps(const std::vector<Eigen::Vector3f>& points,
+                                           const MapBuildConfig& c,
+                                           const std::vector<MapContent>& contents) {
     MapBuildResult out;
     out.is_wire.assign(points.size(), 0);
     out.wire_index.assign(points.size(), -1);
@@ -99,11 +106,16 @@ MapBuildResult BuildPriorMap(const std::vector<Eigen::Vector3f>& points, const M
         }
     }
     out.raw_wire_bytes = 12 * out.wire_points;
-    out.map.towers = NonWireCloud(points, height, out, c);
-    out.map.wire_points = WireCloud(points, out, c);
     out.map.voxel_m = c.tower_voxel_m;
-    out.map.content = c.content;
-    return out;
+    std::vector<MapBuildResult> maps;
+    for (const MapContent content : contents) {
+        maps.push_back(out);
+        MapBuildResult& m = maps.back();
+        m.map.towers = NonWireCloud(points, height, out, c, content);
+        m.map.wire_points = WireCloud(points, out, c, content);
+        m.map.content = content;
+    }
+    return maps;
 }
 
 SeparationScore ScoreSeparation(const std::vector<std::uint8_t>& predicted,

@@ -99,6 +99,33 @@ TEST(MapBuilder, PaperContentKeepsTowersOnly) {
     }
 }
 
+// One pass for both contents writes the same maps, byte for byte, as a pass per content.
+TEST(MapBuilder, OnePassPerContentEqualsSeparateBuilds) {
+    const test::Corridor c = test::MakeCorridor(5);
+    MapBuildConfig config;
+    const std::vector<MapBuildResult> both =
+        BuildPriorMaps(c.points, config, {MapContent::kPaper, MapContent::kFull});
+    ASSERT_EQ(both.size(), 2u);
+    const std::string dir = ::testing::TempDir() + "/one_pass";
+    const auto bytes = [](const std::string& file) {
+        std::ifstream in(file, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    for (int k = 0; k < 2; ++k) {
+        config.content = k == 0 ? MapContent::kPaper : MapContent::kFull;
+        const MapBuildResult alone = BuildPriorMap(c.points, config);
+        EXPECT_EQ(both[k].map.content, config.content);
+        EXPECT_EQ(both[k].is_wire, alone.is_wire);
+        std::filesystem::remove_all(dir);
+        SaveMap(alone.map, dir + "/alone");
+        SaveMap(both[k].map, dir + "/both");
+        for (const char* f : {"map.yaml", "towers.pcd", "wires.pcd"}) {
+            EXPECT_EQ(bytes(dir + "/alone/" + f), bytes(dir + "/both/" + f)) << f;
+        }
+    }
+    EXPECT_LT(both[0].map.towers.size(), both[1].map.towers.size());
+}
+
 TEST(MapBuilder, SavesAndLoadsExactly) {
     const test::Corridor c = test::MakeCorridor(3);
     MapBuildConfig config;

@@ -67,12 +67,13 @@ TEST_P(SecantPlusOnSampledWorld, HoldsWithoutStartHoldOnBothMaps) {
     sim::FlightSetup mapping = FlightOf("mapping_three_towers", conditions.Mapping());
     mapping.flight = sim::ClearFlight(mapping.flight, world);
     sim::SimulatedFlight mapping_flight(world, mapping);
-    sim::FrameList mapping_frames(mapping_flight);
     config::Reader r = config::Reader::FromFile(Src("configs/localizer/map.yaml"));
     loop::MapOptions o;
     o.build = localizer::LoadMapBuildConfig(r);
     o.noise.model = loop::MapNoiseModel::kSurvey;
 
+    const std::vector<loop::MapResult> maps = loop::BuildMaps(
+        mapping_flight, &world, o, {localizer::MapContent::kPaper, localizer::MapContent::kFull});
     std::vector<Cell> cells;
     for (const sim::FlightKind kind : {sim::FlightKind::kBeside, sim::FlightKind::kHover}) {
         sim::FlightSetup inspect = FlightOf("inspect_three_towers", conditions.Inspection());
@@ -81,11 +82,8 @@ TEST_P(SecantPlusOnSampledWorld, HoldsWithoutStartHoldOnBothMaps) {
         inspect.max_frames = kInspectionFrames;
         sim::SimulatedFlight inspection_flight(world, inspect);
         sim::FrameList inspection(inspection_flight);
-        for (const localizer::MapContent content :
-             {localizer::MapContent::kPaper, localizer::MapContent::kFull}) {
-            mapping_frames.Rewind();
-            o.build.content = content;
-            const loop::MapResult map = loop::BuildMap(mapping_frames, &world, o);
+        for (const loop::MapResult& map : maps) {
+            const localizer::MapContent content = map.map.content;
             inspection.Rewind();
             loop::MethodSpec spec;
             spec.name = "secant_plus";

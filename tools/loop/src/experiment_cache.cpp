@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -166,13 +167,23 @@ const CachedWorld& ExperimentCache::World(const GridPoint& p) {
 
 const CachedMap& ExperimentCache::Map(const GridPoint& p) {
     const MapKey key = MapKeyOf(p);
-    auto& slot = maps_[key];
-    if (slot) return *slot;
+    if (const auto it = maps_.find(key); it != maps_.end()) return *it->second;
     const CachedWorld& world = World(p);
-    slot = std::make_unique<CachedMap>();
-    CachedMap& m = *slot;
-    m.dir = map_dirs_.at(key);
-    m.content = localizer::MapContent(std::get<1>(key));
+    // The other map contents this run still needs from the same mapping pass are built from
+    // it too (each equals its own pass's map); not when recording, where every map folder
+    // keeps the recording of its own pass.
+    std::vector<MapKey> keys{key};
+    if (!options_.record) {
+        for (const GridPoint& later : run_) {
+            MapKey k = MapKeyOf(later);
+            MapKey as_this = k;
+            std::get<1>(as_this) = std::get<1>(key);
+            if (later.index > p.index && as_this == key && !maps_.count(k) &&
+                std::find(keys.begin(), keys.end(), k) == keys.end()) {
+                keys.push_back(k);
+            }
+        }
+    }
     // Recordings refer to the world where the finished output will be (RunOptions::final_out).
     const std::string final_out = options_.final_out.empty() ? out_ : options_.final_out;
     sim::FlightSetup setup{in_.lidar, in_.imu, in_.mapping_flight, c_.mapping_frames,
@@ -189,28 +200,38 @@ const CachedMap& ExperimentCache::Map(const GridPoint& p) {
     MapOptions o;
     if (p.settings.seed) setup.flight.seed = o.seed = *p.settings.seed;
     o.build = in_.map;
-    o.build.content = m.content;
+    o.build.content = localizer::MapContent(std::get<1>(key));
     o.noise = c_.map_noise;
     o.progress = Progress(options_.progress, "mapping flight");
     const auto flight = Fly(world.world, setup, c_.mapping_flight);
-    const std::string dir = out_ + "/" + m.dir;
+    std::vector<MapResult> built;
     if (options_.record) {
         // The recording is an output beside the map; the map is built from the same frames.
-        sim::RecordingTee tee(*flight, dir + "/mapping_flight");
-        m.map = BuildMap(tee, &flight->world(), o);
+        sim::RecordingTee tee(*flight, out_ + "/" + map_dirs_.at(key) + "/mapping_flight");
+        built.push_back(BuildMap(tee, &flight->world(), o));
         tee.Finish(world.world, options_.threads);
     } else {
-        m.map = BuildMap(*flight, &flight->world(), o);
+        std::vector<localizer::MapContent> contents;
+        for (const MapKey& k : keys) contents.push_back(localizer::MapContent(std::get<1>(k)));
+        built = BuildMaps(*flight, &flight->world(), o, contents);
     }
-    SaveMapResult(m.map, dir);
-    m.summary.wires = static_cast<int>(m.map.stats.wires);
-    m.summary.bytes_per_wire_max = m.map.stats.bytes_per_wire_max;
-    m.summary.raw_wire_cloud_bytes = static_cast<long long>(m.map.stats.raw_wire_cloud_bytes);
-    m.summary.separation_precision = m.map.stats.separation.precision;
-    m.summary.separation_recall = m.map.stats.separation.recall;
-    std::fprintf(stderr, "[run] %s: %zu wires from %d mapping frames\n", m.dir.c_str(),
-                 m.map.stats.wires, m.map.stats.frames);
-    return m;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        auto& slot = maps_[keys[i]];
+        slot = std::make_unique<CachedMap>();
+        CachedMap& m = *slot;
+        m.dir = map_dirs_.at(keys[i]);
+        m.content = localizer::MapContent(std::get<1>(keys[i]));
+        m.map = std::move(built[i]);
+        SaveMapResult(m.map, out_ + "/" + m.dir);
+        m.summary.wires = static_cast<int>(m.map.stats.wires);
+        m.summary.bytes_per_wire_max = m.map.stats.bytes_per_wire_max;
+        m.summary.raw_wire_cloud_bytes = static_cast<long long>(m.map.stats.raw_wire_cloud_bytes);
+        m.summary.separation_precision = m.map.stats.separation.precision;
+        m.summary.separation_recall = m.map.stats.separation.recall;
+        std::fprintf(stderr, "[run] %s: %zu wires from %d mapping frames\n", m.dir.c_str(),
+                     m.map.stats.wires, m.map.stats.frames);
+    }
+    return *maps_.at(key);
 }
 
 void ExperimentCache::Done(const GridPoint& p) {

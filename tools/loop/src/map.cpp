@@ -113,6 +113,12 @@ std::pair<double, double> ChainageRange(const worlds::World& world,
 }
 
 MapResult BuildMap(sim::FrameSource& mapping, const worlds::World* world, const MapOptions& o) {
+    return std::move(BuildMaps(mapping, world, o, {o.build.content}).front());
+}
+
+std::vector<MapResult> BuildMaps(sim::FrameSource& mapping, const worlds::World* world,
+                                 const MapOptions& o,
+                                 const std::vector<localizer::MapContent>& contents) {
     int frames = mapping.frame_count();
     if (o.max_frames >= 0) frames = std::min(frames, o.max_frames);
     // Aggregate: each point with the ground-truth pose at its own time (de-skewed), then the
@@ -133,32 +139,36 @@ MapResult BuildMap(sim::FrameSource& mapping, const worlds::World* world, const 
         }
         if (o.progress) o.progress(k + 1, frames);
     }
-    const localizer::MapBuildResult r = localizer::BuildPriorMap(points, o.build);
-    MapResult out;
-    out.map = r.map;
-    MapStats& s = out.stats;
-    s.points = points.size();
-    s.frames = frames;
-    s.wires = r.map.wires.size();
-    for (const auto& w : r.map.wires)
-        s.bytes_per_wire_max = std::max(s.bytes_per_wire_max, w.bytes());
-    s.raw_wire_cloud_bytes = r.raw_wire_bytes;
-    s.wire_points = r.wire_points;
-    for (auto t : truth) s.true_wire_points += t;
-    s.tower_points = r.map.towers.size();
-    s.wire_cloud_points = r.map.wire_points.size();
-    s.content = r.map.content;
-    s.tower_boxes = r.map.tower_boxes.size();
-    s.rejected_fragments = r.rejected_fragments;
-    s.separation = localizer::ScoreSeparation(r.is_wire, truth);
-    if (world != nullptr) {
-        s.reconstruction = CompareWithWorld(r, points, *world);
-        const auto& gt = mapping.record().groundtruth;
-        s.chainage_m = ChainageRange(*world, {gt.begin(), gt.begin() + frames});
+    const std::vector<localizer::MapBuildResult> built =
+        localizer::BuildPriorMaps(points, o.build, contents);
+    std::vector<MapResult> maps;
+    for (const localizer::MapBuildResult& r : built) {
+        MapResult& out = maps.emplace_back();
+        out.map = r.map;
+        MapStats& s = out.stats;
+        s.points = points.size();
+        s.frames = frames;
+        s.wires = r.map.wires.size();
+        for (const auto& w : r.map.wires)
+            s.bytes_per_wire_max = std::max(s.bytes_per_wire_max, w.bytes());
+        s.raw_wire_cloud_bytes = r.raw_wire_bytes;
+        s.wire_points = r.wire_points;
+        for (auto t : truth) s.true_wire_points += t;
+        s.tower_points = r.map.towers.size();
+        s.wire_cloud_points = r.map.wire_points.size();
+        s.content = r.map.content;
+        s.tower_boxes = r.map.tower_boxes.size();
+        s.rejected_fragments = r.rejected_fragments;
+        s.separation = localizer::ScoreSeparation(r.is_wire, truth);
+        if (world != nullptr) {
+            s.reconstruction = CompareWithWorld(r, points, *world);
+            const auto& gt = mapping.record().groundtruth;
+            s.chainage_m = ChainageRange(*world, {gt.begin(), gt.begin() + frames});
+        }
+        s.noise = o.noise;
+        s.seed = o.seed;
     }
-    s.noise = o.noise;
-    s.seed = o.seed;
-    return out;
+    return maps;
 }
 
 std::string MapStatsJson(const MapStats& s) {

@@ -66,6 +66,11 @@ struct MapBuildResult {
 
 MapBuildResult BuildPriorMap(const std::vector<Eigen::Vector3f>& points,
                              const MapBuildConfig& config);
+/// One map per content from the same points: the wires, boxes and separation are found once
+/// (they do not depend on the content); each result equals BuildPriorMap's with that content.
+std::vector<MapBuildResult> BuildPriorMaps(const std::vector<Eigen::Vector3f>& points,
+                                           const MapBuildConfig& config,
+                                           const std::vector<MapContent>& contents);
 
 struct SeparationScore {
     double precision = 0.0, recall = 0.0;

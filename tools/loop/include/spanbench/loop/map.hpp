@@ -32,7 +32,7 @@ struct MapNoise {
     MapNoiseModel model = MapNoiseModel::kSurvey;
     double frame_sigma_m = 0.02;    ///< per-frame translation noise σ (both models)
     double frame_sigma_deg = 0.05;  ///< per-frame rotation noise σ (both models)
-    double horizontal_sigma_m = 0.03, vertical_sigma_m = 0.05;  ///< Gauss-Markov position σ
+    double horizontal_sigma_m = 0.03, vertical_sigma_m = 0.05;      ///< Gauss-Markov position σ
     double roll_pitch_sigma_deg = 0.025, heading_sigma_deg = 0.08;  ///< Gauss-Markov attitude σ
     double correlation_s = 120.0;       ///< Gauss-Markov correlation time
     double boresight_sigma_deg = 0.02;  ///< fixed LiDAR-to-INS rotation error, per axis
@@ -64,7 +64,7 @@ struct MapOptions {
     localizer::MapBuildConfig build;
     MapNoise noise;
     std::uint64_t seed = 1;  ///< of the pose noise
-    int max_frames = -1;      ///< frames of the mapping flight used (-1: all)
+    int max_frames = -1;     ///< frames of the mapping flight used (-1: all)
     std::function<void(int done, int total)> progress;
 };
 
@@ -109,6 +109,11 @@ struct MapResult {
 /// the reconstruction.
 MapResult BuildMap(sim::FrameSource& mapping, const worlds::World* world,
                    const MapOptions& options);
+/// The same pass made into one map per content (options.build.content is ignored): each
+/// equals BuildMap's with that content, the frames aggregated and the wires found once.
+std::vector<MapResult> BuildMaps(sim::FrameSource& mapping, const worlds::World* world,
+                                 const MapOptions& options,
+                                 const std::vector<localizer::MapContent>& contents);
 
 /// The stretch of the corridor a flight covers: the chainage range of its poses [m].
 std::pair<double, double> ChainageRange(const worlds::World& world,
