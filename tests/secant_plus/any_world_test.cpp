@@ -5,7 +5,7 @@
 // filter meets the IMU's turn-on biases in flight), against both map contents. Short
 // corridors (one span of at most 400 m) keep the flights short; the any_world experiment
 // covers the long spans and the flight over the axis, where a level VLP-16 sees a handful of
-// wire returns per scan (docs/results/any_world.md).
+// wire returns per scan (docs/design.md, "What a level VLP-16 sees over the axis").
 #include <gtest/gtest.h>
 
 #include <cstdio>
