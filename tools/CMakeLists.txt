@@ -16,6 +16,7 @@ add_executable(spanbench
   cli/fly_cmd.cpp
   cli/localize_cmd.cpp
   cli/map_cmd.cpp
+  cli/output_claim.cpp
   cli/plot_cmd.cpp
   cli/render_cmd.cpp
   cli/render_options.cpp

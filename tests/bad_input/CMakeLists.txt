@@ -6,5 +6,5 @@ spanbench_add_test(bad_input_readers_test SOURCES readers_test.cpp
                    LIBS spanbench_sim spanbench_localizer pcl_io pcl_common)
 target_include_directories(bad_input_readers_test PRIVATE ${PCL_INCLUDE_DIRS})
 spanbench_add_test(bad_input_cli_test SOURCES config_cases_test.cpp data_cases_test.cpp
-                   output_cases_test.cpp LIBS spanbench_sim spanbench_localizer)
+                   output_cases_test.cpp force_cases_test.cpp LIBS spanbench_sim spanbench_localizer)
 add_dependencies(bad_input_cli_test spanbench)

@@ -2,14 +2,18 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
+#include <thread>
 
 namespace spanbench::bad_input {
 
@@ -70,6 +74,49 @@ inline void ExpectNothingLeft(const fs::path& out) {
     }
 }
 
+/// Every regular file under `dir` by relative path, with its bytes.
+inline std::map<std::string, std::string> Files(const fs::path& dir) {
+    std::map<std::string, std::string> out;
+    for (const auto& e : fs::recursive_directory_iterator(dir)) {
+        if (e.is_regular_file()) out[fs::relative(e.path(), dir).string()] = Read(e.path());
+    }
+    return out;
+}
+
+inline bool HasPartialSibling(const fs::path& dir) {
+    for (const auto& e : fs::directory_iterator(dir.parent_path())) {
+        if (e.path().filename().string().find(".partial-") != std::string::npos) return true;
+    }
+    return false;
+}
+
+/// Starts `spanbench ARGS` in the background; SIGKILLs it once a stage beside `out` exists.
+/// Fails (without waiting further) when the command ends before it staged anything.
+inline void KillWhileStaged(const fs::path& out, const std::string& args) {
+    const std::string cmd = std::string(SPANBENCH_CLI) + " " + args;
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        ::execl("/bin/sh", "sh", "-c", ("exec " + cmd + " >/dev/null 2>&1").c_str(), nullptr);
+        ::_exit(127);
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    int status = 0;
+    bool ended = false;
+    while (!HasPartialSibling(out) &&
+           std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120)) {
+        if (::waitpid(pid, &status, WNOHANG) == pid) {
+            ended = true;
+            break;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    EXPECT_TRUE(HasPartialSibling(out)) << args << (ended ? ": ended before staging" : "");
+    if (ended) return;
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, &status, 0);
+}
+
 /// A per-process scratch directory, and a 3-tower world with a 3-frame recorded flight that
 /// every test process shares (made once per build of the binary, under build/).
 class Corpus : public ::testing::Test {
@@ -93,9 +140,11 @@ class Corpus : public ::testing::Test {
         Write(stage / "tiny.yaml",
               "name: tiny\ntowers: 3\nspan_m: 150\nspan_variation_m: 0\n"
               "terrain: {cell_m: 8, margin_m: 40}\ntrees: {count: 0}\n");
-        // Recordings name their world by absolute path: fly against the final name.
-        const CliRun w = Cli("world --config " + (stage / "tiny.yaml").string() + " --out " +
-                             (shared_ / "world").string());
+        // Recordings name their world by absolute path: fly against the final name. Test
+        // processes started together make the same world there: --force lets one replace
+        // another's.
+        const CliRun w = Cli("world --config " + (stage / "tiny.yaml").string() +
+                             " --force --out " + (shared_ / "world").string());
         ASSERT_EQ(w.code, 0) << w.output;
         const CliRun f = Cli("fly --world " + (shared_ / "world").string() +
                              " --flight configs/flights/inspect.yaml --frames 3 --out " +

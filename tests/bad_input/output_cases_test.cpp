@@ -2,15 +2,11 @@
 // and the next start removes its stage; an --out that is a device, a FIFO or a symbolic link is
 // exit 3 naming the path, one that would replace an input of the same command exit 2; a
 // recording is byte-identical on 1 and 2 threads except timing.yaml (the wall-clock figures).
-#include <signal.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
 
 #include <cerrno>
-#include <chrono>
 #include <cstring>
-#include <map>
-#include <thread>
 
 #include "cli.hpp"
 
@@ -19,58 +15,23 @@ namespace {
 
 class OutputCases : public Corpus {};
 
-// Every regular file under `dir` by relative path, with its bytes.
-std::map<std::string, std::string> Files(const fs::path& dir) {
-    std::map<std::string, std::string> out;
-    for (const auto& e : fs::recursive_directory_iterator(dir)) {
-        if (e.is_regular_file()) out[fs::relative(e.path(), dir).string()] = Read(e.path());
-    }
-    return out;
-}
-
-bool HasPartialSibling(const fs::path& dir) {
-    for (const auto& e : fs::directory_iterator(dir.parent_path())) {
-        if (e.path().filename().string().find(".partial-") != std::string::npos) return true;
-    }
-    return false;
-}
-
-// Starts `spanbench ARGS` in the background; SIGKILLs it once a stage beside `out` exists.
-void KillWhileStaged(const fs::path& out, const std::string& args) {
-    const std::string cmd = std::string(SPANBENCH_CLI) + " " + args;
-    const pid_t pid = fork();
-    ASSERT_GE(pid, 0);
-    if (pid == 0) {
-        ::execl("/bin/sh", "sh", "-c", ("exec " + cmd + " >/dev/null 2>&1").c_str(), nullptr);
-        ::_exit(127);
-    }
-    const auto t0 = std::chrono::steady_clock::now();
-    while (!HasPartialSibling(out) &&
-           std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120)) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    EXPECT_TRUE(HasPartialSibling(out));
-    ::kill(pid, SIGKILL);
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-}
-
 TEST_F(OutputCases, FailedOrKilledReRunKeepsTheFinishedFlight) {
     const std::string out = CopyFlight("finished");
     const auto before = Files(out);
     // Fails once the flight is known: its faults do not fit the world.
     const fs::path faults = dir_ / "faults.yaml";
     Write(faults, "missing_sections: [{wire: 999, start_m: 0, length_m: 10}]\n");
-    const CliRun failed = Cli(Fly(out, "--frames 3 --faults " + faults.string()));
+    const CliRun failed = Cli(Fly(out, "--force --frames 3 --faults " + faults.string()));
     EXPECT_EQ(failed.code, 2) << failed.output;
     EXPECT_EQ(Files(out), before);
     // Killed while recording: the stage is abandoned, the finished flight untouched.
-    KillWhileStaged(out, Fly(out, "--frames 200"));
+    KillWhileStaged(out, Fly(out, "--force --frames 200"));
     EXPECT_EQ(Files(out), before);
     // A mistyped --out that is someone's directory is refused, not replaced.
     fs::create_directories(dir_ / "notes");
     Write(dir_ / "notes" / "todo.txt", "keep me\n");
-    ExpectRefused(Cli(Fly(Path("notes"), "--frames 2")), {"notes", "refusing to replace it"});
+    ExpectRefused(Cli(Fly(Path("notes"), "--force --frames 2")),
+                  {"notes", "refusing to replace it"});
     EXPECT_EQ(Read(dir_ / "notes" / "todo.txt"), "keep me\n");
 }
 
@@ -93,13 +54,13 @@ TEST_F(OutputCases, FailedOrKilledReRunKeepsTheFinishedExperiment) {
     ASSERT_TRUE(before.count("report.json"));
     // Fails after the map is built (the run leaves the mapped stretch): nothing changes.
     const CliRun failed =
-        Cli("run --experiment " + experiment("far.yaml", 400) + " --out " + out.string());
+        Cli("run --experiment " + experiment("far.yaml", 400) + " --force --out " + out.string());
     EXPECT_EQ(failed.code, 2) << failed.output;
     EXPECT_NE(failed.output.find("outside the mapped"), std::string::npos) << failed.output;
     EXPECT_EQ(Files(out), before);
     EXPECT_FALSE(HasPartialSibling(out));
     // Killed while running: the stage is abandoned, the finished experiment untouched.
-    KillWhileStaged(out, ok);
+    KillWhileStaged(out, ok + " --force");
     EXPECT_EQ(Files(out), before);
 }
 

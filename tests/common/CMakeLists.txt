@@ -1,4 +1,5 @@
-spanbench_add_test(common_test SOURCES config_reader_test.cpp LIBS spanbench_common)
+spanbench_add_test(common_test SOURCES config_reader_test.cpp output_claims_test.cpp
+                   LIBS spanbench_common)
 # The data readers in process (PCD, TUM, imu.csv, map.yaml + towers.pcd, world.yaml + .ply):
 # the prior map's reader is spanbench_map_io in the cheap (sanitizer) build.
 if(SPANBENCH_CHEAP_ROOMS_ONLY)

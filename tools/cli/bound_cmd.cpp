@@ -13,6 +13,7 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "flight_input.hpp"
+#include "output_claim.hpp"
 #include "spanbench/common/atomic_file.hpp"
 #include "spanbench/common/config_reader.hpp"
 #include "spanbench/localizer/map_io.hpp"
@@ -27,11 +28,11 @@ int RunBound(int argc, char** argv) {
     const Args args(argc, argv,
                     {"world", "flight", "map", "map-error-m", "forget-after-s", "position-prior-m",
                      "velocity-prior-mps", "attitude-prior-deg", "monte-carlo", "out", "threads"},
-                    {});
+                    {"force"});
     if (args.help()) {
         std::cout
             << "usage: spanbench bound --world DIR --flight DIR [--map DIR] [--map-error-m 0]\n"
-               "                       [--forget-after-s 5] [--out bound.csv]\n"
+               "                       [--forget-after-s 5] [--out bound.csv [--force]]\n"
                "Posterior Cramér-Rao bound of a 15-state IMU + returns filter along the\n"
                "flight's true trajectory (the IMU and sensor noise of its meta.yaml): σ\n"
                "along the span, lateral, vertical per frame; rms over the span frames.\n"
@@ -47,10 +48,12 @@ int RunBound(int argc, char** argv) {
                "                      true pose and a finite-difference velocity)\n"
                "  --monte-carlo N     N sampled error realisations of the optimal estimator\n"
                "                      of this model: percentiles of one flight's along-span\n"
-               "                      rms over the bound's\n";
+               "                      rms over the bound's\n"
+            << kForceHelp;
         return 0;
     }
     RefuseOutputOverInputs(args, "out", {"world", "flight", "map"});
+    ClaimOutput(args, "out", kBoundOutput);
     const ThreadLimit threads(args);
     const worlds::World world = worlds::LoadWorld(args.Require("world"));
     const std::string dir = args.Require("flight");

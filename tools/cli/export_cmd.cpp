@@ -6,16 +6,17 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "flight_input.hpp"
+#include "output_claim.hpp"
 #include "spanbench/sim/kitti.hpp"
 #include "spanbench/sim/rosbag.hpp"
 
 namespace spanbench::cli {
 
 int RunExport(int argc, char** argv) {
-    const Args args(argc, argv, {"flight", "format", "out"}, {});
+    const Args args(argc, argv, {"flight", "format", "out"}, {"force"});
     if (args.help()) {
         std::cout
-            << "usage: spanbench export --flight DIR --format rosbag|kitti --out PATH\n"
+            << "usage: spanbench export --flight DIR --format rosbag|kitti --out PATH [--force]\n"
                "rosbag: a ROS 1 bag with /velodyne_points (sensor_msgs/PointCloud2, the Velodyne\n"
                "  driver's x y z intensity ring time, frame velodyne), /imu (sensor_msgs/Imu,\n"
                "  every sample, frame imu), /ground_truth (nav_msgs/Odometry map -> velodyne),\n"
@@ -24,7 +25,8 @@ int RunExport(int argc, char** argv) {
                "  reads it back.\n"
                "kitti: PATH/velodyne/%06d.bin (float32 x y z reflectance), poses.txt (3x4, camera\n"
                "  0 in the first scan's frame), times.txt, calib.txt (P0-P3, Tr), as the KITTI\n"
-               "  odometry devkit reads them.\n";
+               "  odometry devkit reads them.\n"
+            << kForceHelp;
         return 0;
     }
     const std::string format = args.Require("format");
@@ -33,6 +35,7 @@ int RunExport(int argc, char** argv) {
     }
     const std::string out = args.Require("out");
     RefuseOutputOverInputs(args, "out", {"flight"});
+    ClaimOutput(args, "out", format == "rosbag" ? kBagOutput : kKittiOutput);
     const std::unique_ptr<sim::FlightReader> flight = OpenRecordedFlight(args.Require("flight"));
     if (format == "rosbag") {
         sim::ExportRosbag(*flight, out);

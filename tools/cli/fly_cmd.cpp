@@ -6,6 +6,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "output_claim.hpp"
 #include "spanbench/sim/recorder.hpp"
 #include "spanbench/worlds/generator.hpp"
 #include "spanbench/worlds/world_io.hpp"
@@ -16,24 +17,26 @@ int RunFly(int argc, char** argv) {
     const Args args(argc, argv,
                     {"world", "flight", "sensor", "imu", "faults", "conditions", "out", "frames",
                      "threads", "seed"},
-                    {});
+                    {"force"});
     if (args.help()) {
         std::cout
             << "usage: spanbench fly --world DIR --flight FLIGHT.yaml --out DIR\n"
                "         [--sensor configs/sensors/vlp16.yaml] [--imu "
                "configs/imus/adis16448.yaml]\n"
                "         [--faults FAULTS.yaml] [--conditions configs/conditions/default.yaml]\n"
-               "         [--frames N] [--threads N] [--seed N]\n"
+               "         [--frames N] [--threads N] [--seed N] [--force]\n"
                "Simulates the VLP-16 and IMU along the flight and records DIR/scans/*.pcd,\n"
                "groundtruth.tum, trajectory.tum, imu.csv and, last, meta.yaml (complete: true).\n"
                "--faults replaces the flight's faults: section; --seed its seed.\n"
                "--conditions: IMU/clock/mounting errors and the conductors' weather (the\n"
                "file's inspection: section); default: the realistic default.yaml\n"
-               "(configs/conditions/ideal.yaml for ideal conditions).\n";
+               "(configs/conditions/ideal.yaml for ideal conditions).\n"
+            << kForceHelp;
         return 0;
     }
     RefuseOutputOverInputs(args, "out",
                            {"world", "flight", "sensor", "imu", "faults", "conditions"});
+    ClaimOutput(args, "out", kFlightOutput);
     const std::string world_dir = args.Require("world");
     if (!std::filesystem::exists(std::filesystem::path(world_dir) / "world.yaml")) {
         throw UsageError("--world " + world_dir + ": no world.yaml there (run spanbench world)");

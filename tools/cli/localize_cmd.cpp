@@ -10,6 +10,7 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "flight_input.hpp"
+#include "output_claim.hpp"
 #include "spanbench/common/atomic_file.hpp"
 #include "spanbench/localizer/map_io.hpp"
 #include "spanbench/loop/localize.hpp"
@@ -22,26 +23,33 @@ int RunLocalize(int argc, char** argv) {
     const Args args(argc, argv,
                     {"map", "flight", "bag", "lidar-topic", "imu-topic", "gt-topic", "method",
                      "out", "config", "frames", "threads"},
-                    {});
+                    {"force"});
     if (args.help()) {
         std::cout
             << "usage: spanbench localize --map DIR (--flight DIR | --bag FILE.bag) --method NAME\n"
                "         --out DIR [--config configs/localizer/NAME.yaml] [--frames N] [--threads "
                "N]\n"
                "         [--lidar-topic /velodyne_points] [--imu-topic /imu]\n"
-               "         [--gt-topic /ground_truth]\n"
+               "         [--gt-topic /ground_truth] [--force]\n"
                "--bag: a ROS 1 bag: sensor_msgs/PointCloud2 scans (x y z, and intensity, ring,\n"
                "time/t/timestamp when present), sensor_msgs/Imu, and the ground truth\n"
                "(nav_msgs/Odometry or geometry_msgs/PoseStamped) for the known start.\n"
                "methods: csm imu_csm ndt gicp secant secant_plus. Starts from the flight's first\n"
                "ground-truth pose (the paper's known start). Writes OUT/estimate_NAME.tum and\n"
                "timing.csv.\n"
-               "A missing method config is an error (exit 2).\n";
+               "A missing method config is an error (exit 2).\n"
+               "An earlier localize output at --out without this method's estimate gets it\n"
+               "added (the other methods' files kept); its estimate is replaced only with\n"
+               "--force. Any other existing --out is refused (exit 2).\n";
         return 0;
     }
     const std::string method = args.Require("method");
     const std::string out = args.Require("out");
     RefuseOutputOverInputs(args, "out", {"map", "flight", "bag", "config"});
+    // Adding a method to an earlier localize output replaces none of its files.
+    ClaimOutput(args, "out", kEstimatesOutput,
+                IsOutputOf(out, kEstimatesOutput) &&
+                    !std::filesystem::exists(out + "/estimate_" + method + ".tum"));
     const ThreadLimit threads(args);
     const localizer::PriorMap map = localizer::LoadMap(args.Require("map"));
     if (args.Has("flight") == args.Has("bag")) throw UsageError("give one of --flight and --bag");

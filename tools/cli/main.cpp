@@ -24,7 +24,8 @@ struct Command {
 
 const Command kCommands[] = {
     {"world", spanbench::cli::RunWorld, "generate a procedural world (towers, spans, terrain)"},
-    {"demo", spanbench::cli::RunDemo, "run the default closed-loop experiment"},
+    {"demo", spanbench::cli::RunDemo,
+     "run the default closed-loop experiment (a re-run replaces the earlier demo)"},
     {"run", spanbench::cli::RunRun, "run a closed-loop experiment (configs/experiments/*.yaml)"},
     {"merge", spanbench::cli::RunMerge, "merge the partial reports of sharded runs (run --shard)"},
     {"clean", spanbench::cli::RunClean,
@@ -49,8 +50,8 @@ constexpr const char* kExitCodes =
     "\nexit codes:\n"
     "  0  done\n"
     "  2  bad input: a config, data file or option, named with file, line and key (or the\n"
-    "     option); also an --out that would replace an input or a folder that is not an\n"
-    "     output of that verb\n"
+    "     option); also an --out that would replace an input, one that exists without\n"
+    "     --force, or one that is not an earlier output of that verb\n"
     "  3  an output or I/O failure, naming the path: a full disk, no permission, an --out\n"
     "     that is a device, FIFO or symbolic link; or a tool the output needs is missing\n"
     "     (gnuplot, a headless OpenGL)\n"

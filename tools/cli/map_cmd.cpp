@@ -9,6 +9,7 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "flight_input.hpp"
+#include "output_claim.hpp"
 #include "spanbench/common/atomic_file.hpp"
 #include "spanbench/common/config_reader.hpp"
 #include "spanbench/localizer/config_yaml.hpp"
@@ -24,9 +25,9 @@ namespace spanbench::cli {
 int RunMap(int argc, char** argv) {
     const Args args(
         argc, argv,
-        {"world", "flight", "out", "config", "map-noise", "map-noise-m", "map-noise-deg", "seed", "frames",
-         "threads", "mapping-flight", "sensor", "imu", "content", "conditions"},
-        {"record"});
+        {"world", "flight", "out", "config", "map-noise", "map-noise-m", "map-noise-deg", "seed",
+         "frames", "threads", "mapping-flight", "sensor", "imu", "content", "conditions"},
+        {"record", "force"});
     if (args.help()) {
         std::cout
             << "usage: spanbench map (--world DIR | --flight DIR) --out DIR\n"
@@ -34,7 +35,7 @@ int RunMap(int argc, char** argv) {
                "         [--map-noise-m 0.02] [--map-noise-deg 0.05] [--seed N] [--frames N]\n"
                "         [--threads N]\n"
                "         [--mapping-flight configs/flights/mapping.yaml] [--sensor ..] [--imu ..]\n"
-               "         [--content paper|full] [--conditions YAML] [--record]\n"
+               "         [--content paper|full] [--conditions YAML] [--record] [--force]\n"
                "--world flies a mapping flight in memory (--record also writes it to\n"
                "OUT/mapping_flight); --flight uses a recorded one. Writes OUT/map.yaml,\n"
                "OUT/towers.pcd (the non-wire cloud), on full maps OUT/wires.pcd (the raw wire\n"
@@ -44,12 +45,14 @@ int RunMap(int argc, char** argv) {
                "IMU/clock errors (default: configs/conditions/default.yaml, realistic).\n"
                "--map-noise: the mapping poses' error, survey (default: a PPK GNSS/INS\n"
                "trajectory's correlated error, fixed boresight and lever arm, plus the per-frame\n"
-               "--map-noise-m/-deg) or iid (per-frame noise only).\n";
+               "--map-noise-m/-deg) or iid (per-frame noise only).\n"
+            << kForceHelp;
         return 0;
     }
     if (args.Has("world") == args.Has("flight")) throw UsageError("give one of --world, --flight");
     const std::string out = args.Require("out");
     RefuseOutputOverInputs(args, "out", {"world", "flight", "config"});
+    ClaimOutput(args, "out", kMapOutput);
     const ThreadLimit threads(args);
     loop::MapOptions o;
     config::Reader r = config::Reader::FromFile(args.Get("config", "configs/localizer/map.yaml"));

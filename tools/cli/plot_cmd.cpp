@@ -8,6 +8,7 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "flight_input.hpp"
+#include "output_claim.hpp"
 #include "spanbench/loop/world_scan.hpp"
 #include "spanbench/plot/error_plot.hpp"
 #include "spanbench/plot/gnuplot.hpp"
@@ -34,6 +35,7 @@ const char* kHelp =
   --tolerance-s S       timestamp matching tolerance [0.001]
   series: --csv FILE --x COL --y COL,COL [--xlabel T] [--ylabel T] [--logx] [--logy]
   both:   --title TEXT --width W --height H --out FILE.png
+          --force: replace an earlier PNG at --out (any other existing file is refused)
 )";
 
 std::vector<std::string> SplitCommas(const std::string& s) {
@@ -143,12 +145,13 @@ int RunPlot(int argc, char** argv) {
     const Args args(argc, argv,
                     {"flight", "groundtruth", "estimate*", "world", "tolerance-s", "csv", "x", "y",
                      "xlabel", "ylabel", "title", "width", "height", "out"},
-                    {"logx", "logy"});
+                    {"logx", "logy", "force"});
     if (args.help()) {
         std::fputs(kHelp, stdout);
         return 0;
     }
     RefuseOutputOverInputs(args, "out", {"flight", "groundtruth", "estimate", "world", "csv"});
+    ClaimOutput(args, "out", kPngOutput);
     try {
         return args.Has("csv") ? Series(args) : Errors(args);
     } catch (const plot::InputError& e) {

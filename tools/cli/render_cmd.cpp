@@ -12,6 +12,7 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "flight_input.hpp"
+#include "output_claim.hpp"
 #include "render_options.hpp"
 #include "spanbench/loop/snapshot.hpp"
 #include "spanbench/render/renderer.hpp"
@@ -47,6 +48,7 @@ const char* kHelp = R"(usage: spanbench render --world DIR [--flight DIR] [--est
   --repeat N           render N times and print the time per snapshot
   --video FILE.avi --frames A:B [--fps F]  chase sequence of frames A..B-1 (MJPEG)
   --out FILE.png       output picture
+  --force              replace an earlier PNG at --out (an AVI at --video)
 )";
 
 /// A missing or unreadable input file: exit code 2 with its message.
@@ -207,7 +209,7 @@ int RunRender(int argc, char** argv) {
         {"world",   "flight",      "estimate*",  "view",   "frame",  "span",    "color",    "width",
          "height",  "supersample", "point-size", "eye",    "target", "fov-deg", "extent-m", "title",
          "backend", "repeat",      "video",      "frames", "fps",    "out"},
-        {});
+        {"force"});
     if (args.help()) {
         std::fputs(kHelp, stdout);
         return 0;
@@ -215,6 +217,8 @@ int RunRender(int argc, char** argv) {
     for (const char* output : {"out", "video"}) {
         RefuseOutputOverInputs(args, output, {"world", "flight", "estimate"});
     }
+    ClaimOutput(args, "out", kPngOutput);
+    ClaimOutput(args, "video", kAviOutput);
     try {
         return Render(args);
     } catch (const InputError& e) {

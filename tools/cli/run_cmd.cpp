@@ -1,15 +1,30 @@
 // spanbench run [--experiment] YAML --out DIR [--shard K/N], and spanbench demo [--out DIR]
 // (the default experiment).
+#include <fstream>
 #include <iostream>
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "output_claim.hpp"
 #include "spanbench/common/atomic_file.hpp"
 #include "spanbench/loop/experiment.hpp"
 #include "spanbench/loop/report.hpp"
 
 namespace spanbench::cli {
 namespace {
+
+constexpr const char* kDemoExperiment = "configs/experiments/default.yaml";
+
+// Whether `dir` holds an earlier demo: a report of the default experiment, whose report.json
+// starts with its schema and name (loop/report.cpp writes them first).
+bool IsDemoOutput(const std::string& dir) {
+    if (!IsOutputOf(dir, kReportOutput)) return false;
+    std::ifstream in(dir + "/report.json", std::ios::binary);
+    std::string head(128, '\0');
+    in.read(&head[0], static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(in.gcount()));
+    return head.rfind("{\"schema\": \"spanbench.report/1\", \"name\": \"default\",", 0) == 0;
+}
 
 // --shard K/N: integers with 1 <= K <= N.
 void ParseShard(const std::string& v, loop::RunOptions* o) {
@@ -38,11 +53,11 @@ int RunAndSummarize(const Args& args, const std::string& experiment, const std::
     options.threads = threads.threads();
     options.progress = true;
     options.final_out = out;
-    const std::size_t max_points = static_cast<std::size_t>(args.GetInt(
-        "max-points", static_cast<int>(loop::kDefaultMaxGridPoints), 1, 100000000));
+    const std::size_t max_points = static_cast<std::size_t>(
+        args.GetInt("max-points", static_cast<int>(loop::kDefaultMaxGridPoints), 1, 100000000));
     const loop::ExperimentConfig config = loop::LoadExperimentConfigFile(experiment, max_points);
-    std::fprintf(stderr, "[run] %s: %zu grid points%s\n", experiment.c_str(),
-                 config.points.size(), options.shard_count ? " (all shards)" : "");
+    std::fprintf(stderr, "[run] %s: %zu grid points%s\n", experiment.c_str(), config.points.size(),
+                 options.shard_count ? " (all shards)" : "");
     // Built in a hidden sibling and renamed into place when complete: a failed or interrupted
     // re-run leaves a finished experiment as it was.
     io::StagedDir stage(out, "report.json");
@@ -69,10 +84,10 @@ int RunAndSummarize(const Args& args, const std::string& experiment, const std::
 
 int RunRun(int argc, char** argv) {
     const Args args(argc, argv, {"experiment", "out", "threads", "shard", "max-points"},
-                    {"record"}, 1);
+                    {"record", "force"}, 1);
     if (args.help()) {
         std::cout << "usage: spanbench run [--experiment] configs/experiments/NAME.yaml --out DIR\n"
-                     "         [--record] [--threads N] [--shard K/N] [--max-points N]\n"
+                     "         [--record] [--threads N] [--shard K/N] [--max-points N] [--force]\n"
                      "Per grid point (runs x grid, loop/grid.hpp) an inspection flight over the\n"
                      "point's world and prior map (each built once), every method frame by frame\n"
                      "in memory, scores, error plot and snapshot; DIR/report.json, report.md, per\n"
@@ -80,7 +95,8 @@ int RunRun(int argc, char** argv) {
                      "writes every flight's scans (MAP/mapping_flight, RUN/flight). --shard K/N\n"
                      "runs grid points K, K+N, ... into a partial report for spanbench merge.\n"
                      "A grid of more than --max-points points (default 100000) is refused\n"
-                     "before anything runs.\n";
+                     "before anything runs.\n"
+                  << kForceHelp;
         return 0;
     }
     if (args.positional().size() > 1 || (args.Has("experiment") && !args.positional().empty())) {
@@ -89,35 +105,43 @@ int RunRun(int argc, char** argv) {
     const std::string experiment =
         args.positional().empty() ? args.Require("experiment") : args.positional().front();
     RefuseOutputOverInputs(args, "out", {"experiment", ""});
+    ClaimOutput(args, "out", kReportOutput);
     return RunAndSummarize(args, experiment, args.Require("out"));
 }
 
 int RunDemo(int argc, char** argv) {
-    const Args args(argc, argv, {"out", "threads"}, {"record"});
+    const Args args(argc, argv, {"out", "threads"}, {"record", "force"});
     if (args.help()) {
-        std::cout << "usage: spanbench demo [--out out/demo] [--record] [--threads N]\n"
+        std::cout << "usage: spanbench demo [--out out/demo] [--record] [--threads N] [--force]\n"
                      "The default experiment (configs/experiments/default.yaml): see spanbench "
-                     "run --help.\n";
+                     "run --help.\n"
+                     "A re-run replaces the earlier demo at --out (a report of the default\n"
+                     "experiment) without --force; any other existing --out is refused as by\n"
+                     "spanbench run (--force: an earlier report of another experiment too).\n";
         return 0;
     }
-    return RunAndSummarize(args, "configs/experiments/default.yaml", args.Get("out", "out/demo"));
+    const std::string out = args.Get("out", "out/demo");
+    ClaimOutputPath(out, kReportOutput, args.Has("force") || IsDemoOutput(out));
+    return RunAndSummarize(args, kDemoExperiment, out);
 }
 
 int RunMerge(int argc, char** argv) {
-    const Args args(argc, argv, {"out"}, {}, SIZE_MAX);
+    const Args args(argc, argv, {"out"}, {"force"}, SIZE_MAX);
     if (args.help()) {
-        std::cout << "usage: spanbench merge SHARD_DIR... --out DIR\n"
+        std::cout << "usage: spanbench merge SHARD_DIR... --out DIR [--force]\n"
                      "Merges the partial reports of spanbench run --shard K/N into the report\n"
                      "the unsharded run writes (same scores); copies every run folder, world\n"
                      "and map into DIR, built in a hidden sibling and renamed into place when\n"
                      "complete. Refuses shards of different experiments, overlapping or\n"
                      "missing grid points, run folders without their estimates, a world or map\n"
-                     "folder outside its shard, and a DIR that is not a report (exit 2).\n";
+                     "folder outside its shard, and a DIR that is not a report (exit 2).\n"
+                  << kForceHelp;
         return 0;
     }
     if (args.positional().empty()) throw UsageError("merge needs the shards' directories");
     const std::string out = args.Require("out");
     RefuseOutputOverInputs(args, "out", {""});
+    ClaimOutput(args, "out", kReportOutput);
     loop::MergeReports(args.positional(), out);
     std::cout << "merged " << args.positional().size() << " shards into " << out << "/report.json, "
               << out << "/report.md\n";

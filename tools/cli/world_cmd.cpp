@@ -9,6 +9,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "output_claim.hpp"
 #include "spanbench/common/atomic_file.hpp"
 #include "spanbench/sim/flight_sampler.hpp"
 #include "spanbench/worlds/generator.hpp"
@@ -26,6 +27,7 @@ int SampleWorlds(const Args& args) {
     const int flights =
         args.GetInt("flights", 0, 0, static_cast<int>(sim::AllFlightKinds().size()));
     const std::string out = args.Require("out");
+    ClaimOutput(args, "out", kSamplesOutput);
     sim::FlightConfig base;
     if (flights > 0) {
         base = sim::LoadFlightConfigFile(
@@ -78,12 +80,13 @@ int SampleWorlds(const Args& args) {
 }  // namespace
 
 int RunWorld(int argc, char** argv) {
-    const Args args(argc, argv, {"config", "out", "seed", "sample", "flights", "flight"}, {});
+    const Args args(argc, argv, {"config", "out", "seed", "sample", "flights", "flight"},
+                    {"force"});
     if (args.help()) {
         std::cout
-            << "usage: spanbench world --config RECIPE.yaml --out DIR [--seed N]\n"
+            << "usage: spanbench world --config RECIPE.yaml --out DIR [--seed N] [--force]\n"
                "       spanbench world --sample N [--seed S] --out DIR [--flights K]\n"
-               "                       [--flight BASE.yaml]\n"
+               "                       [--flight BASE.yaml] [--force]\n"
                "Generates towers, catenary spans, terrain and trees; writes DIR/world.yaml\n"
                "(resolved recipe + exact catenary of every conductor) and DIR/world.ply.\n"
                "--sample N: draws N recipes across the whole schema (voltage class, layout,\n"
@@ -94,7 +97,8 @@ int RunWorld(int argc, char** argv) {
                "world\n"
                "(patterns beside, above, below, over_axis, hover in turn; sides, offsets and\n"
                "10-60 km/h drawn, moved clear of ground and trees) from BASE.yaml's towers,\n"
-               "ramps and faults (default configs/flights/inspect_three_towers.yaml).\n";
+               "ramps and faults (default configs/flights/inspect_three_towers.yaml).\n"
+            << kForceHelp;
         return 0;
     }
     if (args.Has("sample")) {
@@ -104,8 +108,9 @@ int RunWorld(int argc, char** argv) {
     if (args.Has("flights") || args.Has("flight")) {
         throw UsageError("--flights and --flight go with --sample");
     }
-    worlds::WorldRecipe recipe = worlds::LoadWorldRecipeFile(args.Require("config"));
     const std::string out = args.Require("out");
+    ClaimOutput(args, "out", kWorldOutput);
+    worlds::WorldRecipe recipe = worlds::LoadWorldRecipeFile(args.Require("config"));
     recipe.seed = args.GetSeed("seed", recipe.seed);
     const worlds::World world = worlds::GenerateWorld(recipe);
     io::StagedDir stage(out, "world.yaml");  // renamed into place when complete

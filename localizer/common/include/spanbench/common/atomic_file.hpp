@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "spanbench/common/data_error.hpp"
+#include "spanbench/common/output_claims.hpp"
 
 namespace spanbench::io {
 
@@ -125,7 +126,8 @@ inline void RemoveStaleStages(const std::filesystem::path& dir, const std::strin
 
 /// rename(2) that never replaces anything but what `may_replace` allows: onto a path that does
 /// not exist (RENAME_NOREPLACE, so nothing appearing meanwhile is replaced), or onto a regular
-/// file or directory. Returns an error text, empty on success.
+/// file or directory that OutputClaims lets it replace. Returns an error text, empty on success;
+/// a claimed output without leave to replace it is a DataError.
 inline std::string RenameInto(const std::filesystem::path& from, const std::filesystem::path& to,
                               bool want_directory) {
     for (int attempt = 0; attempt < 2; ++attempt) {
@@ -139,6 +141,7 @@ inline std::string RenameInto(const std::filesystem::path& from, const std::file
             if (errno == EEXIST) continue;  // appeared meanwhile: check it again
             if (errno != EINVAL && errno != ENOSYS) return Errno();
         }
+        OutputClaims::Check(to);  // a claimed output is replaced only with leave (--force)
         if (::rename(from.c_str(), to.c_str()) == 0) return "";
         return Errno();
     }
@@ -193,6 +196,7 @@ inline void RequireNotInput(const std::string& out, const std::string& input,
 inline std::string FileStage(const std::string& path, const std::string& suffix = "") {
     namespace fs = std::filesystem;
     RequireFileOutput(path);
+    OutputClaims::Check(path);
     const fs::path p(path);
     detail::RemoveStaleStages(p.parent_path(), p.filename().string() + ".tmp-");
     return path + ".tmp-" + std::to_string(::getpid()) + suffix;
@@ -201,9 +205,15 @@ inline std::string FileStage(const std::string& path, const std::string& suffix 
 /// Moves a complete stage from FileStage into place (see detail::RenameInto); removes the stage
 /// and throws WriteError when it cannot.
 inline void CommitFileStage(const std::string& stage, const std::string& path) {
-    const std::string why = detail::RenameInto(stage, path, false);
-    if (why.empty()) return;
     std::error_code ec;
+    std::string why;
+    try {
+        why = detail::RenameInto(stage, path, false);
+    } catch (...) {
+        std::filesystem::remove(stage, ec);
+        throw;
+    }
+    if (why.empty()) return;
     std::filesystem::remove(stage, ec);
     throw WriteError("cannot write " + path + ": " + why);
 }
@@ -245,9 +255,10 @@ inline void WriteTextAtomically(const std::string& path, const std::string& text
 /// An output directory built in a hidden sibling ".<name>.partial-<pid>" and renamed to its
 /// final name by Commit(). Destroyed uncommitted (an error), it removes the sibling and leaves
 /// any earlier output untouched. An existing `final_dir` is replaced only when it is empty or
-/// holds `marker` (the file that makes it an output of this kind); anything else is refused so
-/// a mistyped --out never deletes a user's directory, and a device, FIFO or symbolic link is a
-/// WriteError. Stages that killed earlier processes left for the same output are removed.
+/// holds `marker` (the file that makes it an output of this kind) and, when it is a claimed
+/// output (OutputClaims), the claim lets it be replaced; anything else is refused so a mistyped
+/// --out never deletes a user's directory, and a device, FIFO or symbolic link is a WriteError.
+/// Stages that killed earlier processes left for the same output are removed.
 class StagedDir {
   public:
     /// `keep` copies the existing output's files into the stage first (outputs that collect
@@ -268,6 +279,7 @@ class StagedDir {
                                 "exists and is not a spanbench output (no " + marker +
                                     "); refusing to replace it");
             }
+            OutputClaims::Check(final_);
         }
         const fs::path parent = final_.has_parent_path() ? final_.parent_path() : fs::path(".");
         fs::create_directories(parent, ec);
@@ -303,7 +315,9 @@ class StagedDir {
         std::error_code ec;
         const std::string why = detail::NotReplaceable(final_, true);
         if (!why.empty()) throw WriteError("cannot write " + final_.string() + ": " + why);
-        if (!fs::exists(fs::symlink_status(final_, ec))) {
+        const bool exists = fs::exists(fs::symlink_status(final_, ec));
+        if (exists) OutputClaims::Check(final_);  // replaced only with leave (--force)
+        if (!exists) {
             const std::string failed = detail::RenameInto(stage_, final_, true);
             if (!failed.empty()) {
                 throw WriteError("cannot move " + stage_.string() + " to " + final_.string() +
