@@ -111,6 +111,33 @@ TEST_F(ConfigCases, AMapWithoutAWireIsRefused) {
     ExpectNothingLeft(out);
 }
 
+TEST_F(ConfigCases, ASnapshotFrameBeyondTheRunIsRefused) {
+    // Drawn at the run's last frame before, whatever was written.
+    auto experiment = [&](const std::string& name, const std::string& frames) {
+        Write(dir_ / name, "name: snap\nworld: " + Path("tiny.yaml") +
+                               "\nsensor: configs/sensors/vlp16_single.yaml\nmapping_frames: 10\n" +
+                               frames + "snapshot_frame: 100000\nmethods: [imu_csm]\nruns:\n" +
+                               "  - {name: a}\n");
+        return (dir_ / name).string();
+    };
+    const fs::path out = dir_ / "snap";
+    // Frames written: refused before anything runs.
+    const std::string written = experiment("snap_40.yaml", "frames: 40\n");
+    ExpectRefused(Cli("run " + written + " --out " + out.string()),
+                  {written + ":6: snapshot_frame", "below the 40 frames of run 'a'"});
+    // The whole flight (frames -1): refused once the run's flight is planned.
+    const std::string whole = experiment("snap_all.yaml", "");
+    const CliRun r = Cli("run " + whole + " --out " + out.string());  // after "[run] ..."
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("error: " + whole +
+                            ":5: snapshot_frame: out of range: must be -1 "
+                            "(no snapshot) or below the "),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find(" frames of run 'a'\n"), std::string::npos) << r.output;
+    ExpectNothingLeft(out);
+}
+
 TEST_F(ConfigCases, HelpStatesTheExitCodeContract) {
     const CliRun r = Cli("--help");
     EXPECT_EQ(r.code, 0) << r.output;

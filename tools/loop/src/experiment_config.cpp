@@ -168,7 +168,11 @@ ExperimentConfig LoadExperimentConfigFile(const std::string& path, std::size_t m
     std::string content = localizer::MapContentName(c.map_content);
     r.Optional("map_content", &content);
     r.Check(localizer::ParseMapContent(content, &c.map_content), "map_content", "paper or full");
-    r.Optional("snapshot_frame", &c.snapshot_frame);
+    if (r.Optional("snapshot_frame", &c.snapshot_frame)) {
+        r.Check(c.snapshot_frame >= -1, "snapshot_frame", "-1 (no snapshot) or a frame >= 0");
+        c.snapshot_frame_file = path;
+        c.snapshot_frame_line = r.node()["snapshot_frame"].Mark().line + 1;
+    }
     r.Optional("confident_error_m", &c.confident_error_m);
     r.Check(c.confident_error_m > 0.0, "confident_error_m", "> 0");
     const bool inspection =
@@ -222,6 +226,15 @@ ExperimentConfig LoadExperimentConfigFile(const std::string& path, std::size_t m
         const auto [it, fresh] = stems.emplace(fs::path(world).stem().string(), world);
         r.Check(fresh || it->second == world, "world",
                 "presets with distinct file names (" + it->second + ", " + world + ")");
+    }
+    // A snapshot beyond a run's last frame was drawn at the last one: refused here where the
+    // run's frames are written, else once its flight is planned (RunInspection).
+    for (const GridPoint& p : c.points) {
+        const int frames = p.settings.frames.value_or(c.frames);
+        r.Check(c.snapshot_frame_line == 0 || frames == -1 || c.snapshot_frame < frames,
+                "snapshot_frame",
+                "-1 (no snapshot) or below the " + std::to_string(frames) + " frames of run '" +
+                    p.name + "'");
     }
     if (r.Has("paper")) {
         config::Reader paper = r.Child("paper");

@@ -13,6 +13,7 @@
 
 #include "experiment_cache.hpp"
 #include "spanbench/common/atomic_file.hpp"
+#include "spanbench/common/config_reader.hpp"
 #include "spanbench/loop/errors.hpp"
 #include "spanbench/loop/experiment.hpp"
 #include "spanbench/loop/report.hpp"
@@ -66,8 +67,8 @@ void Snapshot(const worlds::World& world, const sim::FlightRecord& record,
 sim::FlightSetup InspectionSetup(const ExperimentConfig& c, const Inputs& in, const GridPoint& p,
                                  const worlds::World& world, const std::string& world_dir) {
     const PointSettings& s = p.settings;
-    sim::FlightSetup setup{in.lidar, in.imu, FlightOf(c, in, p, world),
-                           s.frames.value_or(c.frames), world_dir};
+    sim::FlightSetup setup{in.lidar, in.imu, FlightOf(c, in, p, world), s.frames.value_or(c.frames),
+                           world_dir};
     sim::FlightConfig& f = setup.flight;
     f.speed_kmh = s.speed_kmh.value_or(f.speed_kmh);
     f.height_offset_m = s.height_offset_m.value_or(f.height_offset_m);
@@ -87,9 +88,8 @@ RunResult RunInspection(const ExperimentConfig& c, const Inputs& in, const GridP
     const std::pair<double, double> mapped = cached_map.map.stats.chainage_m;
     const std::string dir = out + "/" + point.name;
     fs::create_directories(dir);
-    const sim::FlightSetup setup =
-        InspectionSetup(c, in, point, world,
-                        (o.final_out.empty() ? out : o.final_out) + "/" + cached_world.dir);
+    const sim::FlightSetup setup = InspectionSetup(
+        c, in, point, world, (o.final_out.empty() ? out : o.final_out) + "/" + cached_world.dir);
     RunResult run;
     run.point = point;
     run.world_dir = cached_world.dir;
@@ -103,6 +103,13 @@ RunResult RunInspection(const ExperimentConfig& c, const Inputs& in, const GridP
     }
     const auto flight = Fly(world, setup, c.flight);
     const sim::FlightRecord& record = flight->record();
+    // A written snapshot_frame beyond this run of the whole flight is refused, never moved.
+    if (c.snapshot_frame_line > 0 && c.snapshot_frame >= record.frames) {
+        throw config::ConfigError(c.snapshot_frame_file, c.snapshot_frame_line, "snapshot_frame",
+                                  "out of range: must be -1 (no snapshot) or below the " +
+                                      std::to_string(record.frames) + " frames of run '" +
+                                      point.name + "'");
+    }
     // Localization in a known map: a run that leaves the mapped stretch is refused, not scored.
     const auto [begin_m, end_m] = ChainageRange(world, record.groundtruth);
     const auto [mapped_begin_m, mapped_end_m] = mapped;

@@ -40,6 +40,10 @@ struct ExperimentConfig {
     /// What the prior map holds beside the wires (overrides map.yaml's `content`).
     localizer::MapContent map_content = localizer::MapContent::kFull;
     int snapshot_frame = 60;  ///< frame of each run drawn in snapshot.png (-1: none)
+    /// Where a written `snapshot_frame` is, so a run of the whole flight that is shorter is
+    /// refused naming it; line 0: not written (the default, frame 60 or a shorter run's last).
+    std::string snapshot_frame_file;
+    int snapshot_frame_line = 0;
     /// A frame this far off while its status says ok is "confidently wrong" (integrity).
     double confident_error_m = 3.0;
     /// The paper's figures to print beside ours (`paper:`; no rows: none).
