@@ -1,12 +1,17 @@
 // Experiment files that would run something else than they say: a snapshot frame beyond the
-// run (drawn at the last frame before). A ConfigError naming file, line and key.
+// run (drawn at the last frame before), a file cut short (what was left ran with defaults for
+// the rest), an empty value (read as the string "null"), a directory where a flight file goes.
+// Each is a ConfigError naming file, line and key.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <vector>
 
 #include "spanbench/common/config_reader.hpp"
+#include "spanbench/common/data_error.hpp"
 #include "spanbench/loop/experiment.hpp"
 
 namespace spanbench::loop {
@@ -72,6 +77,70 @@ TEST(ExperimentConfig, SnapshotFrameBeyondTheRunIsRefused) {
     }();
     EXPECT_EQ(c.snapshot_frame, 39);
     EXPECT_EQ(c.snapshot_frame_line, 4);
+}
+
+// Cuts of the shipped file `name` (its text) that must be refused: every one (`every`), or the
+// middle of each line and each line break before the section that says what runs.
+void ExpectCutsRefused(const std::string& name, const std::string& text, bool every) {
+    const std::size_t runs = std::min(text.find("\nruns:"), text.find("\ngrid:"));
+    ASSERT_NE(runs, std::string::npos) << name;
+    std::vector<std::size_t> cuts;
+    for (std::size_t s = 0; s < text.size();) {
+        const std::size_t e = std::min(text.find('\n', s), text.size());
+        if (every) {
+            for (std::size_t c = std::max<std::size_t>(s, 1); c <= e && c < text.size(); ++c) {
+                cuts.push_back(c);
+            }
+        } else {
+            if (s > 0 && s <= runs + 1) cuts.push_back(s);  // after a whole line
+            if (e - s >= 2) cuts.push_back(s + (e - s) / 2);
+        }
+        s = e + 1;
+    }
+    for (const std::size_t cut : cuts) {
+        std::string what;
+        const auto [key, line] = Error(text.substr(0, cut), &what);
+        EXPECT_NE(key, "(no error)")
+            << name << " cut at byte " << cut << " loads, ending '"
+            << text.substr(cut > 40 ? cut - 40 : 0, cut > 40 ? 40 : cut) << "'";
+        EXPECT_GT(line, 0) << name << " cut at " << cut << ": " << what;
+    }
+    EXPECT_GT(cuts.size(), 10u) << name;
+}
+
+TEST(ExperimentConfig, TruncatedFilesAreRefused) {
+    // The demo's experiment: every cut (all but the whole file) is refused. Before, a cut after
+    // any complete line ran the default experiment's settings for the rest (a cut after
+    // `name: default` ran five methods over the default world), and one after `flight:
+    // configs/flights/` named the folder, not the key.
+    std::ostringstream demo;
+    demo << std::ifstream("configs/experiments/default.yaml").rdbuf();
+    ExpectCutsRefused("default.yaml", demo.str(), true);
+    // Every shipped experiment: each cut mid-line and each cut before `runs:` / `grid:`.
+    for (const auto& e : fs::directory_iterator("configs/experiments")) {
+        std::ostringstream text;
+        text << std::ifstream(e.path()).rdbuf();
+        ExpectCutsRefused(e.path().filename().string(), text.str(), false);
+    }
+    std::string what;
+    EXPECT_EQ(Error(kBasics + "frames: 40", &what), (std::pair<std::string, int>{"", 3}));
+    EXPECT_NE(what.find("no line break: a file cut short?"), std::string::npos) << what;
+    EXPECT_EQ(Error(kBasics + "frames: 40\n", &what), (std::pair<std::string, int>{"runs", 3}));
+    EXPECT_NE(what.find("`runs:` or `grid:`"), std::string::npos) << what;
+}
+
+TEST(ExperimentConfig, AnEmptyValueOrAFolderForAFileIsRefused) {
+    const std::string runs = "runs:\n  - {name: a}\n";
+    // Read as the string "null" before: a method config folder "null/", a run named "null".
+    EXPECT_EQ(Error(kBasics + "localizer_configs:\n" + runs),
+              (std::pair<std::string, int>{"localizer_configs", 3}));
+    EXPECT_EQ(Error("name:\n" + runs), (std::pair<std::string, int>{"name", 1}));
+    EXPECT_EQ(Error(kBasics + "runs:\n  - {name: }\n").first, "runs[0].name");
+    // A folder where a flight file goes: named by the key (before: "configs/flights/:0:").
+    std::string what;
+    EXPECT_EQ(Error(kBasics + "flight: configs/flights/\n" + runs, &what),
+              (std::pair<std::string, int>{"flight", 3}));
+    EXPECT_NE(what.find("configs/flights/ is not one"), std::string::npos) << what;
 }
 
 }  // namespace

@@ -77,10 +77,13 @@ TEST(ExperimentGrid, RunsAreExplicitPointsCrossedWithTheGrid) {
     EXPECT_FALSE(plain.points[0].settings.missing_fraction);
     ASSERT_EQ(plain.points[0].grid.size(), 1u);
     EXPECT_EQ(plain.points[0].grid[0].key, "run");
-    // Neither: one point, "default", that changes nothing.
-    const ExperimentConfig none = Load("");
-    EXPECT_EQ(Names(none.points), std::vector<std::string>{"default"});
-    EXPECT_TRUE(none.points[0].grid.empty());
+    // Neither: refused (what is left of a file cut short ran one point with defaults).
+    try {
+        Load("");
+        ADD_FAILURE() << "an experiment without runs: or grid: loaded";
+    } catch (const config::ConfigError& e) {
+        EXPECT_EQ(e.key(), "runs");
+    }
     // Both: every run with every grid value, runs outermost.
     const ExperimentConfig both = Load(
         "runs:\n  - {name: a, height_offset_m: -5}\n  - {name: b, lateral_offset_m: 30}\n"
@@ -187,10 +190,11 @@ TEST(ExperimentGrid, SampledWorldsAndFlightPatternsAreAxes) {
 }
 
 TEST(ExperimentGrid, RealisticConditionsAndASurveyMapByDefault) {
-    const ExperimentConfig c = Load("");
+    const ExperimentConfig c = Load("runs:\n  - {name: a}\n");
     EXPECT_EQ(c.conditions, "configs/conditions/default.yaml");
     EXPECT_EQ(c.map_noise.model, MapNoiseModel::kSurvey);
-    const ExperimentConfig iid = Load("map_noise: iid\nmap_survey:\n  vertical_sigma_m: 0.1\n");
+    const ExperimentConfig iid =
+        Load("map_noise: iid\nmap_survey:\n  vertical_sigma_m: 0.1\nruns:\n  - {name: a}\n");
     EXPECT_EQ(iid.map_noise.model, MapNoiseModel::kIid);
     EXPECT_EQ(iid.map_noise.vertical_sigma_m, 0.1);
 }

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "spanbench/common/config_reader.hpp"
+#include "spanbench/common/data_error.hpp"
 #include "spanbench/loop/experiment.hpp"
 #include "spanbench/sim/flight.hpp"
 
@@ -17,6 +18,22 @@ namespace fs = std::filesystem;
 
 void RequireFile(config::Reader& r, const std::string& key, const std::string& path) {
     r.Check(std::filesystem::exists(path), key, "an existing file (not found: " + path + ")");
+    r.Check(std::filesystem::is_regular_file(path), key, "a file (" + path + " is not one)");
+}
+
+// A file cut short (a copy or an editor killed mid-way) is no experiment, though what is left
+// may parse: its last line has no line break (a cut mid-line), or it ends before the section
+// that says what runs (`runs:` and `grid:` come last). The first is refused here, naming the
+// last line; the number of lines is where the second's message points.
+int LinesOfCompleteFile(const std::string& path) {
+    const std::string text = io::ReadFileBytes(path);
+    const int lines = static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+    if (!text.empty() && text.back() != '\n') {
+        throw config::ConfigError(path, lines + 1, "",
+                                  "the last line has no line break: a file cut short? (an "
+                                  "experiment file ends with a newline)");
+    }
+    return lines;
 }
 
 std::string FormatNumber(double x) {
@@ -129,6 +146,7 @@ std::string HashOfFile(const std::string& path) {
 
 ExperimentConfig LoadExperimentConfigFile(const std::string& path, std::size_t max_points) {
     config::Reader r = config::Reader::FromFile(path);
+    const int lines = LinesOfCompleteFile(path);
     ExperimentConfig c;
     r.Optional("name", &c.name);
     for (auto [key, field] :
@@ -178,7 +196,7 @@ ExperimentConfig LoadExperimentConfigFile(const std::string& path, std::size_t m
     const bool inspection =
         sim::LoadFlightConfigFile(c.flight).pattern == sim::FlightPattern::kInspection;
     if (r.Has("runs")) {
-        r.Check(!r.ChildList("runs").empty(), "runs", "a non-empty list (or no `runs:` at all)");
+        r.Check(!r.ChildList("runs").empty(), "runs", "a non-empty list (or only a `grid:`)");
     }
     for (config::Reader run : r.ChildList("runs")) {
         RunSpec s;
@@ -242,6 +260,12 @@ ExperimentConfig LoadExperimentConfigFile(const std::string& path, std::size_t m
     }
     c.source_hash = HashOfFile(path);
     r.Finish();
+    // Last: every other error (a typo such as `run:`) names its own key first.
+    if (!r.Has("runs") && !r.Has("grid")) {
+        throw config::ConfigError(path, lines, "runs",
+                                  "missing: an experiment says what it runs, `runs:` or `grid:` "
+                                  "(neither is there: a file cut short?)");
+    }
     return c;
 }
 

@@ -107,6 +107,17 @@ class Reader {
         used_.insert(key);
         const YAML::Node v = Get(key);
         if (!v) return false;
+        // `key:` with nothing after it (a file cut after the colon, a value forgotten): yaml-cpp
+        // reads it as the string "null".
+        if (v.IsNull()) {
+            int line = 0;  // the key's (a null's mark is the next token's)
+            for (const auto& kv : node_) {
+                if (kv.first.IsScalar() && kv.first.Scalar() == key)
+                    line = kv.first.Mark().line + 1;
+            }
+            throw ConfigError(file_, line, Qualify(key),
+                              "no value (write one, or leave the key out for its default)");
+        }
         try {
             *value = v.as<T>();
         } catch (const YAML::Exception&) {
