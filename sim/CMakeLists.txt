@@ -49,8 +49,22 @@ spanbench_configure_target(spanbench_sim)
 # src/rosbag_*.cpp. Not in the cheap (sanitizer/fuzz) builds.
 if(NOT SPANBENCH_CHEAP_ROOMS_ONLY)
   find_package(RosbagStorage REQUIRED)
-  add_library(spanbench_rosbag src/rosbag_write.cpp src/rosbag_read.cpp src/rosbag_cloud.cpp)
+elseif(SPANBENCH_FUZZ)
+  find_package(RosbagStorage)  # the message decoding's fuzz target, when the headers are there
+endif()
+# spanbench_rosbag_messages: the messages' own decoding (bounded deserialization, clouds, IMU
+# samples, poses; ROS message headers and roscpp_serialization, no rosbag_storage code), also
+# in the fuzz build.
+if(RosbagStorage_FOUND)
+  add_library(spanbench_rosbag_messages STATIC src/rosbag_decode.cpp src/rosbag_cloud.cpp)
+  target_include_directories(spanbench_rosbag_messages PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(spanbench_rosbag_messages PUBLIC spanbench_sim RosbagStorage::RosbagStorage)
+  spanbench_configure_target(spanbench_rosbag_messages)
+endif()
+if(NOT SPANBENCH_CHEAP_ROOMS_ONLY)
+  add_library(spanbench_rosbag src/rosbag_write.cpp src/rosbag_read.cpp)
   add_library(spanbench::rosbag ALIAS spanbench_rosbag)
-  target_link_libraries(spanbench_rosbag PUBLIC spanbench_sim PRIVATE RosbagStorage::RosbagStorage)
+  target_link_libraries(spanbench_rosbag PUBLIC spanbench_sim
+                        PRIVATE spanbench_rosbag_messages RosbagStorage::RosbagStorage)
   spanbench_configure_target(spanbench_rosbag)
 endif()

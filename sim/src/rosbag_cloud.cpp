@@ -148,7 +148,7 @@ CloudLayout ResolveLayout(const sensor_msgs::PointCloud2& c, const std::string& 
 }
 
 std::vector<ScanPoint> ToScanPoints(const sensor_msgs::PointCloud2& c, const CloudLayout& l,
-                                    double stamp) {
+                                    double stamp, const std::string& where) {
     auto field = [&](int i) -> const PointField* { return i < 0 ? nullptr : &c.fields[i]; };
     const PointField *fx = field(l.x), *fy = field(l.y), *fz = field(l.z);
     const PointField *fi = field(l.intensity), *fr = field(l.ring), *ft = field(l.time);
@@ -157,6 +157,8 @@ std::vector<ScanPoint> ToScanPoints(const sensor_msgs::PointCloud2& c, const Clo
                            fz->datatype == PointField::FLOAT32;
     double time_scale = 1.0;  // absolute stamps: seconds, or nanoseconds (Livox)
     std::vector<ScanPoint> out;
+    // An empty cloud: no rows to walk (4·10⁹ rows of width 0 took seconds).
+    if (c.width == 0 || c.height == 0) return out;
     out.reserve(std::size_t(c.width) * c.height);
     for (std::uint32_t row = 0; row < c.height; ++row) {
         for (std::uint32_t col = 0; col < c.width; ++col) {
@@ -174,7 +176,15 @@ std::vector<ScanPoint> ToScanPoints(const sensor_msgs::PointCloud2& c, const Clo
             }
             if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z)) continue;
             if (fi) q.intensity = static_cast<float>(Value(p + fi->offset, fi->datatype));
-            if (fr) q.ring = static_cast<std::uint16_t>(Value(p + fr->offset, fr->datatype));
+            if (fr) {  // a float64 or int32 ring beyond 16 bits: no conversion defines it
+                const double ring = Value(p + fr->offset, fr->datatype);
+                if (!(ring >= 0.0 && ring <= 65535.0)) {
+                    throw io::DataError(where, 0,
+                                        "point " + std::to_string(out.size()) + ": ring " +
+                                            std::to_string(ring) + " is no laser's number");
+                }
+                q.ring = static_cast<std::uint16_t>(ring);
+            }
             if (ft) {
                 const double v = Value(p + ft->offset, ft->datatype);
                 using T = CloudLayout::Time;

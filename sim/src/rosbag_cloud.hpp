@@ -21,8 +21,10 @@ struct CloudLayout {
 CloudLayout ResolveLayout(const sensor_msgs::PointCloud2& cloud, const std::string& where);
 
 /// The cloud's points with finite x y z, in row order; intensity, ring and time 0 when absent;
-/// label kNone. `stamp` is the header stamp in seconds (for absolute point times).
+/// label kNone. `stamp` is the header stamp in seconds (for absolute point times). Throws
+/// io::DataError naming `where` for a ring that is no laser's number (0-65535).
 std::vector<ScanPoint> ToScanPoints(const sensor_msgs::PointCloud2& cloud,
-                                    const CloudLayout& layout, double stamp);
+                                    const CloudLayout& layout, double stamp,
+                                    const std::string& where);
 
 }  // namespace spanbench::sim::rosbag_io

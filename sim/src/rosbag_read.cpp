@@ -1,5 +1,6 @@
 // BagReader: a ROS 1 bag as a FrameSource. Everything but the scans is read at construction
-// (every cloud is checked then too); scans are converted one by one in Next().
+// (every cloud is checked then too); scans are converted one by one in Next(). rosbag reads the
+// records; their messages are decoded by spanbench's own bounded decoder (rosbag_decode.hpp).
 #include <geometry_msgs/PoseStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <rosbag/bag.h>
@@ -7,17 +8,14 @@
 #include <sensor_msgs/Imu.h>
 #include <std_msgs/String.h>
 #include <tf2_msgs/TFMessage.h>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <map>
 
 #include "rosbag_cloud.hpp"
+#include "rosbag_decode.hpp"
 #include "rosbag_names.hpp"
-#include "spanbench/common/config_reader.hpp"
 #include "spanbench/sim/rosbag.hpp"
 
 namespace spanbench::sim {
@@ -26,14 +24,25 @@ using namespace rosbag_io;
 
 namespace {
 
-// A pose from a message's numbers, built as io::ParseTumLine builds it from their TUM text (so
-// a spanbench export, whose numbers are that text's, reads back bit for bit).
-std::optional<io::StampedPose> PoseOf(double t, const geometry_msgs::Pose& p, std::string* why) {
-    char line[512];
-    std::snprintf(line, sizeof(line), "%.9f %.9f %.9f %.9f %.12f %.12f %.12f %.12f", t,
-                  p.position.x, p.position.y, p.position.z, p.orientation.x, p.orientation.y,
-                  p.orientation.z, p.orientation.w);
-    return io::ParseTumLine(line, why);
+// A record's message decoded from its raw bytes by rosbag_io::Decode (not rosbag's instantiate,
+// whose deserializer allocates whatever a corrupt length says); nullopt when the record holds
+// another type.
+template <class M>
+std::optional<M> Instantiate(const rosbag::MessageInstance& m, const std::string& where) {
+    if (!m.isType<M>()) return std::nullopt;
+    const std::uint32_t size = m.size();
+    constexpr std::uint32_t kMaxBytes = 1u << 30;  // a 128-beam scan is ~10 MB
+    if (size > kMaxBytes) {
+        throw io::DataError(where, 0,
+                            "a message of " + std::to_string(size) +
+                                " bytes (more than the 1 GiB a message may take)");
+    }
+    std::vector<std::uint8_t> bytes(size);
+    ros::serialization::OStream out(bytes.data(), size);
+    m.write(out);
+    M msg;
+    Decode(bytes.data(), bytes.size(), where, &msg);
+    return msg;
 }
 
 Eigen::Isometry3d IsometryOf(const geometry_msgs::Transform& tf) {
@@ -137,7 +146,8 @@ void BagReader::Impl::ReadScans() {
     std::vector<std::pair<double, std::size_t>> order;
     std::vector<rosbag::MessageInstance> found;
     for (const rosbag::MessageInstance& m : view) {
-        const auto cloud = m.instantiate<sensor_msgs::PointCloud2>();
+        const auto cloud =
+            Instantiate<sensor_msgs::PointCloud2>(m, Where(topics.lidar, found.size()));
         if (!cloud) Fail("topic '" + topics.lidar + "' holds a message that is no PointCloud2");
         layouts.push_back(ResolveLayout(*cloud, Where(topics.lidar, found.size())));
         if (found.empty()) lidar_frame = cloud->header.frame_id;
@@ -165,19 +175,9 @@ void BagReader::Impl::ReadImu() {
     rosbag::View view(bag, rosbag::TopicQuery(topics.imu));
     std::size_t n = 0;
     for (const rosbag::MessageInstance& m : view) {
-        const auto imu = m.instantiate<sensor_msgs::Imu>();
+        const auto imu = Instantiate<sensor_msgs::Imu>(m, Where(topics.imu, n));
         if (!imu) Fail("topic '" + topics.imu + "' holds a message that is no sensor_msgs/Imu");
-        ImuRecord r;
-        r.t = FromRosTime(imu->header.stamp);
-        const auto& w = imu->angular_velocity;
-        const auto& a = imu->linear_acceleration;
-        r.gyro = Eigen::Vector3d(w.x, w.y, w.z);
-        r.accel = Eigen::Vector3d(a.x, a.y, a.z);
-        if (!r.gyro.allFinite() || !r.accel.allFinite()) {
-            throw io::DataError(Where(topics.imu, n), 0,
-                                "angular_velocity or linear_acceleration is not finite");
-        }
-        record.imu.push_back(r);
+        record.imu.push_back(ImuSample(*imu, Where(topics.imu, n)));
         ++n;
     }
     if (record.imu.empty()) Fail("topic '" + topics.imu + "' has no messages");
@@ -192,8 +192,9 @@ void BagReader::Impl::ReadImu() {
 StaticTree BagReader::Impl::ReadStatic() {
     StaticTree tree;
     rosbag::View view(bag, rosbag::TopicQuery(kTfStaticTopic));
+    std::size_t n = 0;
     for (const rosbag::MessageInstance& m : view) {
-        if (const auto tf = m.instantiate<tf2_msgs::TFMessage>()) {
+        if (const auto tf = Instantiate<tf2_msgs::TFMessage>(m, Where(kTfStaticTopic, n++))) {
             for (const auto& t : tf->transforms) tree.Add(t);
         }
     }
@@ -203,17 +204,17 @@ StaticTree BagReader::Impl::ReadStatic() {
 std::vector<io::StampedPose> BagReader::Impl::ReadGroundTruth(const StaticTree& tree) {
     rosbag::View view(bag, rosbag::TopicQuery(topics.ground_truth));
     std::vector<io::StampedPose> poses;
-    std::string child, why;
+    std::string child;
     for (const rosbag::MessageInstance& m : view) {
-        std::optional<io::StampedPose> p;
-        if (const auto odom = m.instantiate<nav_msgs::Odometry>()) {
+        const std::string where = Where(topics.ground_truth, poses.size());
+        if (const auto odom = Instantiate<nav_msgs::Odometry>(m, where)) {
             child = odom->child_frame_id;
-            p = PoseOf(FromRosTime(odom->header.stamp), odom->pose.pose, &why);
-        } else if (const auto ps = m.instantiate<geometry_msgs::PoseStamped>()) {
-            p = PoseOf(FromRosTime(ps->header.stamp), ps->pose, &why);
+            poses.push_back(PoseSample(FromRosTime(odom->header.stamp), odom->pose.pose, where));
+        } else if (const auto ps = Instantiate<geometry_msgs::PoseStamped>(m, where)) {
+            poses.push_back(PoseSample(FromRosTime(ps->header.stamp), ps->pose, where));
+        } else {
+            throw io::DataError(where, 0, "pose: not a nav_msgs/Odometry or PoseStamped");
         }
-        if (!p) throw io::DataError(Where(topics.ground_truth, poses.size()), 0, "pose: " + why);
-        poses.push_back(*p);
     }
     if (poses.empty()) Fail("topic '" + topics.ground_truth + "' has no messages");
     std::stable_sort(poses.begin(), poses.end(),
@@ -233,25 +234,22 @@ std::vector<io::StampedPose> BagReader::Impl::ReadGroundTruth(const StaticTree& 
 void BagReader::Impl::ReadSetup(const StaticTree& tree) {
     rosbag::View view(bag, rosbag::TopicQuery(kMetaTopic));
     for (const rosbag::MessageInstance& m : view) {
-        const auto text = m.instantiate<std_msgs::String>();
-        if (!text) continue;
         const std::string where = path + ":" + kMetaTopic;
-        try {
-            FlightRecord setup;
-            ReadFlightSetup(config::Reader::FromString(text->data, where).node(), where, setup);
-            record.scan_period_s = setup.scan_period_s;
-            record.T_body_lidar = setup.T_body_lidar;
-            record.T_body_imu = setup.T_body_imu;
-            record.world_dir = setup.world_dir;
-        } catch (const YAML::Exception& e) {
-            throw io::DataError(where, 0, e.what());
-        }
+        const auto text = Instantiate<std_msgs::String>(m, where);
+        if (!text) continue;
+        const FlightRecord setup = MetaSetup(text->data, where);
+        record.scan_period_s = setup.scan_period_s;
+        record.T_body_lidar = setup.T_body_lidar;
+        record.T_body_imu = setup.T_body_imu;
+        record.world_dir = setup.world_dir;
         return;
     }
     // Anyone's bag: the body is the lidar, the IMU where /tf_static puts it.
     std::string imu_frame;
     for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(topics.imu))) {
-        if (const auto imu = m.instantiate<sensor_msgs::Imu>()) imu_frame = imu->header.frame_id;
+        if (const auto imu = Instantiate<sensor_msgs::Imu>(m, Where(topics.imu, 0))) {
+            imu_frame = imu->header.frame_id;
+        }
         break;
     }
     if (imu_frame != lidar_frame && !imu_frame.empty()) {
@@ -319,23 +317,13 @@ RecordedFrame BagReader::Next() {
     f.index = d.next;
     f.t_start = d.record.groundtruth[d.next].t;
     try {
-        const auto cloud = d.scans[d.next].instantiate<sensor_msgs::PointCloud2>();
-        if (!cloud)
-            d.Fail("topic '" + d.topics.lidar + "': scan " + std::to_string(d.next) +
-                   " is no PointCloud2");
-        f.points = rosbag_io::ToScanPoints(*cloud, d.layouts[d.next], f.t_start);
-        // A point's time places it on the trajectory: NaN, or a time far outside its scan (a
-        // driver's stamps read with the wrong unit), would move the points, not fail.
-        const double limit = 1.5 * d.record.scan_period_s;
-        for (std::size_t i = 0; i < f.points.size(); ++i) {
-            const double t = f.points[i].time;
-            if (std::isfinite(t) && std::abs(t) <= limit) continue;
-            char what[160];
-            std::snprintf(what, sizeof(what),
-                          "point %zu: time %g s is %s (|time| <= 1.5 scan periods, %g s)", i, t,
-                          std::isfinite(t) ? "outside its scan" : "not a finite number", limit);
-            d.Fail("topic '" + d.topics.lidar + "': scan " + std::to_string(d.next) + " " + what);
-        }
+        const std::string scan = "topic '" + d.topics.lidar + "': scan " + std::to_string(d.next);
+        const auto cloud =
+            Instantiate<sensor_msgs::PointCloud2>(d.scans[d.next], d.path + ": " + scan);
+        if (!cloud) d.Fail(scan + " is no PointCloud2");
+        f.points =
+            rosbag_io::ToScanPoints(*cloud, d.layouts[d.next], f.t_start, d.path + ": " + scan);
+        CheckPointTimes(f.points, d.record.scan_period_s, d.path, scan);
     } catch (const rosbag::BagException& e) {
         d.Fail(std::string("not a readable ROS 1 bag, truncated or corrupt (") + e.what() + ")");
     } catch (const ros::Exception& e) {

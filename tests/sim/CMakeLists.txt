@@ -37,8 +37,9 @@ if(NOT SPANBENCH_ROSBAG_PYTHON)
   message(WARNING "no python3 with the rosbag module (python3-rosbag): the bag test that reads "
                   "the export with it will skip")
 endif()
-spanbench_add_test(sim_rosbag_test SOURCES rosbag_test.cpp bag_formats_test.cpp
-                   LIBS spanbench_rosbag spanbench_loop RosbagStorage::RosbagStorage)
+spanbench_add_test(sim_rosbag_test SOURCES rosbag_test.cpp bag_formats_test.cpp bag_decode_test.cpp
+                   LIBS spanbench_rosbag spanbench_rosbag_messages spanbench_loop
+                        RosbagStorage::RosbagStorage)
 target_compile_definitions(sim_rosbag_test PRIVATE
                            SPANBENCH_ROSBAG_PYTHON="${SPANBENCH_ROSBAG_PYTHON}")
 add_dependencies(sim_rosbag_test spanbench)
