@@ -1,3 +1,13 @@
+# spanbench_shard_inputs: what spanbench merge reads from a shard (report.json, run.json),
+# checked; free of the closed loop's libraries, so the fuzz build has it too.
+add_library(spanbench_shard_inputs STATIC src/shard_inputs.cpp)
+target_include_directories(spanbench_shard_inputs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(spanbench_shard_inputs PUBLIC spanbench_common yaml-cpp)
+spanbench_configure_target(spanbench_shard_inputs)
+if(SPANBENCH_CHEAP_ROOMS_ONLY)
+  return()
+endif()
+
 # spanbench_loop: the closed loop as typed calls (map, fly, localize, score, experiment, report,
 # snapshots). The CLI and the tests link it; nothing here parses argv.
 add_library(spanbench_loop
@@ -24,5 +34,5 @@ add_library(spanbench_loop
 )
 target_include_directories(spanbench_loop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(spanbench_loop PUBLIC spanbench_worlds spanbench_sim spanbench_localizer
-                                            spanbench_render spanbench_plot)
+                                            spanbench_render spanbench_plot spanbench_shard_inputs)
 spanbench_configure_target(spanbench_loop)
