@@ -40,6 +40,8 @@ add_subdirectory(worlds)
 add_subdirectory(sim)
 if(NOT SPANBENCH_CHEAP_ROOMS_ONLY)
   add_subdirectory(tools)
+elseif(SPANBENCH_FUZZ)
+  add_subdirectory(tools/loop)  # cheap part only: what spanbench merge reads (fuzz_merge)
 endif()
 
 if(SPANBENCH_FUZZ)
