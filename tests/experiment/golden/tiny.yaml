@@ -38,7 +38,7 @@ map_noise: iid
 sensor: configs/sensors/vlp16_single.yaml
 mapping_frames: 300
 frames: 40
-snapshot_frame: 20
+snapshot_frame: 19       # within both runs: the slow one flies 20 frames
 methods: [csm, imu_csm, ndt, gicp, secant]
 runs:
   - {name: fast, speed_kmh: 30}
