@@ -13,6 +13,7 @@
 
 #include "experiment_cache.hpp"
 #include "spanbench/common/atomic_file.hpp"
+#include "spanbench/common/config_reader.hpp"
 #include "spanbench/loop/errors.hpp"
 #include "spanbench/loop/experiment.hpp"
 #include "spanbench/loop/report.hpp"
@@ -102,6 +103,13 @@ RunResult RunInspection(const ExperimentConfig& c, const Inputs& in, const GridP
     }
     const auto flight = Fly(world, setup, c.flight);
     const sim::FlightRecord& record = flight->record();
+    // A written snapshot_frame beyond this run of the whole flight is refused, never moved.
+    if (c.snapshot_frame_line > 0 && c.snapshot_frame >= record.frames) {
+        throw config::ConfigError(c.snapshot_frame_file, c.snapshot_frame_line, "snapshot_frame",
+                                  "out of range: must be -1 (no snapshot) or below the " +
+                                      std::to_string(record.frames) + " frames of run '" +
+                                      point.name + "'");
+    }
     // Localization in a known map: a run that leaves the mapped stretch is refused, not scored.
     const auto [begin_m, end_m] = ChainageRange(world, record.groundtruth);
     const auto [mapped_begin_m, mapped_end_m] = mapped;
