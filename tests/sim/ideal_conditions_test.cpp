@@ -69,7 +69,8 @@ constexpr const char* kImu = "1e8c51210b88a52dd67185d07945a63c953ee1ced439beda97
 constexpr const char* kScans = "51d19a8f5254f78a2ba93136d89abc8b0ea0fbddafcb2f85920ad74d80104f41";
 
 TEST_F(IdealConditions, ReproduceTodaysRecordingByteForByte) {
-    for (const std::string& conditions : {std::string(" --conditions configs/conditions/ideal.yaml")}) {
+    for (const std::string& conditions :
+         {std::string(" --conditions configs/conditions/ideal.yaml")}) {
         const fs::path f = Fly("ideal", conditions);
         EXPECT_EQ(Sha256((f / "groundtruth.tum").string()), kGroundtruth) << conditions;
         EXPECT_EQ(Sha256((f / "trajectory.tum").string()), kTrajectory) << conditions;

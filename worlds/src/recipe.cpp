@@ -86,12 +86,8 @@ ConductorType LookUpConductor(const std::string& name) {
 ConductorType ShieldWireType(const WorldRecipe& r) {
     // Aluminium-clad steel 20SA (IEC 61232): density 6590 kg/m³, E = 162 GPa, α = 13.0e-6 /K;
     // the area follows from the recipe's mass per metre.
-    return {"shield",
-            r.shield_diameter_m,
-            r.shield_mass_kg_per_m,
-            r.shield_mass_kg_per_m / 6590.0,
-            162e9,
-            13.0e-6,
+    return {"shield", r.shield_diameter_m, r.shield_mass_kg_per_m, r.shield_mass_kg_per_m / 6590.0,
+            162e9, 13.0e-6,
             // 20SA: about 1.2 GPa over the area.
             1.2e9 * r.shield_mass_kg_per_m / 6590.0};
 }

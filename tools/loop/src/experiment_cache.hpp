@@ -70,8 +70,7 @@ class ExperimentCache {
     void Done(const GridPoint& p);
 
   private:
-    using MapKey =
-        std::tuple<std::string, int, double, std::optional<std::uint64_t>, std::string>;
+    using MapKey = std::tuple<std::string, int, double, std::optional<std::uint64_t>, std::string>;
     std::string WorldOf(const GridPoint& p) const;
     MapKey MapKeyOf(const GridPoint& p) const;
 

@@ -69,9 +69,9 @@ struct ConductorType {
     double diameter_m = 0.0;
     double mass_kg_per_m = 0.0;
     // Mechanics for the change of state (conductor_state.hpp):
-    double area_m2 = 0.0;      ///< total cross-section
-    double modulus_pa = 0.0;   ///< final modulus of elasticity E
-    double alpha_per_k = 0.0;  ///< coefficient of linear thermal expansion
+    double area_m2 = 0.0;           ///< total cross-section
+    double modulus_pa = 0.0;        ///< final modulus of elasticity E
+    double alpha_per_k = 0.0;       ///< coefficient of linear thermal expansion
     double rated_strength_n = 0.0;  ///< rated tensile strength (RTS)
 };
 /// Throws std::invalid_argument for an unknown name.

@@ -33,7 +33,7 @@ struct SampledWorld {
     TerrainClass terrain = TerrainClass::kFlat;
     VegetationClass vegetation = VegetationClass::kNone;
     double everyday_tension_fraction = 0.0;  ///< horizontal tension / rated tensile strength
-    int height_raises = 0;  ///< 10 m tower-height steps needed for the clearance
+    int height_raises = 0;                   ///< 10 m tower-height steps needed for the clearance
 };
 
 /// Recipe `index` of the sample with `seed`: reproducible, generated once to check that it
