@@ -47,6 +47,7 @@ add_library(spanbench_localizer SHARED
   src/secant_plus_localizer.cpp
   src/types.cpp
   src/wire_bundle.cpp
+  src/wire_trim.cpp
   src/wire_candidates.cpp
   src/wire_clustering.cpp
   src/wire_fit.cpp

@@ -1,9 +1,10 @@
 include(GoogleTest)
 
-# spanbench_add_test(<name> SOURCES ... LIBS ...): one GoogleTest executable, tests registered
-# with ctest one by one. Tests run from the source root so they can read presets and configs.
+# spanbench_add_test(<name> SOURCES ... LIBS ... [LABELS slow]): one GoogleTest executable, tests
+# registered with ctest one by one. Tests run from the source root so they can read presets and
+# configs. `slow` marks the minute-long closed loops: `ctest -LE slow` is the inner loop.
 function(spanbench_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE SPANBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -11,7 +12,12 @@ function(spanbench_add_test name)
     target_compile_definitions(${name} PRIVATE SPANBENCH_CLI="$<TARGET_FILE:spanbench>")
   endif()
   spanbench_configure_target(${name})
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  if(ARG_LABELS)
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                         PROPERTIES LABELS "${ARG_LABELS}")
+  else()
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 add_subdirectory(common)

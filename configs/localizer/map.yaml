@@ -28,6 +28,8 @@ tower_reach_m: 15.0        # a conductor hangs from tower to tower: in line with
 min_span_fraction: 0.5     # covering half the span at least,
 min_catenary_m: 500.0      # with a strung wire's catenary parameter a = H / (m g), whatever the
 max_catenary_m: 10000.0    # span: >= 6 % of an ACSR's strength, <= half a steel shield wire's
+string_max_m: 8.0          # tension strings lie in line with the conductor up to this far,
+string_min_spread_m: 0.05  # but their sheds spread returns wider than a bare conductor's
 tower_voxel_m: 0.3
 content: full              # paper: tower points + wires (Sec. III); full: + ground, trees, residue
 min_tower_point_height_m: 1.0  # paper: tower points this far above the ground (as the columns)

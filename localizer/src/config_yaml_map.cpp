@@ -66,6 +66,9 @@ MapBuildConfig LoadMapBuildConfig(config::Reader& r) {
     r.Check(c.min_catenary_m >= 0.0, "min_catenary_m", ">= 0");
     r.Optional("max_catenary_m", &c.max_catenary_m);
     r.Check(c.max_catenary_m > c.min_catenary_m, "max_catenary_m", "> min_catenary_m");
+    r.Optional("string_max_m", &c.string_max_m);
+    r.Check(c.string_max_m >= 0.0, "string_max_m", ">= 0");
+    positive("string_min_spread_m", &c.string_min_spread_m);
     positive("tower_voxel_m", &c.tower_voxel_m);
     std::string content = MapContentName(c.content);
     r.Optional("content", &content);

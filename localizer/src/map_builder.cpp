@@ -82,8 +82,20 @@ std::vector<MapBuildResult> BuildPriorMaps(const std::vector<Eigen::Vector3f>& p
             ++out.rejected_clusters;
             continue;
         }
-        for (const std::vector<int>& group : SplitBundle(points, bundle, f.model, c)) {
+        for (std::vector<int> group : SplitBundle(points, bundle, f.model, c)) {
             if (!fit(group, &f)) {
+                ++out.rejected_clusters;
+                continue;
+            }
+            // Each trim refits, and the refit no longer bends towards the string's remainder.
+            bool fitted = true;
+            for (int round = 0; round < 3 && fitted; ++round) {
+                std::vector<int> conductor = TrimStringEnds(points, group, f.model, c);
+                if (conductor.size() == group.size()) break;
+                group = std::move(conductor);
+                fitted = fit(group, &f);
+            }
+            if (!fitted) {
                 ++out.rejected_clusters;
                 continue;
             }

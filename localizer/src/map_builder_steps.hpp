@@ -87,6 +87,14 @@ std::vector<std::vector<int>> SplitBundle(const std::vector<Eigen::Vector3f>& po
                                           const std::vector<int>& group, const WireModel& wire,
                                           const MapBuildConfig& config);
 
+/// `group` without the ends that are insulator strings, not conductor: from each end of the
+/// fitted `wire`, up to config.string_max_m along it, the 0.5 m stretches whose points' height
+/// about the fit spreads (RMS) beyond config.string_min_spread_m, and everything outward of
+/// them (wire_trim.cpp).
+std::vector<int> TrimStringEnds(const std::vector<Eigen::Vector3f>& points,
+                                const std::vector<int>& group, const WireModel& wire,
+                                const MapBuildConfig& config);
+
 /// Sec. III's physics of a conductor for a fitted wire: it hangs from a tower (a box rising
 /// above its end, in line with it), covers at least `min_span_fraction` of the span (tower to
 /// tower; to the wire's far end when the far tower is outside the data), and its catenary

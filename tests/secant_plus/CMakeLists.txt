@@ -7,7 +7,8 @@ target_include_directories(secant_plus_test PRIVATE ${PROJECT_SOURCE_DIR}/locali
 # secant_plus on sampled worlds (realistic, no start hold, both maps): one test per world.
 spanbench_add_test(secant_plus_any_world_test
   SOURCES any_world_test.cpp
-  LIBS spanbench_loop)
+  LIBS spanbench_loop
+  LABELS slow)
 # Closed loop and consistency on simulated flights.
 spanbench_add_test(secant_plus_sim_test
   SOURCES flight_test.cpp map_offset_test.cpp shape_test.cpp

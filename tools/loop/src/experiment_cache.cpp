@@ -84,9 +84,6 @@ namespace {
 
 // World keys of sampled worlds: this prefix and the sample's name (never a file path).
 constexpr const char* kSamplePrefix = "@sample/";
-// The mapping flight's extra lead-in and lead-out over a sampled world [m]: beyond the 9 m a
-// drawn pass was measured to overrun a 30 m lead (a far side at the last, angle tower).
-constexpr double kSampledSurveyLeadM = 50.0;
 
 std::string Stem(const std::string& path) { return std::filesystem::path(path).stem().string(); }
 
@@ -193,11 +190,8 @@ const CachedMap& ExperimentCache::Map(const GridPoint& p) {
                            final_out + "/" + world.dir};
     setup.flight.faults.missing_fraction = std::get<2>(key);
     if (p.settings.world_sample) {
-        // A survey flies on past the stretch it maps: a sampled inspection pass (another side,
-        // offset and speed, an angle tower at the end) must not leave the mapped chainage.
-        setup.flight.lead_m += kSampledSurveyLeadM;
         try {
-            setup.flight = sim::ClearFlight(setup.flight, world.world);
+            setup.flight = SampledWorldSurvey(setup.flight, world.world);
         } catch (const std::invalid_argument& e) {
             throw InputError(c_.mapping_flight + ": " + e.what());
         }

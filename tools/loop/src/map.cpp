@@ -5,6 +5,7 @@
 #include "spanbench/common/atomic_file.hpp"
 #include "spanbench/localizer/map_io.hpp"
 #include "spanbench/loop/json.hpp"
+#include "spanbench/sim/flight_sampler.hpp"
 #include "spanbench/worlds/random.hpp"
 
 namespace spanbench::loop {
@@ -125,6 +126,7 @@ std::vector<MapResult> BuildMaps(sim::FrameSource& mapping, const worlds::World*
     // frame's map noise. Labels are kept only to score the separation.
     std::vector<Eigen::Vector3f> points;
     std::vector<std::uint8_t> truth;
+    std::vector<std::uint16_t> labels;
     MapNoiseProcess error(o.noise, o.seed);
     for (int k = 0; k < frames; ++k) {
         const sim::RecordedFrame f = mapping.Next();
@@ -136,6 +138,7 @@ std::vector<MapResult> BuildMaps(sim::FrameSource& mapping, const worlds::World*
         for (std::size_t i = 0; i < in_world.size(); ++i) {
             points.push_back((noise * in_world[i]).cast<float>());
             truth.push_back(IsWireLabel(f.points[i].label));
+            labels.push_back(f.points[i].label);
         }
         if (o.progress) o.progress(k + 1, frames);
     }
@@ -160,6 +163,10 @@ std::vector<MapResult> BuildMaps(sim::FrameSource& mapping, const worlds::World*
         s.tower_boxes = r.map.tower_boxes.size();
         s.rejected_fragments = r.rejected_fragments;
         s.separation = localizer::ScoreSeparation(r.is_wire, truth);
+        for (std::size_t i = 0; i < labels.size(); ++i) {
+            if (r.is_wire[i] && !truth[i])
+                ++s.false_positive_labels[worlds::LabelName(worlds::Label(labels[i]))];
+        }
         if (world != nullptr) {
             s.reconstruction = CompareWithWorld(r, points, *world);
             const auto& gt = mapping.record().groundtruth;
@@ -187,7 +194,10 @@ std::string MapStatsJson(const MapStats& s) {
     j.Key("rejected_fragments").Integer(s.rejected_fragments);
     j.Break().Key("separation").BeginObject();
     j.Key("precision").Number(s.separation.precision);
-    j.Key("recall").Number(s.separation.recall).EndObject();
+    j.Key("recall").Number(s.separation.recall);
+    j.Key("false_positive_labels").BeginObject();
+    for (const auto& [label, n] : s.false_positive_labels) j.Key(label).Integer(n);
+    j.EndObject().EndObject();
     j.Break().Key("reconstruction").BeginObject();
     j.Key("matched_wires").Integer(t.matched);
     j.Key("matched_shield_wires").Integer(t.matched_shield);
@@ -217,6 +227,11 @@ std::string MapStatsJson(const MapStats& s) {
     j.Key("seed").Integer(static_cast<std::int64_t>(s.seed)).EndObject();
     j.EndObject();
     return j.str();
+}
+
+sim::FlightConfig SampledWorldSurvey(sim::FlightConfig mapping, const worlds::World& world) {
+    mapping.lead_m += kSampledSurveyLeadM;
+    return sim::ClearFlight(mapping, world);
 }
 
 void SaveMapResult(const MapResult& result, const std::string& dir) {

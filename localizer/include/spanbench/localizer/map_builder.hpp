@@ -49,6 +49,14 @@ struct MapBuildConfig {
     /// strength, and the longest breaking length strung is a steel shield wire's (about 19 km).
     double min_catenary_m = 500.0;
     double max_catenary_m = 10000.0;
+    /// Insulator strings: a tension string lies in line with its conductor for up to 5-6 m
+    /// (400 kV double strings; with the yoke and the arm's tip up to string_max_m), but its
+    /// sheds (0.25-0.3 m discs) spread the returns 0.1-0.15 m about its axis, where a bare
+    /// conductor's lie within its radius (<= 2 cm) plus the vertical share of the range noise
+    /// (wire_trim.cpp). Stretches of a wire's ends thicker than string_min_spread_m (RMS of
+    /// the height about the fit, per 0.5 m) are not conductor.
+    double string_max_m = 8.0;
+    double string_min_spread_m = 0.05;
     double tower_voxel_m = 0.3;  ///< voxel of the stored cloud
     MapContent content = MapContent::kFull;
     double min_tower_point_height_m = 1.0;  ///< paper: tower points above the ground only

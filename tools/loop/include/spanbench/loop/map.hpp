@@ -6,11 +6,13 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 #include <utility>
 
 #include "spanbench/common/config_reader.hpp"
 #include "spanbench/localizer/map_builder.hpp"
+#include "spanbench/sim/flight.hpp"
 #include "spanbench/sim/flight_record.hpp"
 #include "spanbench/worlds/world.hpp"
 
@@ -93,6 +95,8 @@ struct MapStats {
     std::size_t tower_boxes = 0;
     int rejected_fragments = 0;  ///< fitted clusters that do not hang tower to tower
     localizer::SeparationScore separation;
+    /// The separation's false positives by their true label (what the builder took for wire).
+    std::map<std::string, std::size_t> false_positive_labels;
     WireTruthReport reconstruction;  ///< all zero without a world
     MapNoise noise;
     std::uint64_t seed = 0;
@@ -114,6 +118,15 @@ MapResult BuildMap(sim::FrameSource& mapping, const worlds::World* world,
 std::vector<MapResult> BuildMaps(sim::FrameSource& mapping, const worlds::World* world,
                                  const MapOptions& options,
                                  const std::vector<localizer::MapContent>& contents);
+
+/// The mapping flight over a world it was not planned for (a sampled world): it flies
+/// kSampledSurveyLeadM further at both ends, cleared of the ground and the crowns
+/// (sim::ClearFlight; throws std::invalid_argument where it cannot be).
+sim::FlightConfig SampledWorldSurvey(sim::FlightConfig mapping, const worlds::World& world);
+/// A survey flies on past the stretch it maps: a sampled inspection pass (another side, offset
+/// and speed, an angle tower at the end) must not leave the mapped chainage. Beyond the 9 m a
+/// drawn pass was measured to overrun a 30 m lead (a far side at the last, angle tower) [m].
+constexpr double kSampledSurveyLeadM = 50.0;
 
 /// The stretch of the corridor a flight covers: the chainage range of its poses [m].
 std::pair<double, double> ChainageRange(const worlds::World& world,
