@@ -86,7 +86,8 @@ TEST(Timing, CsvKeepsOtherMethodsRowsAndReplacesItsOwn) {
 }
 
 // Integrity: a frame counts as confidently wrong when it is off by more than the threshold
-// while its status says ok; degraded or lost frames never count.
+// while its status is ok by the protection-level rule (both levels under their alert limits):
+// a frame without a covariance (no level) or lost never counts.
 TEST(Report, ConfidentlyWrongFramesCountOkFramesOverTheThreshold) {
     std::vector<io::StampedPose> gt;
     MethodRun run;
@@ -102,7 +103,9 @@ TEST(Report, ConfidentlyWrongFramesCountOkFramesOverTheThreshold) {
         gt.push_back(p);
         p.T.translation().y() += offset[i];
         run.estimate.push_back(p);
-        run.log.push_back({i, p.t, 1.0, status[i], 0.0, 1});
+        // sigma 0.1 m: HPL 0.57 m, VPL 0.53 m, under the 1 m alert limits; frame 2 states none.
+        run.log.push_back(
+            {i, p.t, 1.0, status[i], 0.0, 1, i != 2, 0.01 * Eigen::Matrix3d::Identity()});
     }
     worlds::World world;
     EXPECT_EQ(ScoreRun(run, gt, world, {0.0, 3.0}).confidently_wrong_frames, 2);

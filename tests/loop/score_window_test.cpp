@@ -25,6 +25,9 @@ TEST(ScoreWindow, OnlyTheFramesFromTheFirstOnAreScored) {
         f.frame = k;
         f.t = p.t;
         f.wall_ms = k;
+        f.status = localizer::Status::kOk;
+        f.has_covariance = true;  // sigma 0.1 m: protection levels under the alert limits
+        f.position_covariance = 0.01 * Eigen::Matrix3d::Identity();
         run.log.push_back(f);
     }
     ScoreSettings all;
@@ -32,6 +35,7 @@ TEST(ScoreWindow, OnlyTheFramesFromTheFirstOnAreScored) {
     EXPECT_NEAR(whole.score.ate_all.mean, 5.0, 1e-6);  // half the frames 10 m off
     EXPECT_EQ(whole.frame_ms.size(), 20u);
     EXPECT_EQ(whole.confidently_wrong_frames, 10);
+    EXPECT_EQ(whole.integrity.horizontal.hazardous, 10);
     ScoreSettings window;
     window.first_frame = 10;
     const MethodResult w = ScoreRun(run, gt, world, window);
@@ -40,6 +44,8 @@ TEST(ScoreWindow, OnlyTheFramesFromTheFirstOnAreScored) {
     ASSERT_EQ(w.frame_ms.size(), 10u);
     EXPECT_EQ(w.frame_ms.front(), 10.0);  // frames 10..19
     EXPECT_EQ(w.confidently_wrong_frames, 0);
+    EXPECT_EQ(w.integrity.horizontal.frames, 10);
+    EXPECT_EQ(w.integrity.horizontal.hazardous, 0);
     // A window past the run's end scores its last two frames.
     window.first_frame = 50;
     EXPECT_EQ(ScoreRun(run, gt, world, window).score.ate_all.count, 2);

@@ -23,6 +23,7 @@ add_library(spanbench_loop
   src/paper_config.cpp
   src/paper_markdown.cpp
   src/bound.cpp
+  src/integrity.cpp
   src/render_scan.cpp
   src/report.cpp
   src/report_markdown.cpp

@@ -3,6 +3,7 @@ add_library(spanbench_plot
   src/error_plot.cpp
   src/gnuplot.cpp
   src/series_plot.cpp
+  src/stanford_plot.cpp
   src/trajectory_errors.cpp
 )
 target_include_directories(spanbench_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

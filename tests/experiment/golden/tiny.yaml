@@ -30,7 +30,11 @@
 # (no longer read from the ground truth): a start at rest is predicted with the running means
 # of its first samples until the take-off is seen, here within the first second (no hold is
 # long enough to align): imu_csm and secant ATE 0.0074/0.0013 -> 0.011/0.004 m, ndt and gicp
-# moved with them; csm did not. A change that moves a number must say so here.
+# moved with them; csm did not. Insulator strings are trimmed off the wires' ends (wire_trim):
+# separation precision 0.935 -> 0.999, a wire of 64 B; ndt ATE 0.0402/0.0455 -> 0.0405/0.0453
+# m, gicp 0.141/0.132 -> 0.146/0.128 m; csm, imu_csm and secant did not move. Status counts
+# are the protection-level rule's over the scored frames (no method here states a covariance:
+# every frame degraded). A change that moves a number must say so here.
 name: tiny
 # The ideal pipeline's regression: ideal conditions and per-frame map noise, named explicitly.
 conditions: configs/conditions/ideal.yaml

@@ -193,6 +193,16 @@ ExperimentConfig LoadExperimentConfigFile(const std::string& path, std::size_t m
     }
     r.Optional("confident_error_m", &c.confident_error_m);
     r.Check(c.confident_error_m > 0.0, "confident_error_m", "> 0");
+    if (r.Has("integrity")) {
+        config::Reader g = r.Child("integrity");
+        g.Optional("risk", &c.integrity.risk);
+        g.Check(c.integrity.risk > 0.0 && c.integrity.risk < 1.0, "risk", "in (0, 1)");
+        g.Optional("horizontal_alert_m", &c.integrity.horizontal_alert_m);
+        g.Check(c.integrity.horizontal_alert_m > 0.0, "horizontal_alert_m", "> 0");
+        g.Optional("vertical_alert_m", &c.integrity.vertical_alert_m);
+        g.Check(c.integrity.vertical_alert_m > 0.0, "vertical_alert_m", "> 0");
+        g.Finish();
+    }
     const bool inspection =
         sim::LoadFlightConfigFile(c.flight).pattern == sim::FlightPattern::kInspection;
     if (r.Has("runs")) {

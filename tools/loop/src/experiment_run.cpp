@@ -19,6 +19,7 @@
 #include "spanbench/loop/report.hpp"
 #include "spanbench/loop/snapshot.hpp"
 #include "spanbench/plot/error_plot.hpp"
+#include "spanbench/plot/stanford_plot.hpp"
 #include "spanbench/sim/recorder.hpp"
 
 namespace spanbench::loop {
@@ -44,6 +45,19 @@ void ErrorPlot(const worlds::World& world, const sim::FlightRecord& record,
     in.estimates = EstimatesOf(runs);
     in.tower_zones = plot::TowerZoneIntervals(world, in.groundtruth);
     plot::ErrorPlot(in, png);
+}
+
+void StanfordPlot(const std::vector<MethodResult>& methods, const IntegritySettings& s,
+                  const std::string& png) {
+    plot::StanfordInput in;
+    in.horizontal_alert_m = s.horizontal_alert_m;
+    in.vertical_alert_m = s.vertical_alert_m;
+    for (const MethodResult& m : methods) {
+        const IntegrityResult& g = m.integrity;
+        in.horizontal.push_back({m.name, g.horizontal_error_m, g.horizontal_level_m});
+        in.vertical.push_back({m.name, g.vertical_error_m, g.vertical_level_m});
+    }
+    plot::StanfordPlot(in, png);
 }
 
 void Snapshot(const worlds::World& world, const sim::FlightRecord& record,
@@ -176,11 +190,12 @@ RunResult RunInspection(const ExperimentConfig& c, const Inputs& in, const GridP
         std::max(0, record.frames - 2),
         static_cast<int>(std::ceil(setup.flight.start_hold_s / record.scan_period_s - 1e-9)));
     const ScoreSettings settings{setup.flight.speed_kmh / 3.6, c.confident_error_m,
-                                 std::max(c.score_first_frame, hold_frames)};
+                                 std::max(c.score_first_frame, hold_frames), c.integrity};
     for (const MethodRun& r : runs) {
         run.methods.push_back(ScoreRun(r, record.groundtruth, world, settings));
     }
     ErrorPlot(world, record, stored, dir + "/errors.png");
+    StanfordPlot(run.methods, c.integrity, dir + "/stanford.png");
     if (snapshot >= 0) Snapshot(world, record, kept, stored, dir + "/snapshot.png");
     std::fprintf(stderr, "[run] %s: %d frames, %zu methods\n", point.name.c_str(), record.frames,
                  runs.size());
@@ -207,33 +222,36 @@ MethodResult ScoreRun(const MethodRun& run, const std::vector<io::StampedPose>& 
     for (const FrameLog& f : run.log) {
         if (f.t >= t0) m.frame_ms.push_back(f.wall_ms);
     }
-    // Integrity: frames far off while the method said ok (estimates and log share frame order).
-    for (const sim::FrameError& e : m.score.frames) {
-        const auto it = std::lower_bound(run.log.begin(), run.log.end(), e.t,
-                                         [](const FrameLog& f, double t) { return f.t < t; });
-        const bool ok = it != run.log.end() && it->t == e.t && it->status == localizer::Status::kOk;
-        m.confidently_wrong_frames += ok && e.trans_m > settings.confident_error_m;
-    }
-    // Consistency where the method reports a covariance: the position's NEES per dof.
+    // Integrity and consistency over the scored frames (estimates and log share frame order):
+    // protection levels from the reported covariance (none without), the position's NEES.
     double nees_sum = 0.0;
     int nees_frames = 0;
+    m.integrity.settings = settings.integrity;
     const std::size_t skipped = run.log.size() - m.frame_ms.size();
     for (std::size_t k = skipped; k < run.log.size() && k - skipped < estimate.size(); ++k) {
         const FrameLog& f = run.log[k];
-        if (!f.has_covariance) continue;
         const auto gt =
             std::lower_bound(groundtruth.begin(), groundtruth.end(), f.t,
                              [](const io::StampedPose& p, double t) { return p.t < t; });
         if (gt == groundtruth.end() || std::abs(gt->t - f.t) > 1e-6) continue;
         const Eigen::Vector3d e = estimate[k - skipped].T.translation() - gt->T.translation();
-        const Eigen::LDLT<Eigen::Matrix3d> ldlt(f.position_covariance);
-        if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().array() > 0).all()) continue;
-        nees_sum += e.dot(ldlt.solve(e)) / 3.0;
-        ++nees_frames;
+        ProtectionLevels pl;
+        if (f.has_covariance) {
+            pl = LevelsOf(f.position_covariance, settings.integrity.risk);
+            const Eigen::LDLT<Eigen::Matrix3d> ldlt(f.position_covariance);
+            if (ldlt.info() == Eigen::Success && (ldlt.vectorD().array() > 0).all()) {
+                nees_sum += e.dot(ldlt.solve(e)) / 3.0;
+                ++nees_frames;
+            }
+        }
+        const int ok_before = m.integrity.ok_frames;
+        AddFrame(m.integrity, e, pl, f.status == localizer::Status::kLost, settings.integrity);
+        const bool ok = m.integrity.ok_frames > ok_before;
+        m.confidently_wrong_frames += ok && e.norm() > settings.confident_error_m;
     }
     if (nees_frames > 0) m.nees = nees_sum / nees_frames;
-    m.lost_frames = run.lost_frames;
-    m.degraded_frames = run.degraded_frames;
+    m.lost_frames = m.integrity.lost_frames;
+    m.degraded_frames = m.integrity.degraded_frames;
     return m;
 }
 

@@ -18,9 +18,14 @@ namespace {
 
 using Timing = FrameTiming;
 
+// null statistics where the category has no frame (a mean over none is no figure).
 void Stats(JsonWriter& j, const char* key, const sim::ErrorStats& s) {
     j.Key(key).BeginObject();
-    j.Key("mean").Number(s.mean).Key("rmse").Number(s.rmse).Key("max").Number(s.max);
+    if (s.count > 0) {
+        j.Key("mean").Number(s.mean).Key("rmse").Number(s.rmse).Key("max").Number(s.max);
+    } else {
+        j.Key("mean").Null().Key("rmse").Null().Key("max").Null();
+    }
     j.EndObject();
 }
 
@@ -59,6 +64,25 @@ void ScoreFields(JsonWriter& j, const sim::Score& s) {
     j.Key("rot_err_deg_per_100m").Number(s.rot_err_deg_per_100m);
     j.Key("frames").Integer(static_cast<std::int64_t>(s.frames.size()));
     j.Key("unmatched").Integer(s.unmatched);
+}
+
+void Stanford(JsonWriter& j, const char* key, const StanfordCounts& c, double alert_m) {
+    j.Key(key).BeginObject().Key("alert_m").Number(alert_m);
+    j.Key("normal").Integer(c.normal).Key("misleading").Integer(c.misleading);
+    j.Key("hazardous").Integer(c.hazardous).Key("unavailable").Integer(c.unavailable);
+    j.Key("unavailable_misleading").Integer(c.unavailable_misleading);
+    j.Key("availability").Number(c.availability());
+    j.Key("misleading_rate").Number(c.misleading_rate());
+    j.Key("hazardous_rate").Number(c.hazardous_rate()).EndObject();
+}
+
+void IntegrityFields(JsonWriter& j, const IntegrityResult& r) {
+    j.Key("integrity").BeginObject().Key("risk").Number(r.settings.risk);
+    j.Key("frames").Integer(r.horizontal.frames);
+    j.Key("ok_frames").Integer(r.ok_frames);
+    Stanford(j, "horizontal", r.horizontal, r.settings.horizontal_alert_m);
+    Stanford(j, "vertical", r.vertical, r.settings.vertical_alert_m);
+    j.EndObject();
 }
 
 }  // namespace
@@ -102,6 +126,7 @@ std::string RunEntryJson(const RunResult& run) {
         j.Key("lost_frames").Integer(m.lost_frames);
         j.Key("degraded_frames").Integer(m.degraded_frames);
         j.Key("confidently_wrong_frames").Integer(m.confidently_wrong_frames);
+        IntegrityFields(j, m.integrity);
         if (m.nees >= 0) {
             j.Key("nees").Number(m.nees);
         } else {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <vector>
 
 #include "spanbench/loop/report.hpp"
 
@@ -22,6 +23,23 @@ double V(const YAML::Node& n) {
 
 std::string Or(double x, const char* format) { return std::isfinite(x) ? Fmt(format, x) : "-"; }
 
+// " | x" per number, "-" where the report has null (a category without frames).
+std::string Cells(const std::vector<YAML::Node>& numbers) {
+    std::string out;
+    for (const YAML::Node& n : numbers) out += " | " + Or(V(n), "%.3f");
+    return out;
+}
+
+// Hazardously misleading frames, misleading-information rate and availability, horizontal /
+// vertical (loop/integrity.hpp); "-" for a report written before protection levels.
+std::string Integrity(const YAML::Node& g) {
+    if (!g || !g.IsMap()) return "- | - | -";
+    const YAML::Node &h = g["horizontal"], &v = g["vertical"];
+    return h["hazardous"].Scalar() + " / " + v["hazardous"].Scalar() +
+           Fmt(" | %.3f / %.3f", V(h["misleading_rate"]), V(v["misleading_rate"])) +
+           Fmt(" | %.2f / %.2f", V(h["availability"]), V(v["availability"]));
+}
+
 void RunTables(std::ostringstream& o, const YAML::Node& run) {
     const YAML::Node& b = run["bound"];
     o << "## " << run["name"].as<std::string>() << Fmt(" (%.0f km/h)\n\n", V(run["speed_kmh"]));
@@ -32,21 +50,20 @@ void RunTables(std::ostringstream& o, const YAML::Node& run) {
       << Fmt("vertical %.3f m.\n\n", V(b["vertical_rms_m"]));
     o << "| method | ATE mean [m] | ATE tower | ATE span | along-span [m] | ARE mean [deg] | "
          "ARE tower | ARE span | ATE at cruise | drift [%] | drift [deg/100 m] | "
-         "frame ms mean / p95 | lost | confidently wrong | along-span rms / bound |\n";
-    o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+         "frame ms mean / p95 | lost | degraded | HMI h / v | MI h / v | available h / v | "
+         "along-span rms / bound |\n";
+    o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& kv : run["methods"]) {
         const YAML::Node& m = kv.second;
         const YAML::Node &ate = m["ate_m"], &are = m["are_deg"];
         o << "| " << kv.first.Scalar()
-          << Fmt(" | %.3f | %.3f", V(ate["all"]["mean"]), V(ate["tower"]["mean"]))
-          << Fmt(" | %.3f | %.3f", V(ate["span"]["mean"]), V(m["along_span_m"]["mean"]))
-          << Fmt(" | %.3f | %.3f | %.3f", V(are["all"]["mean"]), V(are["tower"]["mean"]),
-                 V(are["span"]["mean"]))
-          << Fmt(" | %.3f", V(m["cruise"]["ate_m"]["mean"]))
+          << Cells({ate["all"]["mean"], ate["tower"]["mean"], ate["span"]["mean"],
+                    m["along_span_m"]["mean"], are["all"]["mean"], are["tower"]["mean"],
+                    are["span"]["mean"], m["cruise"]["ate_m"]["mean"]})
           << Fmt(" | %.2f | %.3f", V(m["trans_err_pct"]), V(m["rot_err_deg_per_100m"]))
           << Fmt(" | %.1f / %.1f", V(m["frame_ms"]["mean"]), V(m["frame_ms"]["p95"])) << " | "
-          << m["lost_frames"].Scalar() << " | " << m["confidently_wrong_frames"].Scalar() << " | "
-          << Or(V(m["bound_ratio"]), "%.1f") << " |\n";
+          << m["lost_frames"].Scalar() << " | " << m["degraded_frames"].Scalar() << " | "
+          << Integrity(m["integrity"]) << " | " << Or(V(m["bound_ratio"]), "%.1f") << " |\n";
     }
     o << "\n";
     // The paper's Tables 2–3: ATE / ARE mean per area in flight order.
@@ -80,8 +97,8 @@ void SummaryTable(std::ostringstream& o, const std::vector<SummaryPoint>& summar
     o << "## Over seeds: mean ± 95 % interval (Student t)\n\n";
     o << "| grid point | seeds | method | ATE mean [m] | ATE span | ATE at cruise | ARE mean "
          "[deg] | along-span rms [m] | bound along [m] | along rms / bound | lost | "
-         "confidently wrong |\n";
-    o << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+         "HMI h | HMI v | MI rate h |\n";
+    o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const SummaryPoint& p : summary) {
         for (const auto& kv : p.mean["methods"]) {
             const std::string method = kv.first.Scalar();
@@ -95,7 +112,15 @@ void SummaryTable(std::ostringstream& o, const std::vector<SummaryPoint>& summar
               << PlusMinus(p.mean["bound"]["along_rms_m"], p.ci95["bound"]["along_rms_m"]) << " | "
               << PlusMinus(m["bound_ratio"], c["bound_ratio"]) << " | "
               << PlusMinus(m["lost_frames"], c["lost_frames"]) << " | "
-              << PlusMinus(m["confidently_wrong_frames"], c["confidently_wrong_frames"]) << " |\n";
+              << PlusMinus(m["integrity"]["horizontal"]["hazardous"],
+                           c["integrity"]["horizontal"]["hazardous"])
+              << " | "
+              << PlusMinus(m["integrity"]["vertical"]["hazardous"],
+                           c["integrity"]["vertical"]["hazardous"])
+              << " | "
+              << PlusMinus(m["integrity"]["horizontal"]["misleading_rate"],
+                           c["integrity"]["horizontal"]["misleading_rate"])
+              << " |\n";
         }
     }
     o << "\n";

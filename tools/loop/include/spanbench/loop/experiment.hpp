@@ -9,6 +9,7 @@
 
 #include "spanbench/loop/bound.hpp"
 #include "spanbench/loop/grid.hpp"
+#include "spanbench/loop/integrity.hpp"
 #include "spanbench/loop/localize.hpp"
 #include "spanbench/loop/map.hpp"
 #include "spanbench/loop/paper.hpp"
@@ -46,6 +47,8 @@ struct ExperimentConfig {
     int snapshot_frame_line = 0;
     /// A frame this far off while its status says ok is "confidently wrong" (integrity).
     double confident_error_m = 3.0;
+    /// Protection levels' integrity risk and the alert limits (`integrity:`).
+    IntegritySettings integrity;
     /// The paper's figures to print beside ours (`paper:`; no rows: none).
     PaperReference paper;
 };
@@ -69,9 +72,12 @@ struct MethodResult {
     std::string name;
     sim::Score score;
     std::vector<double> frame_ms;
+    /// Scored frames by one rule for every method (loop/integrity.hpp): lost as the method
+    /// says, degraded where a protection level reaches its alert limit.
     int lost_frames = 0;
     int degraded_frames = 0;
     int confidently_wrong_frames = 0;  ///< error > confident_error_m with status ok
+    IntegrityResult integrity;
     /// Mean position NEES per degree of freedom (eᵀP⁻¹e / 3; 1 = consistent) over the frames
     /// with a covariance; < 0 when the method reports none.
     double nees = -1.0;
@@ -81,6 +87,7 @@ struct ScoreSettings {
     double cruise_speed_mps = 0.0;   ///< the flight's cruise speed (0: its largest speed)
     double confident_error_m = 3.0;  ///< integrity threshold
     int first_frame = 0;             ///< frames before it are run but not scored
+    IntegritySettings integrity;
 };
 
 struct RunResult {
