@@ -14,6 +14,7 @@ find_package(PCL 1.10 REQUIRED COMPONENTS common kdtree search registration)
 add_library(spanbench_localizer SHARED
   src/cloud.cpp
   src/config_yaml.cpp
+  src/config_yaml_lio.cpp
   src/config_yaml_map.cpp
   src/csm_lattice.cpp
   src/csm_localizer.cpp
@@ -26,6 +27,10 @@ add_library(spanbench_localizer SHARED
   src/factory.cpp
   src/gicp_aligner.cpp
   src/iterated_update.cpp
+  src/lio_deskew.cpp
+  src/lio_localizer.cpp
+  src/lio_map.cpp
+  src/lio_update.cpp
   src/secant_plus_features.cpp
   src/tower_search.cpp
   src/likelihood_grid.cpp

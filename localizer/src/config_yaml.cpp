@@ -59,6 +59,7 @@ MethodConfig LoadMethodConfig(const std::string& name, config::Reader& r) {
     if (name == "ndt") return LoadNdtLocalizerConfig(r);
     if (name == "gicp") return LoadGicpLocalizerConfig(r);
     if (name == "secant_plus") return LoadSecantPlusLocalizerConfig(r);
+    if (name == "lio") return LoadLioLocalizerConfig(r);
     throw UnknownMethodError(name, r.file());
 }
 

@@ -23,6 +23,7 @@ struct Factory {
     auto operator()(const SecantPlusLocalizerConfig& c) const {
         return MakeSecantPlusLocalizer(c, map, init);
     }
+    auto operator()(const LioLocalizerConfig& c) const { return MakeLioLocalizer(c, map, init); }
 };
 
 struct Name {
@@ -32,12 +33,13 @@ struct Name {
     std::string operator()(const GicpLocalizerConfig&) const { return "gicp"; }
     std::string operator()(const SecantLocalizerConfig&) const { return "secant"; }
     std::string operator()(const SecantPlusLocalizerConfig&) const { return "secant_plus"; }
+    std::string operator()(const LioLocalizerConfig&) const { return "lio"; }
 };
 
 }  // namespace
 
 std::vector<std::string> LocalizerNames() {
-    return {"csm", "imu_csm", "ndt", "gicp", "secant", "secant_plus"};
+    return {"csm", "imu_csm", "ndt", "gicp", "secant", "secant_plus", "lio"};
 }
 
 config::ConfigError UnknownMethodError(const std::string& name, const std::string& file) {
@@ -54,6 +56,7 @@ MethodConfig DefaultConfig(const std::string& name) {
     if (name == "gicp") return GicpLocalizerConfig{};
     if (name == "secant") return SecantLocalizerConfig{};
     if (name == "secant_plus") return SecantPlusLocalizerConfig{};
+    if (name == "lio") return LioLocalizerConfig{};
     throw UnknownMethodError(name, "<defaults>");
 }
 

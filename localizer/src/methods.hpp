@@ -23,6 +23,8 @@ std::unique_ptr<Localizer> MakeSecantLocalizer(const SecantLocalizerConfig& conf
 std::unique_ptr<Localizer> MakeSecantPlusLocalizer(
     const SecantPlusLocalizerConfig& config, const PriorMap& map,
     const LocalizerInit& init);  // secant_plus_localizer.cpp
+std::unique_ptr<Localizer> MakeLioLocalizer(const LioLocalizerConfig& config, const PriorMap& map,
+                                            const LocalizerInit& init);  // lio_localizer.cpp
 std::unique_ptr<Localizer> MakeNdtLocalizer(const NdtLocalizerConfig& config, const PriorMap& map,
                                             const LocalizerInit& init);  // scan_to_map.cpp
 std::unique_ptr<Localizer> MakeGicpLocalizer(const GicpLocalizerConfig& config, const PriorMap& map,

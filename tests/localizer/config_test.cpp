@@ -57,6 +57,14 @@ auto Fields(const WireAidConfig& c) {
                     c.sag_temperature_sigma_k, c.expansion_per_k, c.swing_sigma_deg,
                     c.shape_walk_m_per_sqrt_s, c.shape_correlation, c.consider_shapes);
 }
+auto Fields(const LioMatchConfig& c) {
+    return std::tie(c.map_voxel_m, c.wire_spacing_m, c.plane_neighbours,
+                    c.max_neighbour_distance_m, c.plane_tolerance_m, c.range_noise_sigma_m,
+                    c.beam_divergence_mrad, c.map_sigma_m, c.gate_chi2, c.huber_k);
+}
+auto Fields(const LioHoldConfig& c) {
+    return std::tie(c.detect, c.min_still_s, c.still_spread_ratio, c.zupt_sigma_mps);
+}
 
 template <class C>
 bool Same(const C& a, const C& b) {
@@ -100,6 +108,12 @@ bool SameConfig(const SecantPlusLocalizerConfig& a, const SecantPlusLocalizerCon
     return Same(a.imu, b.imu) && Same(a.measurement, b.measurement) && Same(a.scan, b.scan) &&
            a.max_iterations == b.max_iterations && a.convergence_m == b.convergence_m &&
            a.convergence_deg == b.convergence_deg &&
+           a.degenerate_eigenvalue == b.degenerate_eigenvalue && a.lost_after_s == b.lost_after_s;
+}
+bool SameConfig(const LioLocalizerConfig& a, const LioLocalizerConfig& b) {
+    return Same(a.imu, b.imu) && Same(a.measurement, b.measurement) && Same(a.hold, b.hold) &&
+           Same(a.scan, b.scan) && a.max_iterations == b.max_iterations &&
+           a.convergence_m == b.convergence_m && a.convergence_deg == b.convergence_deg &&
            a.degenerate_eigenvalue == b.degenerate_eigenvalue && a.lost_after_s == b.lost_after_s;
 }
 

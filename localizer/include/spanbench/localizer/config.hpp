@@ -105,6 +105,16 @@ inline ScanConfig SecantPlusScan() {
     return s;
 }
 
+/// lio: the sensor's whole range, FAST-LIO2's 0.5 m scan voxel, at most 2000 points.
+inline ScanConfig LioScan() {
+    ScanConfig s;
+    s.max_range_m = 100.0;
+    s.voxel_m = 0.5;
+    s.max_points = 2000;
+    s.min_points = 1;
+    return s;
+}
+
 /// ndt, gicp: a 0.5 m scan voxel.
 inline ScanConfig ScanToMapScan() {
     ScanConfig s;
@@ -286,12 +296,58 @@ struct SecantPlusLocalizerConfig {
     double lost_after_s = 2.0;             ///< nothing matched this long: kLost
 };
 
+/// lio's measurement: point-to-plane residuals of the scan against planes fitted to the k
+/// nearest points of the prior map's cloud (FAST-LIO2, Xu et al. 2022, Sec. IV-C).
+struct LioMatchConfig {
+    /// The map cloud (PriorMap::Cloud: `paper` towers plus sampled wire curves, `full` every
+    /// mapping point) downsampled once; FAST-LIO2's filter_size_map is 0.5 m.
+    double map_voxel_m = 0.5;
+    double wire_spacing_m = 0.5;  ///< `paper`: the wire curves sampled this often (as gicp)
+    int plane_neighbours = 5;     ///< k (FAST-LIO2's NUM_MATCH_POINTS)
+    /// The k-th neighbour farther than this: no plane (FAST-LIO2: 5 m^2 squared distance).
+    double max_neighbour_distance_m = 2.2;
+    /// A neighbour farther than this from the fitted plane: not a plane (FAST-LIO2: 0.1 m).
+    double plane_tolerance_m = 0.1;
+    double range_noise_sigma_m = 0.03;  ///< VLP-16 range accuracy (1 sigma)
+    double beam_divergence_mrad = 3.0;  ///< footprint sigma = range * divergence / 2
+    /// Per-point error of the map cloud: the survey-grade mapping trajectory's 0.03 m.
+    double map_sigma_m = 0.03;
+    double gate_chi2 = 10.8;  ///< 1 dof, 99.9 %, on the predicted residual covariance
+    double huber_k = 1.345;   ///< Huber threshold on the whitened residual
+};
+
+/// The start hold, found in the IMU data as the other IMU methods find it (motion.hpp): while
+/// it lasts the filter takes zero velocity (ZUPT) and zero rate (the gyro reads its bias).
+struct LioHoldConfig {
+    bool detect = true;
+    double min_still_s = 1.0;  ///< shorter holds are not used
+    double still_spread_ratio = 3.0;
+    /// The detector's 5-sigma test over 0.25 s misses accelerations below ~0.03 m/s^2 for at
+    /// most 0.25 s: < 0.01 m/s of velocity.
+    double zupt_sigma_mps = 0.01;
+};
+
+/// lio: a FAST-LIO2-style tightly coupled LiDAR-inertial odometry on the prior map: the
+/// error-state filter of secant_plus (eskf.hpp), scans deskewed by back-propagation, an
+/// iterated update with point-to-plane residuals, no wire model and no map building.
+struct LioLocalizerConfig {
+    EskfNoiseConfig imu;
+    LioMatchConfig measurement;
+    LioHoldConfig hold;
+    ScanConfig scan = defaults::LioScan();
+    int max_iterations = 4;       ///< IEKF iterations (FAST-LIO2's default NUM_MAX_ITERATIONS)
+    double convergence_m = 1e-3;  ///< a step below both has converged (FAST-LIO2: 0.001)
+    double convergence_deg = 0.05;
+    double degenerate_eigenvalue = 100.0;  ///< information eigenvalue below: kDegraded
+    double lost_after_s = 2.0;             ///< no plane matched this long: kLost
+};
+
 /// Any method's config; the alternative picks the method.
 using MethodConfig =
     std::variant<CsmLocalizerConfig, ImuCsmLocalizerConfig, NdtLocalizerConfig, GicpLocalizerConfig,
-                 SecantLocalizerConfig, SecantPlusLocalizerConfig>;
+                 SecantLocalizerConfig, SecantPlusLocalizerConfig, LioLocalizerConfig>;
 
-/// Method `name`'s defaults ("csm", "imu_csm", "ndt", "gicp", "secant", "secant_plus"); throws
+/// Method `name`'s defaults ("csm", "imu_csm", "ndt", "gicp", "secant", "secant_plus", "lio"); throws
 /// config::ConfigError on an unknown name.
 MethodConfig DefaultConfig(const std::string& name);
 

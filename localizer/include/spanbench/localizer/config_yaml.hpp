@@ -29,6 +29,10 @@ SecantLocalizerConfig LoadSecantLocalizerConfig(config::Reader& reader,
 /// degenerate_eigenvalue, lost_after_s.
 SecantPlusLocalizerConfig LoadSecantPlusLocalizerConfig(
     config::Reader& reader, const SecantPlusLocalizerConfig& defaults = {});
+/// lio: imu:, measurement:, hold:, scan:, max_iterations, convergence_m, convergence_deg,
+/// degenerate_eigenvalue, lost_after_s (config_yaml_lio.cpp).
+LioLocalizerConfig LoadLioLocalizerConfig(config::Reader& reader,
+                                          const LioLocalizerConfig& defaults = {});
 /// ndt: / gicp:, motion:, scan:, map_voxel_m, wire_spacing_m, inlier_distance_m,
 /// degraded_inlier_ratio.
 NdtLocalizerConfig LoadNdtLocalizerConfig(config::Reader& reader,
@@ -46,6 +50,8 @@ SecantConfig LoadSecantConfig(config::Reader& reader, const SecantConfig& defaul
 NdtParams LoadNdtParams(config::Reader& reader, const NdtParams& defaults = {});
 GicpParams LoadGicpParams(config::Reader& reader, const GicpParams& defaults = {});
 EskfNoiseConfig LoadEskfNoiseConfig(config::Reader& reader, const EskfNoiseConfig& defaults = {});
+LioMatchConfig LoadLioMatchConfig(config::Reader& reader, const LioMatchConfig& defaults = {});
+LioHoldConfig LoadLioHoldConfig(config::Reader& reader, const LioHoldConfig& defaults = {});
 WireAidConfig LoadWireAidConfig(config::Reader& reader, const WireAidConfig& defaults = {});
 
 // Prior-map building (configs/localizer/map.yaml); the structs are in map_builder.hpp and

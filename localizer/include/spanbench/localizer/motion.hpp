@@ -58,6 +58,9 @@ class MotionModel {
     const Eigen::Vector3d& gyro_bias() const { return b_gyro_; }
     const Eigen::Vector3d& accel_bias() const { return b_accel_; }
     const GyroBiasFilter& bias_filter() const { return bias_; }
+    /// True when t lies in the start hold found in the IMU data so far (one of at least
+    /// min_still_s, as far as the samples added tell): the velocity is held at zero then.
+    bool Held(double t) const { return still_until_ > init_t0_ && t <= still_until_; }
     /// The static alignment, once the start hold is over (ok false without one).
     const StaticAlignment& alignment() const { return alignment_; }
     /// Moves the estimate at last_time() to T_map_lidar (a key-frame correction after Correct):
