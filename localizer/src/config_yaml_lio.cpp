@@ -39,8 +39,7 @@ LioMatchConfig LoadLioMatchConfig(config::Reader& r, const LioMatchConfig& defau
     r.Optional("wire_spacing_m", &c.wire_spacing_m);
     r.Check(c.wire_spacing_m > 0.01, "wire_spacing_m", "> 0.01");
     r.Optional("plane_neighbours", &c.plane_neighbours);
-    r.Check(c.plane_neighbours >= 3 && c.plane_neighbours <= 50, "plane_neighbours",
-            "in [3, 50]");
+    r.Check(c.plane_neighbours >= 3 && c.plane_neighbours <= 50, "plane_neighbours", "in [3, 50]");
     r.Optional("max_neighbour_distance_m", &c.max_neighbour_distance_m);
     r.Check(c.max_neighbour_distance_m > 0.0 && c.max_neighbour_distance_m <= 20.0,
             "max_neighbour_distance_m", "in (0, 20]");

@@ -17,8 +17,7 @@ namespace spanbench::localizer {
 
 class LioLocalizer : public Localizer {
   public:
-    LioLocalizer(const LioLocalizerConfig& config, const PriorMap& map,
-                 const LocalizerInit& init);
+    LioLocalizer(const LioLocalizerConfig& config, const PriorMap& map, const LocalizerInit& init);
 
     FrameResult process(const LidarFrame& frame, const std::vector<ImuSample>& imu) override;
     std::string name() const override { return "lio"; }

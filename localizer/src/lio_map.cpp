@@ -40,8 +40,8 @@ std::uint64_t KnnHash::Key(int x, int y, int z) const {
     return u(x) | (u(y) << 21) | (u(z) << 42);
 }
 
-int KnnHash::Nearest(const Eigen::Vector3f& q, int k, double max_distance_m,
-                     std::vector<int>* idx, std::vector<float>* d2) const {
+int KnnHash::Nearest(const Eigen::Vector3f& q, int k, double max_distance_m, std::vector<int>* idx,
+                     std::vector<float>* d2) const {
     idx->clear();
     d2->clear();
     if (k <= 0 || points_.empty()) return 0;
@@ -68,7 +68,8 @@ int KnnHash::Nearest(const Eigen::Vector3f& q, int k, double max_distance_m,
             }
             int at = n == k ? k - 1 : n;
             if (n < k) idx->push_back(0), d2->push_back(0.0f);
-            while (at > 0 && ((*d2)[at - 1] > dd || ((*d2)[at - 1] == dd && (*idx)[at - 1] > int(j)))) {
+            while (at > 0 &&
+                   ((*d2)[at - 1] > dd || ((*d2)[at - 1] == dd && (*idx)[at - 1] > int(j)))) {
                 (*idx)[at] = (*idx)[at - 1];
                 (*d2)[at] = (*d2)[at - 1];
                 --at;

@@ -31,8 +31,8 @@ struct LioUpdateResult {
     NominalState x;
     Matrix15d P = Matrix15d::Zero();
     Matrix6d information = Matrix6d::Zero();  ///< H^T W H over (dp, dtheta), last iteration
-    int matched = 0;                           ///< residuals in the last iteration
-    int searches = 0;                          ///< nearest-neighbour passes over the scan
+    int matched = 0;                          ///< residuals in the last iteration
+    int searches = 0;                         ///< nearest-neighbour passes over the scan
     int iterations = 0;
 };
 

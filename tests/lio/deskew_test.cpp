@@ -11,7 +11,7 @@
 namespace spanbench::localizer {
 namespace {
 
-constexpr double kRate = 200.0;  // IMU samples per second
+constexpr double kRate = 200.0;                 // IMU samples per second
 const Eigen::Vector3d kW(0.05, -0.1, 0.5);      // body rate [rad/s]
 const Eigen::Vector3d kA(1.0, 0.5, -0.2);       // map-frame acceleration [m/s^2]
 const Eigen::Vector3d kV0(10.0, 1.0, 0.0);      // [m/s]

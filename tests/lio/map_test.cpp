@@ -47,7 +47,8 @@ std::vector<Eigen::Vector3d> OnPlane(const std::vector<double>& offsets) {
     const Eigen::Vector3d n(0.6, 0.0, -0.8), a(0.8, 0.0, 0.6), b(0.0, 1.0, 0.0);
     const double in[5][2] = {{0, 0}, {0.5, 0}, {-0.5, 0}, {0, 0.5}, {0, -0.5}};
     std::vector<Eigen::Vector3d> pts;
-    for (int i = 0; i < 5; ++i) pts.push_back(2.0 * n + in[i][0] * a + in[i][1] * b + offsets[i] * n);
+    for (int i = 0; i < 5; ++i)
+        pts.push_back(2.0 * n + in[i][0] * a + in[i][1] * b + offsets[i] * n);
     return pts;
 }
 

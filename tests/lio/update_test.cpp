@@ -72,7 +72,7 @@ TEST(LioResidual, JacobianMatchesNumericDifferentiation) {
     const double d = -1.5;
     const auto r = [&](const NominalState& y) { return n.dot(y.R * p_b + y.p) + d; };
     const Eigen::Matrix<double, 1, 6> H = n.transpose() * PointPoseJacobian(x.R, p_b);
-    const int cols[6] = {eskf::kP, eskf::kP + 1, eskf::kP + 2,
+    const int cols[6] = {eskf::kP,     eskf::kP + 1,     eskf::kP + 2,
                          eskf::kTheta, eskf::kTheta + 1, eskf::kTheta + 2};
     for (int k = 0; k < 6; ++k) {
         Vector15d e = Vector15d::Zero();
@@ -92,10 +92,9 @@ TEST(LioUpdate, ConvergesOnThreePlanesFromAMetreAndTwoDegrees) {
     const NominalState truth = TruePose();
     const std::vector<LioPoint> pts = Scan(truth, scene, 1500, c);
     NominalState pred = truth;
-    pred.p += Eigen::Vector3d(0.6, -0.6, 0.5);  // 0.98 m
+    pred.p += Eigen::Vector3d(0.6, -0.6, 0.5);                     // 0.98 m
     pred.R = truth.R * ExpSO3(Eigen::Vector3d(0.0, 0.015, 0.03));  // 1.92 deg
-    const LioUpdateResult u =
-        LioUpdate(pred, PriorCov(1.0, 2.0), pts, map, {c, 10, 1e-4, 1e-5});
+    const LioUpdateResult u = LioUpdate(pred, PriorCov(1.0, 2.0), pts, map, {c, 10, 1e-4, 1e-5});
     EXPECT_LT((u.x.p - truth.p).norm(), 0.005);
     EXPECT_LT(LogSO3(truth.R.transpose() * u.x.R).norm() * 180.0 / M_PI, 0.01);
     EXPECT_GT(u.matched, 1000);

@@ -58,9 +58,9 @@ auto Fields(const WireAidConfig& c) {
                     c.shape_walk_m_per_sqrt_s, c.shape_correlation, c.consider_shapes);
 }
 auto Fields(const LioMatchConfig& c) {
-    return std::tie(c.map_voxel_m, c.wire_spacing_m, c.plane_neighbours,
-                    c.max_neighbour_distance_m, c.plane_tolerance_m, c.range_noise_sigma_m,
-                    c.beam_divergence_mrad, c.map_sigma_m, c.gate_chi2, c.huber_k);
+    return std::tie(c.map_voxel_m, c.wire_spacing_m, c.plane_neighbours, c.max_neighbour_distance_m,
+                    c.plane_tolerance_m, c.range_noise_sigma_m, c.beam_divergence_mrad,
+                    c.map_sigma_m, c.gate_chi2, c.huber_k);
 }
 auto Fields(const LioHoldConfig& c) {
     return std::tie(c.detect, c.min_still_s, c.still_spread_ratio, c.zupt_sigma_mps);

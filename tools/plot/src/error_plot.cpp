@@ -11,9 +11,9 @@ namespace {
 
 // One colour per estimate, matching the renderer's trajectory colours (render/colors.cpp).
 const char* CurveColor(std::size_t i) {
-    static const char* kColors[] = {"#c800a0", "#0096dc", "#dc1e1e",
-                                    "#00823c", "#965a00", "#6e3cc8"};
-    return kColors[i % 6];
+    static const char* kColors[] = {"#c800a0", "#0096dc", "#dc1e1e", "#00823c",
+                                    "#965a00", "#6e3cc8", "#e68c00"};
+    return kColors[i % 7];
 }
 
 std::string DataFile(const ErrorSeries& s) {

@@ -99,10 +99,10 @@ Rgb RingColor(int ring) {
 }
 
 Rgb TrajectoryColor(int index) {
-    static const Rgb kColors[] = {{200, 0, 160}, {0, 150, 220}, {220, 30, 30},
-                                  {0, 130, 60},  {150, 90, 0},  {110, 60, 200}};
+    static const Rgb kColors[] = {{200, 0, 160}, {0, 150, 220},  {220, 30, 30}, {0, 130, 60},
+                                  {150, 90, 0},  {110, 60, 200}, {230, 140, 0}};
     if (index <= 0) return {15, 15, 15};
-    return kColors[(index - 1) % 6];
+    return kColors[(index - 1) % 7];
 }
 
 Rgb Shade(const Rgb& color, const Eigen::Vector3d& normal, const Lighting& lighting) {

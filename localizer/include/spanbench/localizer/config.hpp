@@ -347,8 +347,8 @@ using MethodConfig =
     std::variant<CsmLocalizerConfig, ImuCsmLocalizerConfig, NdtLocalizerConfig, GicpLocalizerConfig,
                  SecantLocalizerConfig, SecantPlusLocalizerConfig, LioLocalizerConfig>;
 
-/// Method `name`'s defaults ("csm", "imu_csm", "ndt", "gicp", "secant", "secant_plus", "lio"); throws
-/// config::ConfigError on an unknown name.
+/// Method `name`'s defaults ("csm", "imu_csm", "ndt", "gicp", "secant", "secant_plus", "lio");
+/// throws config::ConfigError on an unknown name.
 MethodConfig DefaultConfig(const std::string& name);
 
 /// The method name of a config ("csm" for a CsmLocalizerConfig, ...).
