@@ -12,7 +12,7 @@ conditions: configs/conditions/default.yaml
 world_sample_seed: 1
 mapping_flight: configs/flights/mapping_three_towers.yaml
 flight: configs/flights/inspect_three_towers.yaml
-methods: [csm, imu_csm, ndt, gicp, secant, secant_plus]
+methods: [csm, imu_csm, ndt, gicp, secant, secant_plus, lio]
 map_noise: survey
 frames: -1
 snapshot_frame: -1

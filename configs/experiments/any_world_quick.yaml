@@ -7,7 +7,7 @@ conditions: configs/conditions/default.yaml
 world_sample_seed: 1
 mapping_flight: configs/flights/mapping_three_towers.yaml
 flight: configs/flights/inspect_three_towers.yaml
-methods: [secant_plus, imu_csm]
+methods: [secant_plus, lio, imu_csm]
 map_noise: survey
 frames: -1
 snapshot_frame: -1

@@ -4,7 +4,7 @@ name: areas_full
 conditions: configs/conditions/default.yaml   # realistic (ideal.yaml only as an ablation)
 mapping_flight: configs/flights/mapping_three_towers.yaml
 flight: configs/flights/inspect_three_towers.yaml
-methods: [csm, imu_csm, ndt, gicp, secant, secant_plus]
+methods: [csm, imu_csm, ndt, gicp, secant, secant_plus, lio]
 map_content: full
 snapshot_frame: 300
 runs:

@@ -14,7 +14,7 @@ conditions: configs/conditions/default.yaml
 mapping_flight: configs/flights/mapping_three_towers.yaml
 flight: configs/flights/inspect_three_towers.yaml
 localizer_configs: configs/localizer
-methods: [csm, imu_csm, ndt, gicp, secant, secant_plus]
+methods: [csm, imu_csm, ndt, gicp, secant, secant_plus, lio]
 map_content: paper
 map_noise_m: 0.02
 map_noise_deg: 0.05

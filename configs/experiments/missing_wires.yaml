@@ -5,7 +5,7 @@
 # the map's fraction down and the scans' across. 16 grid points, 4 prior maps.
 name: missing_wires
 conditions: configs/conditions/default.yaml   # realistic (ideal.yaml only as an ablation)
-methods: [imu_csm, ndt, gicp, secant, secant_plus]
+methods: [imu_csm, ndt, gicp, secant, secant_plus, lio]
 mapping_frames: 1500
 frames: 300
 snapshot_frame: -1

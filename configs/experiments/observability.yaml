@@ -7,7 +7,7 @@ name: observability
 conditions: configs/conditions/default.yaml   # realistic (ideal.yaml only as an ablation)
 mapping_flight: configs/flights/mapping_three_towers.yaml
 flight: configs/flights/inspect_three_towers.yaml
-methods: [imu_csm, gicp, secant, secant_plus]
+methods: [imu_csm, gicp, secant, secant_plus, lio]
 map_content: paper
 frames: 500
 snapshot_frame: -1

@@ -11,7 +11,7 @@ name: paper_submap
 conditions: configs/conditions/default.yaml   # realistic (ideal.yaml only as an ablation)
 mapping_flight: configs/flights/mapping_three_towers.yaml
 flight: configs/flights/inspect_three_towers.yaml
-methods: [csm, imu_csm, ndt, gicp, secant, secant_plus]
+methods: [csm, imu_csm, ndt, gicp, secant, secant_plus, lio]
 map_content: paper
 frames: 815              # the run: start (a 5 s hold, 50 frames) to the window
 score_first_frame: 785   # the 30 scored frames: 785-814

@@ -8,7 +8,7 @@ imu: configs/imus/adis16448.yaml
 mapping_flight: configs/flights/mapping.yaml
 flight: configs/flights/inspect.yaml
 localizer_configs: configs/localizer
-methods: [csm, imu_csm, ndt, gicp, secant, secant_plus]
+methods: [csm, imu_csm, ndt, gicp, secant, secant_plus, lio]
 mapping_frames: 1500     # 150 s at 10 km/h: the first span and a half
 frames: 400              # 40 s of the inspection pass
 map_noise_m: 0.02

@@ -8,7 +8,7 @@ name: speed_sweep
 conditions: configs/conditions/default.yaml   # realistic (ideal.yaml only as an ablation)
 mapping_flight: configs/flights/mapping_three_towers.yaml
 flight: configs/flights/inspect_three_towers.yaml
-methods: [csm, imu_csm, ndt, gicp, secant, secant_plus]
+methods: [csm, imu_csm, ndt, gicp, secant, secant_plus, lio]
 frames: -1               # the whole pass at every speed: the distance is fixed
 snapshot_frame: -1
 grid:

@@ -12,9 +12,9 @@ namespace {
 
 // The error plot's colours, in the same method order (error_plot.cpp).
 const char* Color(std::size_t i) {
-    static const char* kColors[] = {"#c800a0", "#0096dc", "#dc1e1e",
-                                    "#00823c", "#965a00", "#6e3cc8"};
-    return kColors[i % 6];
+    static const char* kColors[] = {"#c800a0", "#0096dc", "#dc1e1e", "#00823c",
+                                    "#965a00", "#6e3cc8", "#e68c00"};
+    return kColors[i % 7];
 }
 
 constexpr double kFloor = 1e-3;  // [m]: errors and levels below it are drawn on it
