@@ -14,7 +14,7 @@ find_package(PCL 1.10 REQUIRED COMPONENTS common kdtree search registration)
 add_library(spanbench_localizer SHARED
   src/cloud.cpp
   src/config_yaml.cpp
-  src/config_yaml_lio.cpp
+  src/config_yaml_eskf.cpp
   src/config_yaml_map.cpp
   src/csm_lattice.cpp
   src/csm_localizer.cpp

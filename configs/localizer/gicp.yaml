@@ -38,3 +38,6 @@ integrity:                # status from fitness and degeneracy (localizer/src/de
   degenerate_ratio: 0.01  # translation information lambda_min/lambda_max below: degraded
   degenerate_sigma_m: 0.1 # ... and its weakest direction sigma above: degraded
   lost_after_s: 1.0       # no fit for longer: lost
+map_error:                # the prior map's own survey error (common to every match), added to
+  horizontal_sigma_m: 0.03 # the reported position covariance: the survey model's defaults
+  vertical_sigma_m: 0.05

@@ -44,3 +44,6 @@ convergence_m: 0.001            # a step below both has converged (FAST-LIO2: 0.
 convergence_deg: 0.05
 degenerate_eigenvalue: 100.0    # pose information eigenvalue below: degraded (sigma 0.1 m)
 lost_after_s: 2.0               # no plane matched this long: lost
+map_error:                # the prior map's own survey error (common to every match), added to
+  horizontal_sigma_m: 0.03 # the reported position covariance: the survey model's defaults
+  vertical_sigma_m: 0.05

@@ -52,3 +52,6 @@ convergence_m: 1.0e-3           # stop when the step is below both
 convergence_deg: 0.01
 degenerate_eigenvalue: 100.0    # smallest information eigenvalue below this: degraded
 lost_after_s: 2.0               # nothing matched for longer: lost
+map_error:                # the prior map's own survey error (common to every match), added to
+  horizontal_sigma_m: 0.03 # the reported position covariance: the survey model's defaults
+  vertical_sigma_m: 0.05

@@ -1,8 +1,33 @@
-// The YAML loaders of lio's config (configs/localizer/lio.yaml): strict, over the typed
-// defaults, unknown keys refused with file:line: key.
+// The YAML loaders of the two error-state filters' configs (configs/localizer/secant_plus.yaml,
+// lio.yaml): strict, over the typed defaults, unknown keys refused with file:line: key.
 #include "spanbench/localizer/config_yaml.hpp"
 
 namespace spanbench::localizer {
+
+SecantPlusLocalizerConfig LoadSecantPlusLocalizerConfig(config::Reader& r,
+                                                        const SecantPlusLocalizerConfig& defaults) {
+    SecantPlusLocalizerConfig c = defaults;
+    config::Reader imu = r.Child("imu");
+    c.imu = LoadEskfNoiseConfig(imu, defaults.imu);
+    config::Reader measurement = r.Child("measurement");
+    c.measurement = LoadWireAidConfig(measurement, defaults.measurement);
+    config::Reader scan = r.Child("scan");
+    c.scan = LoadScanConfig(scan, defaults.scan);
+    r.Optional("max_iterations", &c.max_iterations);
+    r.Check(c.max_iterations >= 1 && c.max_iterations <= 50, "max_iterations", "in [1, 50]");
+    r.Optional("convergence_m", &c.convergence_m);
+    r.Check(c.convergence_m > 0.0, "convergence_m", "> 0");
+    r.Optional("convergence_deg", &c.convergence_deg);
+    r.Check(c.convergence_deg > 0.0, "convergence_deg", "> 0");
+    r.Optional("degenerate_eigenvalue", &c.degenerate_eigenvalue);
+    r.Check(c.degenerate_eigenvalue >= 0.0, "degenerate_eigenvalue", ">= 0");
+    r.Optional("lost_after_s", &c.lost_after_s);
+    r.Check(c.lost_after_s >= 0.0, "lost_after_s", ">= 0");
+    config::Reader map_error = r.Child("map_error");
+    c.map_error = LoadMapErrorConfig(map_error, defaults.map_error);
+    r.Finish();
+    return c;
+}
 
 LioLocalizerConfig LoadLioLocalizerConfig(config::Reader& r, const LioLocalizerConfig& defaults) {
     LioLocalizerConfig c = defaults;
@@ -24,6 +49,8 @@ LioLocalizerConfig LoadLioLocalizerConfig(config::Reader& r, const LioLocalizerC
     r.Check(c.degenerate_eigenvalue >= 0.0, "degenerate_eigenvalue", ">= 0");
     r.Optional("lost_after_s", &c.lost_after_s);
     r.Check(c.lost_after_s >= 0.0, "lost_after_s", ">= 0");
+    config::Reader map_error = r.Child("map_error");
+    c.map_error = LoadMapErrorConfig(map_error, defaults.map_error);
     r.Finish();
     return c;
 }

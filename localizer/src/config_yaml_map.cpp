@@ -79,4 +79,14 @@ MapBuildConfig LoadMapBuildConfig(config::Reader& r) {
     return c;
 }
 
+MapErrorConfig LoadMapErrorConfig(config::Reader& r, const MapErrorConfig& defaults) {
+    MapErrorConfig c = defaults;
+    r.Optional("horizontal_sigma_m", &c.horizontal_sigma_m);
+    r.Check(c.horizontal_sigma_m >= 0.0, "horizontal_sigma_m", ">= 0");
+    r.Optional("vertical_sigma_m", &c.vertical_sigma_m);
+    r.Check(c.vertical_sigma_m >= 0.0, "vertical_sigma_m", ">= 0");
+    r.Finish();
+    return c;
+}
+
 }  // namespace spanbench::localizer

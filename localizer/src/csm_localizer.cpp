@@ -33,6 +33,7 @@ class CsmLocalizer : public Localizer {
         const bool usable = static_cast<int>(scan.size()) >= config_.scan.min_points;
         if (!usable) {
             r.status = Status::kLost;
+            unbounded_ = true;
         } else if (first_) {
             r.status = Status::kOk;  // the start pose is known (Sec. V)
             r.score = 1.0;
@@ -85,6 +86,18 @@ class CsmLocalizer : public Localizer {
         const Degeneracy d = structure_->Evaluate(scan, r.T_map_lidar);
         IntegrityMonitor::Report(d, r);
         r.status = integrity_.Grade(t, m.score > 0 && r.score >= config_.degraded_score, d);
+        // A match to its own earlier scans: each frame's covariance adds to the ones before
+        // (a random walk from the known start pose), the odometry's growing uncertainty. A
+        // frame that pins no covariance breaks the chain: no bound from then on. secant's key
+        // frames correct it against the map, which this sum does not model: no bound either.
+        Eigen::Matrix<double, 6, 6> step;
+        unbounded_ = unbounded_ || keyframes_ || r.status == Status::kLost ||
+                     !IntegrityMonitor::Covariance(d, &step);
+        if (!unbounded_) {
+            accumulated_ += step;
+            r.covariance = accumulated_;
+            r.has_covariance = true;
+        }
     }
 
     void UpdateReference(const std::vector<Eigen::Vector3f>& scan, const Eigen::Isometry3d& T) {
@@ -109,6 +122,8 @@ class CsmLocalizer : public Localizer {
     std::optional<StructureInformation> structure_;
     std::deque<std::vector<Eigen::Vector3f>> refs_;
     bool first_ = true;
+    Eigen::Matrix<double, 6, 6> accumulated_ = Eigen::Matrix<double, 6, 6>::Zero();
+    bool unbounded_ = false;  ///< a frame without a covariance: the odometry states no bound
 };
 
 }  // namespace

@@ -105,4 +105,13 @@ void IntegrityMonitor::Report(const Degeneracy& d, FrameResult& r) {
     r.weakest_eigenvalue = d.weakest_eigenvalue;
 }
 
+bool IntegrityMonitor::Covariance(const Degeneracy& d, Eigen::Matrix<double, 6, 6>* covariance) {
+    // Relative to the largest eigenvalue: a direction 1e-9 as informed is no information.
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> es(d.information);
+    const auto& l = es.eigenvalues();
+    if (!(l(0) > 1e-9 * l(5))) return false;
+    *covariance = es.eigenvectors() * l.cwiseInverse().asDiagonal() * es.eigenvectors().transpose();
+    return true;
+}
+
 }  // namespace spanbench::localizer

@@ -52,6 +52,9 @@ class IntegrityMonitor {
     Status Grade(double t, bool fitted, const Degeneracy& d);
     /// Copies the information's weakest direction into the result.
     static void Report(const Degeneracy& d, FrameResult& r);
+    /// The covariance the information implies (its inverse: the registration's Cramer-Rao
+    /// bound with every correspondence taken as right); false where it is singular.
+    static bool Covariance(const Degeneracy& d, Eigen::Matrix<double, 6, 6>* covariance);
 
   private:
     IntegrityConfig config_;

@@ -209,6 +209,7 @@ void LioLocalizer::Report(const NominalState& start_prior, const NominalState& e
     P_pose << P.block<3, 3>(eskf::kP, eskf::kP), P.block<3, 3>(eskf::kP, eskf::kTheta),
         P.block<3, 3>(eskf::kTheta, eskf::kP), P.block<3, 3>(eskf::kTheta, eskf::kTheta);
     out->covariance = JA * P_pose * JA.transpose();
+    AddMapError(config_.map_error, &out->covariance);
     out->has_covariance = true;
     const Matrix6d JA_inv = JA.inverse();
     const Matrix6d info = JA_inv.transpose() * u.information * JA_inv;

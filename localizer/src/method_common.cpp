@@ -20,4 +20,10 @@ std::vector<Eigen::Vector3f> PrepareScan(const LidarFrame& frame, const MotionMo
     return pts;
 }
 
+void AddMapError(const MapErrorConfig& e, Eigen::Matrix<double, 6, 6>* covariance) {
+    const double h = e.horizontal_sigma_m * e.horizontal_sigma_m;
+    covariance->topLeftCorner<3, 3>() +=
+        Eigen::Vector3d(h, h, e.vertical_sigma_m * e.vertical_sigma_m).asDiagonal();
+}
+
 }  // namespace spanbench::localizer

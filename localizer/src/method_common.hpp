@@ -15,6 +15,10 @@ namespace spanbench::localizer {
 std::vector<Eigen::Vector3f> PrepareScan(const LidarFrame& frame, const MotionModel& motion,
                                          const ScanConfig& config);
 
+/// The prior map's own error added to a reported pose covariance's position block (translation
+/// first, map frame): what an estimate relative to the map cannot know of the map's offset.
+void AddMapError(const MapErrorConfig& map_error, Eigen::Matrix<double, 6, 6>* covariance);
+
 class Stopwatch {
   public:
     double ms() const {

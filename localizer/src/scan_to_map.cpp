@@ -52,6 +52,11 @@ class ScanToMapLocalizer : public Localizer {
             const Degeneracy d = structure_->Evaluate(scan, r.T_map_lidar);
             IntegrityMonitor::Report(d, r);
             r.status = integrity_.Grade(t, fitted, d);
+            // A registration to the map: its covariance is absolute, the map's error on top.
+            if (r.status != Status::kLost && IntegrityMonitor::Covariance(d, &r.covariance)) {
+                r.has_covariance = true;
+                AddMapError(config_.map_error, &r.covariance);
+            }
         }
         // The gyro bias from the map fit's rotation (all three axes); the start pose first.
         if (first_ || r.status == Status::kOk) {

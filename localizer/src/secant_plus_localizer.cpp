@@ -188,6 +188,7 @@ void SecantPlusLocalizer::Report(const UpdateResult& u, FrameResult* out) const 
     P_pose << P.block<3, 3>(eskf::kP, eskf::kP), P.block<3, 3>(eskf::kP, eskf::kTheta),
         P.block<3, 3>(eskf::kTheta, eskf::kP), P.block<3, 3>(eskf::kTheta, eskf::kTheta);
     out->covariance = J * P_pose * J.transpose();
+    AddMapError(config_.map_error, &out->covariance);
     out->has_covariance = true;
     const Matrix6d J_inv = J.inverse();
     const Matrix6d info = J_inv.transpose() * u.information * J_inv;

@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include "method_common.hpp"
+
 namespace spanbench::localizer {
 namespace {
 
@@ -61,6 +63,34 @@ TEST(IntegrityDegeneracy, ACornerOfThreePlanesPinsEverything) {
     // Each plane's points pin its normal: the information's trace counts them, 1/sigma^2 each.
     const double trace = d.information.topLeftCorner<3, 3>().trace();
     EXPECT_GT(trace, d.matched / (2 * 0.03 * 0.03));
+}
+
+// The covariance the information implies is its inverse; a wire's free direction has none.
+TEST(IntegrityDegeneracy, CovarianceIsTheInformationsInverseWhereItPinsEverything) {
+    auto target = Plane({0, 0, 0}, Eigen::Vector3f::UnitX(), Eigen::Vector3f::UnitY(), 20, 0.3f);
+    for (const auto& p :
+         Plane({10, 0, 10}, Eigen::Vector3f::UnitY(), Eigen::Vector3f::UnitZ(), 20, 0.3f))
+        target.push_back(p);
+    for (const auto& p :
+         Plane({0, 10, 10}, Eigen::Vector3f::UnitX(), Eigen::Vector3f::UnitZ(), 20, 0.3f))
+        target.push_back(p);
+    const Degeneracy d = Evaluate(target);
+    Eigen::Matrix<double, 6, 6> p;
+    ASSERT_TRUE(IntegrityMonitor::Covariance(d, &p));
+    EXPECT_LT((p * d.information - Eigen::Matrix<double, 6, 6>::Identity()).norm(), 1e-6);
+    const Degeneracy wire = Evaluate(Line({0, 0, 20}, Eigen::Vector3f::UnitX(), 60, 0.1f));
+    EXPECT_FALSE(IntegrityMonitor::Covariance(wire, &p));
+}
+
+// The map's own error adds to the position block only (sigma^2 on the diagonal).
+TEST(IntegrityDegeneracy, MapErrorAddsToThePositionBlock) {
+    Eigen::Matrix<double, 6, 6> p = Eigen::Matrix<double, 6, 6>::Identity() * 1e-4;
+    AddMapError({0.03, 0.05}, &p);
+    EXPECT_NEAR(p(0, 0), 1e-4 + 9e-4, 1e-15);
+    EXPECT_NEAR(p(1, 1), 1e-4 + 9e-4, 1e-15);
+    EXPECT_NEAR(p(2, 2), 1e-4 + 25e-4, 1e-15);
+    EXPECT_EQ(p(3, 3), 1e-4);
+    EXPECT_EQ(p(0, 1), 0.0);
 }
 
 TEST(IntegrityDegeneracy, BlobsAndEmptyScansCarryNoInformation) {

@@ -94,6 +94,7 @@ class SecantPlusMapOffset : public ::testing::Test {
         config.measurement.map_error_persists = persists;
         config.measurement.map_error_length_m = 1e9;  // constant, as the offsets here
         config.measurement.cloud_sigma_m = kCloudSigma;
+        config.map_error = {0.0, 0.0};  // no survey error here: the offsets are the map's error
         auto loc = localizer::MakeLocalizer(config, map, loop::LocalizerInitOf(record));
         double nees = 0.0;
         for (const sim::RecordedFrame& f : flight.frames()) {

@@ -34,7 +34,10 @@
 # separation precision 0.935 -> 0.999, a wire of 64 B; ndt ATE 0.0402/0.0455 -> 0.0405/0.0453
 # m, gicp 0.141/0.132 -> 0.146/0.128 m; csm, imu_csm and secant did not move. Status counts
 # are the protection-level rule's over the scored frames (no method here states a covariance:
-# every frame degraded). A change that moves a number must say so here.
+# every frame degraded). ndt and gicp report the covariance of their scan's information against
+# the map (plus the map's survey error), csm and imu_csm its sum over their frames: their NEES
+# and integrity counts appeared, ndt's and gicp's frames became ok; no estimate moved. A change
+# that moves a number must say so here.
 name: tiny
 # The ideal pipeline's regression: ideal conditions and per-frame map noise, named explicitly.
 conditions: configs/conditions/ideal.yaml

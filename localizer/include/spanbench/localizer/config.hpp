@@ -22,6 +22,15 @@ struct ScanConfig {
     int min_points = 20;     ///< fewer usable points: the frame is lost
 };
 
+/// The prior map's own position error against the world: the survey trajectory's, common to
+/// every return matched to the map over minutes, so no update can average it away. Added to the
+/// reported position covariance (a consider covariance), never to the filter's. Defaults: the
+/// post-processed GNSS/INS survey the bench maps with (docs/design.md, "Worlds nobody tuned for").
+struct MapErrorConfig {
+    double horizontal_sigma_m = 0.03;
+    double vertical_sigma_m = 0.05;
+};
+
 /// Status of the methods without a covariance of their own (csm, imu_csm, ndt, gicp): the
 /// scan's point-to-structure information against the target (degeneracy.hpp).
 struct IntegrityConfig {
@@ -195,6 +204,7 @@ struct ScanToMapLocalizerConfig {
     double inlier_distance_m = 1.0;      ///< for the score: fraction of scan points this close
     double degraded_inlier_ratio = 0.3;  ///< below: kDegraded
     IntegrityConfig integrity;
+    MapErrorConfig map_error;
 };
 
 /// ndt: PCL NormalDistributionsTransform scan-to-map.
@@ -294,6 +304,7 @@ struct SecantPlusLocalizerConfig {
     double convergence_deg = 0.01;
     double degenerate_eigenvalue = 100.0;  ///< information eigenvalue below: kDegraded
     double lost_after_s = 2.0;             ///< nothing matched this long: kLost
+    MapErrorConfig map_error;
 };
 
 /// lio's measurement: point-to-plane residuals of the scan against planes fitted to the k
@@ -340,6 +351,7 @@ struct LioLocalizerConfig {
     double convergence_deg = 0.05;
     double degenerate_eigenvalue = 100.0;  ///< information eigenvalue below: kDegraded
     double lost_after_s = 2.0;             ///< no plane matched this long: kLost
+    MapErrorConfig map_error;
 };
 
 /// Any method's config; the alternative picks the method.

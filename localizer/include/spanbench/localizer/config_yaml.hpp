@@ -13,6 +13,9 @@ namespace spanbench::localizer {
 struct WireFitConfig;
 struct MapBuildConfig;
 
+/// map_error: {horizontal_sigma_m, vertical_sigma_m} (secant_plus, lio).
+MapErrorConfig LoadMapErrorConfig(config::Reader& reader, const MapErrorConfig& defaults);
+
 /// `name`'s defaults overridden by `reader` (configs/localizer/<name>.yaml).
 MethodConfig LoadMethodConfig(const std::string& name, config::Reader& reader);
 
@@ -26,11 +29,11 @@ ImuCsmLocalizerConfig LoadImuCsmLocalizerConfig(config::Reader& reader,
 SecantLocalizerConfig LoadSecantLocalizerConfig(config::Reader& reader,
                                                 const SecantLocalizerConfig& defaults = {});
 /// secant_plus: imu:, measurement:, scan:, max_iterations, convergence_m, convergence_deg,
-/// degenerate_eigenvalue, lost_after_s.
+/// degenerate_eigenvalue, lost_after_s, map_error (config_yaml_eskf.cpp).
 SecantPlusLocalizerConfig LoadSecantPlusLocalizerConfig(
     config::Reader& reader, const SecantPlusLocalizerConfig& defaults = {});
 /// lio: imu:, measurement:, hold:, scan:, max_iterations, convergence_m, convergence_deg,
-/// degenerate_eigenvalue, lost_after_s (config_yaml_lio.cpp).
+/// degenerate_eigenvalue, lost_after_s, map_error (config_yaml_eskf.cpp).
 LioLocalizerConfig LoadLioLocalizerConfig(config::Reader& reader,
                                           const LioLocalizerConfig& defaults = {});
 /// ndt: / gicp:, motion:, scan:, map_voxel_m, wire_spacing_m, inlier_distance_m,
