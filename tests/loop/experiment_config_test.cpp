@@ -1,7 +1,8 @@
 // Experiment files that would run something else than they say: a snapshot frame beyond the
 // run (drawn at the last frame before), a file cut short (what was left ran with defaults for
 // the rest), an empty value (read as the string "null"), a directory where a flight file goes.
-// Each is a ConfigError naming file, line and key.
+// Each is a ConfigError naming file, line and key. And methods' variants (ablations): loaded
+// with their keys set over the method's file, refused like any config.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -141,6 +142,42 @@ TEST(ExperimentConfig, AnEmptyValueOrAFolderForAFileIsRefused) {
     EXPECT_EQ(Error(kBasics + "flight: configs/flights/\n" + runs, &what),
               (std::pair<std::string, int>{"flight", 3}));
     EXPECT_NE(what.find("configs/flights/ is not one"), std::string::npos) << what;
+}
+
+// A variant is its method's config file with `set:` merged over it, key by key.
+TEST(ExperimentConfig, MethodVariantsSetKeysOverTheMethodsFile) {
+    const ExperimentConfig c = LoadExperimentConfigFile("configs/experiments/ablations.yaml");
+    ASSERT_EQ(c.methods.size(), 6u);
+    EXPECT_EQ(c.methods[0], "secant_plus");
+    EXPECT_EQ(c.methods[3], "secant_plus_rigid");
+    ASSERT_EQ(c.variants.size(), 4u);
+    const auto& rigid = std::get<localizer::SecantPlusLocalizerConfig>(c.variants[2].config);
+    EXPECT_EQ(rigid.measurement.sag_temperature_sigma_k, 0.0);
+    EXPECT_EQ(rigid.measurement.swing_sigma_deg, 0.0);
+    // Keys the variant leaves alone keep the file's values (secant_plus.yaml: 13.8, 2000).
+    EXPECT_EQ(rigid.measurement.wire_gate_chi2, 13.8);
+    EXPECT_EQ(rigid.measurement.max_wire_points, 2000);
+    const auto& no_wires = std::get<localizer::SecantPlusLocalizerConfig>(c.variants[0].config);
+    EXPECT_EQ(no_wires.measurement.max_wire_points, 0);
+    EXPECT_EQ(no_wires.measurement.sag_temperature_sigma_k, 15.0);
+}
+
+TEST(ExperimentConfig, BadMethodVariantsAreRefused) {
+    const std::string runs = "runs:\n  - {name: a}\n";
+    const auto variant = [&](const std::string& entry) {
+        return Error(kBasics + "methods:\n  - secant_plus\n  - " + entry + "\n" + runs);
+    };
+    // A key the method does not have, at its own line of the experiment file.
+    EXPECT_EQ(variant("{name: v, method: secant_plus, set: {measurement: {wire_gate: 1}}}"),
+              (std::pair<std::string, int>{"measurement.wire_gate", 5}));
+    EXPECT_EQ(variant("{name: v, method: secant_plus, set: {max_iterations: 0}}"),
+              (std::pair<std::string, int>{"max_iterations", 5}));
+    EXPECT_EQ(variant("{name: v, method: nope}").first, "methods[1].method");
+    EXPECT_EQ(variant("{name: v, method: secant_plus, sett: {}}").first, "methods[1].sett");
+    EXPECT_EQ(variant("{name: secant_plus, method: secant_plus}").first, "methods");
+    EXPECT_EQ(variant("{name: ../x, method: secant_plus}").first, "methods[1].name");
+    EXPECT_EQ(variant("[a, b]").first, "methods");
+    EXPECT_EQ(Error(kBasics + "methods: []\n" + runs).first, "methods");
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "spanbench/loop/experiment.hpp"
 
@@ -132,6 +133,36 @@ TEST(Integrity, ReportCarriesTheDiagramsCountsAndNullForEmptyCategories) {
               m.integrity.horizontal.hazardous);
     EXPECT_EQ(x["cruise"]["frames"].as<int>(), 0);
     EXPECT_TRUE(x["cruise"]["ate_m"]["mean"].IsNull());
+}
+
+TEST(Integrity, ChiSquareQuantilesAgainstATable) {
+    // Any chi-square table: (p, dof) -> quantile.
+    EXPECT_NEAR(ChiSquareQuantile(0.025, 3), 0.2158, 1e-4);
+    EXPECT_NEAR(ChiSquareQuantile(0.975, 3), 9.3484, 1e-4);
+    EXPECT_NEAR(ChiSquareQuantile(0.025, 30), 16.7908, 1e-4);
+    EXPECT_NEAR(ChiSquareQuantile(0.975, 30), 46.9792, 1e-4);
+    EXPECT_NEAR(ChiSquareQuantile(0.5, 2), 2.0 * std::log(2.0), 1e-9);  // exp(-x/2) = 1/2
+    EXPECT_NEAR(ChiSquareQuantile(0.975, 300), 349.874, 1e-3);
+}
+
+TEST(Integrity, AneesIntervalOverSeeds) {
+    // Ten runs of a 3-dof error: [chi2_0.025(30), chi2_0.975(30)] / 30 = [0.560, 1.566].
+    const AneesTest t = TestAnees(std::vector<double>(10, 1.0), 3);
+    EXPECT_NEAR(t.lo, 16.7908 / 30, 1e-5);
+    EXPECT_NEAR(t.hi, 46.9792 / 30, 1e-5);
+    EXPECT_STREQ(t.verdict(), "consistent");
+    EXPECT_STREQ(TestAnees(std::vector<double>(10, 2.0), 3).verdict(), "over-confident");
+    EXPECT_STREQ(TestAnees(std::vector<double>(10, 0.3), 3).verdict(), "under-confident");
+    // Runs of a consistent estimator: the test holds in about 95 % of draws.
+    std::mt19937_64 rng(9);
+    std::chi_squared_distribution<double> chi2(3.0);
+    int inside = 0;
+    for (int trial = 0; trial < 2000; ++trial) {
+        std::vector<double> runs;
+        for (int r = 0; r < 10; ++r) runs.push_back(chi2(rng) / 3.0);
+        inside += std::string(TestAnees(runs, 3).verdict()) == "consistent";
+    }
+    EXPECT_NEAR(inside / 2000.0, 0.95, 0.015);
 }
 
 }  // namespace

@@ -20,6 +20,7 @@ add_library(spanbench_loop
   src/localize.cpp
   src/map.cpp
   src/map_truth.cpp
+  src/method_variants.cpp
   src/paper_config.cpp
   src/paper_markdown.cpp
   src/bound.cpp

@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "method_variants.hpp"
 #include "spanbench/common/config_reader.hpp"
 #include "spanbench/common/data_error.hpp"
 #include "spanbench/loop/experiment.hpp"
@@ -163,10 +164,11 @@ ExperimentConfig LoadExperimentConfigFile(const std::string& path, std::size_t m
     r.Check(ParseMapNoiseModel(noise, &c.map_noise.model), "map_noise", "survey or iid");
     if (r.Has("map_survey")) LoadSurveyNoise(r.Child("map_survey"), &c.map_noise);
     r.Optional("localizer_configs", &c.localizer_configs);
-    r.Optional("methods", &c.methods);
-    r.Check(!c.methods.empty(), "methods", "a non-empty list");
+    if (r.Has("methods")) ReadMethods(r, &c);
     for (const std::string& m : c.methods) {
-        RequireFile(r, "methods", c.localizer_configs + "/" + m + ".yaml");
+        bool variant = false;
+        for (const MethodVariant& v : c.variants) variant = variant || v.name == m;
+        if (!variant) RequireFile(r, "methods", c.localizer_configs + "/" + m + ".yaml");
     }
     RequireFile(r, "localizer_configs", c.localizer_configs + "/map.yaml");
     r.Optional("frames", &c.frames);

@@ -139,8 +139,11 @@ RunResult RunInspection(const ExperimentConfig& c, const Inputs& in, const GridP
     if (o.record) writer.emplace(dir + "/flight");
     std::vector<std::unique_ptr<MethodRunner>> runners;
     for (const std::string& m : c.methods) {
-        runners.push_back(std::make_unique<MethodRunner>(
-            MethodSpec{m, c.localizer_configs + "/" + m + ".yaml"}, map, record));
+        MethodSpec spec{m, c.localizer_configs + "/" + m + ".yaml", std::nullopt};
+        for (const MethodVariant& v : c.variants) {
+            if (v.name == m) spec.config = v.config;
+        }
+        runners.push_back(std::make_unique<MethodRunner>(spec, map, record));
     }
     BoundOptions bound_options;
     bound_options.range_noise_sigma_m = setup.lidar.range_noise_sigma_m;

@@ -14,7 +14,65 @@ void CheckRisk(double risk) {
 
 double Fraction(int n, int of) { return of > 0 ? double(n) / of : 0.0; }
 
+// The regularized lower incomplete gamma function P(a, x): its series below a + 1, Lentz's
+// continued fraction of Q = 1 - P above (both converge fast there).
+double GammaP(double a, double x) {
+    if (x <= 0.0) return 0.0;
+    const double log_front = a * std::log(x) - x - std::lgamma(a);
+    if (x < a + 1.0) {
+        double term = 1.0 / a, sum = term;
+        for (int n = 1; n < 1000 && std::abs(term) > 1e-16 * std::abs(sum); ++n) {
+            term *= x / (a + n);
+            sum += term;
+        }
+        return sum * std::exp(log_front);
+    }
+    const double tiny = 1e-300;
+    double b = x + 1.0 - a, c = 1.0 / tiny, d = 1.0 / b, h = d;
+    for (int i = 1; i < 1000; ++i) {
+        const double an = -i * (i - a);
+        b += 2.0;
+        d = an * d + b;
+        d = std::abs(d) < tiny ? tiny : d;
+        c = b + an / c;
+        c = std::abs(c) < tiny ? tiny : c;
+        d = 1.0 / d;
+        const double step = d * c;
+        h *= step;
+        if (std::abs(step - 1.0) < 1e-16) break;
+    }
+    return 1.0 - std::exp(log_front) * h;
+}
+
 }  // namespace
+
+double ChiSquareQuantile(double p, int dof) {
+    if (!(p > 0.0 && p < 1.0) || dof < 1) throw std::invalid_argument("chi-square quantile");
+    // Bisection on the CDF P(k/2, x/2): monotone, so 200 halvings reach double precision.
+    double lo = 0.0, hi = dof + 20.0 * std::sqrt(2.0 * dof) + 50.0;
+    for (int i = 0; i < 200; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (GammaP(0.5 * dof, 0.5 * mid) < p ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+const char* AneesTest::verdict() const {
+    if (per_dof > hi) return "over-confident";
+    if (per_dof < lo) return "under-confident";
+    return "consistent";
+}
+
+AneesTest TestAnees(const std::vector<double>& nees_per_dof, int dof) {
+    AneesTest t;
+    t.runs = static_cast<int>(nees_per_dof.size());
+    if (t.runs == 0) throw std::invalid_argument("ANEES of no run");
+    for (double x : nees_per_dof) t.per_dof += x / t.runs;
+    const int k = t.runs * dof;
+    t.lo = ChiSquareQuantile(0.025, k) / k;
+    t.hi = ChiSquareQuantile(0.975, k) / k;
+    return t;
+}
 
 double VerticalK(double risk) {
     CheckRisk(risk);

@@ -201,7 +201,13 @@ void Summary(JsonWriter& j, const std::vector<SummaryPoint>& summary) {
         Tree(j, p.mean);
         j.Break().Key("ci95");
         Tree(j, p.ci95);
-        j.EndObject();
+        j.Break().Key("anees").BeginObject();
+        for (const auto& [method, t] : p.anees) {
+            j.Key(method).BeginObject().Key("per_dof").Number(t.per_dof);
+            j.Key("lo").Number(t.lo).Key("hi").Number(t.hi).Key("runs").Integer(t.runs);
+            j.Key("verdict").String(t.verdict()).EndObject();
+        }
+        j.EndObject().EndObject();
     }
     j.EndArray();
 }

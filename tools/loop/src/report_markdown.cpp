@@ -93,12 +93,20 @@ std::string PlusMinus(const YAML::Node& mean, const YAML::Node& ci) {
     return std::isfinite(c) ? Fmt("%.3g ± %.2g", m, c) : Fmt("%.3g", m);
 }
 
+// "2.1 [0.56, 1.57] over-confident", or "-" without a NEES in every run.
+std::string Anees(const SummaryPoint& p, const std::string& method) {
+    for (const auto& [name, t] : p.anees) {
+        if (name == method) return Fmt("%.3g [%.2f, %.2f] ", t.per_dof, t.lo, t.hi) + t.verdict();
+    }
+    return "-";
+}
+
 void SummaryTable(std::ostringstream& o, const std::vector<SummaryPoint>& summary) {
     o << "## Over seeds: mean ± 95 % interval (Student t)\n\n";
     o << "| grid point | seeds | method | ATE mean [m] | ATE span | ATE at cruise | ARE mean "
          "[deg] | along-span rms [m] | bound along [m] | along rms / bound | lost | "
-         "HMI h | HMI v | MI rate h |\n";
-    o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+         "HMI h | HMI v | MI rate h | ANEES per dof [95 % interval] |\n";
+    o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const SummaryPoint& p : summary) {
         for (const auto& kv : p.mean["methods"]) {
             const std::string method = kv.first.Scalar();
@@ -120,7 +128,7 @@ void SummaryTable(std::ostringstream& o, const std::vector<SummaryPoint>& summar
               << " | "
               << PlusMinus(m["integrity"]["horizontal"]["misleading_rate"],
                            c["integrity"]["horizontal"]["misleading_rate"])
-              << " |\n";
+              << " | " << Anees(p, method) << " |\n";
         }
     }
     o << "\n";

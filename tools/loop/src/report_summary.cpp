@@ -132,7 +132,7 @@ std::vector<SummaryPoint> Summarize(const std::vector<ReportRun>& runs) {
         std::size_t g = 0;
         while (g < points.size() && !SameGrid(points[g].grid, grid)) ++g;
         if (g == points.size()) {
-            points.push_back({PointName(grid), grid, {}, {}, {}, {}});
+            points.push_back({PointName(grid), grid, {}, {}, {}, {}, {}});
             members.emplace_back();
         }
         points[g].seeds.push_back(seed.empty() ? "null" : seed);
@@ -155,6 +155,17 @@ std::vector<SummaryPoint> Summarize(const std::vector<ReportRun>& runs) {
                 p.mean[key] = m;
                 p.ci95[key] = c;
             }
+        }
+        // Consistency over the seeds where every run has a position NEES.
+        for (const auto& kv : members[g].front()->parsed["methods"]) {
+            const std::string method = kv.first.Scalar();
+            std::vector<double> nees;
+            for (const ReportRun* r : members[g]) {
+                double x;
+                const YAML::Node& n = r->parsed["methods"][method]["nees"];
+                if (n && Number(n, &x)) nees.push_back(x);
+            }
+            if (nees.size() == members[g].size()) p.anees.emplace_back(method, TestAnees(nees, 3));
         }
     }
     return points;

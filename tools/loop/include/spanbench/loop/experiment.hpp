@@ -17,6 +17,15 @@
 
 namespace spanbench::loop {
 
+/// A method run under its own name with some of its config's keys overridden (an ablation):
+/// `methods: [secant_plus, {name: secant_plus_rigid, method: secant_plus, set: {...}}]`.
+struct MethodVariant {
+    std::string name;    ///< as the report shows it
+    std::string method;  ///< the built-in method
+    /// <localizer_configs>/<method>.yaml with `set:` merged over it (maps key by key), loaded.
+    localizer::MethodConfig config;
+};
+
 struct ExperimentConfig {
     std::string name = "default";
     std::string world = "worlds/presets/default.yaml";
@@ -29,13 +38,14 @@ struct ExperimentConfig {
     std::uint64_t world_sample_seed = 1;  ///< the sampler's seed for `world_sample` points
     std::string localizer_configs = "configs/localizer";  ///< <dir>/<method>.yaml, <dir>/map.yaml
     std::vector<std::string> methods = {"csm", "imu_csm", "ndt", "gicp", "secant"};
-    std::vector<RunSpec> runs;      ///< explicit named points (`runs:`)
-    std::vector<GridAxis> grid;     ///< `grid:` keys in the order written
-    std::vector<GridPoint> points;  ///< runs × grid, in grid order (loop/grid.hpp)
-    std::string source_hash;        ///< of the experiment file's text (shards must agree)
-    int frames = -1;                ///< frames per inspection run (-1: the whole flight)
-    int score_first_frame = 0;      ///< scores, times and integrity from this frame on
-    int mapping_frames = -1;        ///< frames of the mapping flight (-1: all)
+    std::vector<MethodVariant> variants;  ///< the `methods` entries that are variants
+    std::vector<RunSpec> runs;            ///< explicit named points (`runs:`)
+    std::vector<GridAxis> grid;           ///< `grid:` keys in the order written
+    std::vector<GridPoint> points;        ///< runs × grid, in grid order (loop/grid.hpp)
+    std::string source_hash;              ///< of the experiment file's text (shards must agree)
+    int frames = -1;                      ///< frames per inspection run (-1: the whole flight)
+    int score_first_frame = 0;            ///< scores, times and integrity from this frame on
+    int mapping_frames = -1;              ///< frames of the mapping flight (-1: all)
     /// The mapping poses' error (loop/map.hpp): a survey trajectory or independent per frame.
     MapNoise map_noise;
     /// What the prior map holds beside the wires (overrides map.yaml's `content`).

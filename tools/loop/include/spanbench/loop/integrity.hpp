@@ -56,6 +56,20 @@ struct IntegrityResult {
     int ok_frames = 0, degraded_frames = 0, lost_frames = 0;
 };
 
+/// The chi-square distribution's p-quantile with `dof` degrees of freedom (0 < p < 1).
+double ChiSquareQuantile(double p, int dof);
+
+/// Bar-Shalom's average-NEES test over `runs` Monte Carlo runs of an n-dof error: the mean
+/// NEES per dof lies in [lo, hi] = [chi2_0.025(runs n), chi2_0.975(runs n)] / (runs n) with 95 %
+/// probability for a consistent estimator; above: over-confident, below: under-confident.
+struct AneesTest {
+    double per_dof = 0.0, lo = 0.0, hi = 0.0;
+    int runs = 0;
+    /// "consistent", "over-confident" or "under-confident".
+    const char* verdict() const;
+};
+AneesTest TestAnees(const std::vector<double>& nees_per_dof, int dof);
+
 /// Adds one scored frame (`error` = estimate - truth, map frame); a lost frame states no bound.
 void AddFrame(IntegrityResult& result, const Eigen::Vector3d& error, const ProtectionLevels& pl,
               bool lost, const IntegritySettings& settings);

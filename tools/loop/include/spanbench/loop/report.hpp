@@ -67,6 +67,8 @@ struct SummaryPoint {
     std::vector<GridValue> grid;  ///< the grid values but the seed
     std::vector<std::string> seeds, runs;
     YAML::Node mean, ci95;  ///< trees shaped as a run entry's numbers
+    /// Per method with a NEES in every run: Bar-Shalom's ANEES test over the seeds (3 dof).
+    std::vector<std::pair<std::string, AneesTest>> anees;
 };
 /// Empty unless the runs carry two or more distinct seeds in their `grid`.
 std::vector<SummaryPoint> Summarize(const std::vector<ReportRun>& runs);
