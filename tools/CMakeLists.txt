@@ -25,5 +25,6 @@ add_executable(spanbench
   cli/world_cmd.cpp
 )
 target_include_directories(spanbench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_compile_definitions(spanbench PRIVATE SPANBENCH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(spanbench PRIVATE spanbench_loop spanbench_rosbag)
 spanbench_configure_target(spanbench)

@@ -1,5 +1,6 @@
 // Bad configs and command lines (issue 12's classes, one case per loader and per class): exit
 // 2 with one line naming file, line and key (or the option), and nothing complete left.
+#include <algorithm>
 #include <chrono>
 
 #include "cli.hpp"
@@ -145,6 +146,13 @@ TEST_F(ConfigCases, HelpStatesTheExitCodeContract) {
                              "  1  a bug (\"internal error\")"}) {
         EXPECT_NE(r.output.find(line), std::string::npos) << line << " not in:\n" << r.output;
     }
+}
+
+TEST_F(ConfigCases, VersionIsTheProjects) {
+    const CliRun r = Cli("--version");
+    EXPECT_EQ(r.code, 0) << r.output;
+    EXPECT_EQ(r.output.rfind("spanbench ", 0), 0u) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '.'), 2) << r.output;  // x.y.z
 }
 
 TEST_F(ConfigCases, MethodParametersThatBreakTheMethod) {

@@ -58,7 +58,8 @@ constexpr const char* kExitCodes =
     "  1  a bug (\"internal error\"): please report it with the command line\n";
 
 void PrintUsage(std::FILE* to) {
-    std::fprintf(to, "usage: spanbench <command> [options]   (spanbench <command> --help)\n\n");
+    std::fprintf(to, "usage: spanbench <command> [options]   (spanbench <command> --help)\n");
+    std::fprintf(to, "       spanbench --version\n\n");
     for (const Command& c : kCommands) std::fprintf(to, "  %-10s %s\n", c.name, c.help);
     std::fputs(kExitCodes, to);
 }
@@ -66,6 +67,10 @@ void PrintUsage(std::FILE* to) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    if (argc == 2 && !std::strcmp(argv[1], "--version")) {
+        std::printf("spanbench %s\n", SPANBENCH_VERSION);
+        return 0;
+    }
     if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
         PrintUsage(argc < 2 ? stderr : stdout);
         return argc < 2 ? 2 : 0;

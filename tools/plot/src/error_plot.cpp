@@ -1,5 +1,6 @@
 #include "spanbench/plot/error_plot.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -16,13 +17,18 @@ const char* CurveColor(std::size_t i) {
     return kColors[i % 7];
 }
 
+// The log axes' floor [m, deg]: errors from a millimetre to kilometres share one figure, so
+// the best method is no flat line on zero beside one that diverged.
+constexpr double kFloor = 1e-3;
+
 std::string DataFile(const ErrorSeries& s) {
     std::ostringstream out;
     out << "# distance_m translation_m rotation_deg\n";
     char line[96];
     for (std::size_t i = 0; i < s.distance_m.size(); ++i) {
-        std::snprintf(line, sizeof(line), "%.6f %.9g %.9g\n", s.distance_m[i], s.translation_m[i],
-                      s.rotation_deg[i]);
+        // On the log axis an exact frame sits on the floor.
+        std::snprintf(line, sizeof(line), "%.6f %.9g %.9g\n", s.distance_m[i],
+                      std::max(kFloor, s.translation_m[i]), std::max(kFloor, s.rotation_deg[i]));
         out << line;
     }
     return out.str();
@@ -83,10 +89,9 @@ ErrorPlotResult ErrorPlot(const PlotInput& input, const std::string& png_path) {
        << "set grid back linetype 1 linewidth 1 linecolor rgb \"#d4d4d4\"\n"
        << "set key tmargin center horizontal Left reverse samplen 3 width 2\n"
        << "set border linewidth 1.2\n"
-       << "set xrange [0:" << (length > 0 ? length : 1.0)
-       << "]\n"
-       // Autoscaled from 0, but never to a range narrower than 0.1 (noise-level errors).
-       << "set yrange [0:0.1<*]\n"
+       << "set xrange [0:" << (length > 0 ? length : 1.0) << "]\n"
+       << "set logscale y\nset format y \"%g\"\n"
+       << "set yrange [" << kFloor << ":1<*]\n"
        << "set lmargin 12\n"
        << ZoneObjects(input.tower_zones) << "set ylabel \"translation error [m]\"\n"
        << "set format x \"\"\n"

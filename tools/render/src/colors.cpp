@@ -15,10 +15,10 @@ Rgb SurfaceColor(Label label) {
             return {92, 98, 110};
         case Label::kInsulator:
             return {160, 96, 52};
-        case Label::kConductor:
-            return {38, 38, 42};
+        case Label::kConductor:  // aluminium grey: apart from the ground truth's black line
+            return {140, 142, 150};
         case Label::kShieldWire:
-            return {70, 70, 96};
+            return {96, 100, 128};
         case Label::kVegetation:
             return {66, 116, 64};
         case Label::kOutlier:
