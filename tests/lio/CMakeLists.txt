@@ -7,5 +7,6 @@ target_include_directories(lio_test PRIVATE ${PROJECT_SOURCE_DIR}/localizer/src)
 # lio in the closed loop on a simulated flight of the default world.
 spanbench_add_test(lio_sim_test
   SOURCES flight_test.cpp
-  LIBS spanbench_loop)
+  LIBS spanbench_loop
+  LABELS slow)
 target_include_directories(lio_sim_test PRIVATE ${PROJECT_SOURCE_DIR}/localizer/src)

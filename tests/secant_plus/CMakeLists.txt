@@ -12,5 +12,6 @@ spanbench_add_test(secant_plus_any_world_test
 # Closed loop and consistency on simulated flights.
 spanbench_add_test(secant_plus_sim_test
   SOURCES flight_test.cpp map_offset_test.cpp shape_test.cpp
-  LIBS spanbench_loop)
+  LIBS spanbench_loop
+  LABELS slow)
 target_include_directories(secant_plus_sim_test PRIVATE ${PROJECT_SOURCE_DIR}/localizer/src)
