@@ -49,6 +49,19 @@ TEST(RunCli, TinyExperimentWritesAScoredReport) {
     EXPECT_EQ(sweep.rfind("speed_kmh,missing_fraction,csm_ate_m,", 0), 0u) << sweep;
     EXPECT_EQ(std::count(sweep.begin(), sweep.end(), '\n'), 3);
     EXPECT_GT(fs::file_size(dir / "out/sweep_ate.png"), 5000u);
+    // A run folder re-scored by `spanbench score --groundtruth`: the report's figures.
+    ASSERT_EQ(Spanbench("score --json --world " + (dir / "out/world").string() + " --groundtruth " +
+                            (dir / "out/fast/groundtruth.tum").string() + " --estimate " +
+                            (dir / "out/fast/estimate_secant.tum").string(),
+                        dir / "score.json"),
+              0)
+        << Slurp(dir / "score.json");
+    const YAML::Node rescored = YAML::LoadFile((dir / "score.json").string());
+    EXPECT_EQ(rescored["estimate_secant"]["ate_m"]["all"]["mean"].as<std::string>(),
+              run["methods"]["secant"]["ate_m"]["all"]["mean"].as<std::string>());
+    EXPECT_EQ(Spanbench("score --world " + (dir / "out/world").string() + " --estimate x.tum",
+                        dir / "score_usage.txt"),
+              2);
     // The same scores as before the loop became a library (golden/tiny.yaml says which).
     ExpectSameScores(YAML::LoadFile("tests/experiment/golden/tiny_report.json"), report, "");
 

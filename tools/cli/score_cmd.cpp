@@ -1,4 +1,4 @@
-// spanbench score --world W --flight F --estimate E.tum [--estimate ...] [--json]
+// spanbench score --world W (--flight F | --groundtruth GT.tum) --estimate E.tum [...] [--json]
 #include <filesystem>
 #include <iostream>
 
@@ -20,19 +20,30 @@ std::vector<io::StampedPose> ReadTrajectory(const std::string& path) { return io
 }  // namespace
 
 int RunScore(int argc, char** argv) {
-    const Args args(argc, argv, {"world", "flight", "estimate*"}, {"json"});
+    const Args args(argc, argv, {"world", "flight", "groundtruth", "estimate*"}, {"json"});
     if (args.help()) {
-        std::cout << "usage: spanbench score --world DIR --flight DIR --estimate FILE.tum "
-                     "[--estimate ...] [--json]\n"
-                     "Scores estimates against FLIGHT/groundtruth.tum as evo_ape does (no "
-                     "alignment), split into tower and span zones, plus KITTI drift.\n";
+        std::cout << "usage: spanbench score --world DIR (--flight DIR | --groundtruth FILE.tum) "
+                     "--estimate FILE.tum [--estimate ...] [--json]\n"
+                     "Scores estimates against FLIGHT/groundtruth.tum (or a ground-truth TUM "
+                     "file, such as a run folder's of spanbench run or demo) as evo_ape does "
+                     "(no alignment), split into tower and span zones, plus KITTI drift. Every "
+                     "frame of the estimate is scored (a run's report leaves out its start "
+                     "hold).\n";
         return 0;
     }
+    if (args.Has("flight") == args.Has("groundtruth")) {
+        throw UsageError("give one of --flight and --groundtruth");
+    }
     const worlds::World world = worlds::LoadWorld(args.Require("world"));
-    // The whole recording is checked (meta.yaml complete: true, every file), not only its TUM.
-    const auto flight = OpenRecordedFlight(args.Require("flight"));
-    RequireWorldOfFlight(world, args.Require("world"), *flight);
-    const std::vector<io::StampedPose>& gt = flight->groundtruth();
+    std::vector<io::StampedPose> gt;
+    if (args.Has("flight")) {
+        // The whole recording is checked (meta.yaml complete: true, every file), not its TUM.
+        const auto flight = OpenRecordedFlight(args.Require("flight"));
+        RequireWorldOfFlight(world, args.Require("world"), *flight);
+        gt = flight->groundtruth();
+    } else {
+        gt = ReadTrajectory(args.Require("groundtruth"));
+    }
     const std::vector<std::string> estimates = args.GetAll("estimate");
     if (estimates.empty()) throw UsageError("missing required option --estimate");
     std::string json = "{";
