@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "spanbench/common/atomic_file.hpp"
+#include "spanbench/loop/progress.hpp"
 
 namespace spanbench::cli {
 
@@ -153,14 +154,7 @@ ThreadLimit::ThreadLimit(const Args& args)
       control_(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads_)) {}
 
 std::function<void(int, int)> ProgressBar(const std::string& what) {
-    if (!::isatty(STDERR_FILENO)) return {};
-    return [what](int done, int total) {
-        const int width = 40;
-        const int filled = total > 0 ? width * done / total : width;
-        std::fprintf(stderr, "\r  %s [%.*s%*s] %d/%d", what.c_str(), filled,
-                     "########################################", width - filled, "", done, total);
-        if (done == total) std::fprintf(stderr, "\n");
-    };
+    return loop::StderrProgress(what);
 }
 
 }  // namespace spanbench::cli

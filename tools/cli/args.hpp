@@ -68,7 +68,7 @@ class ThreadLimit {
     tbb::global_control control_;
 };
 
-/// A progress bar on stderr when it is a terminal (empty function otherwise).
+/// Progress on stderr: a bar with the time left on a terminal, a line per tenth otherwise.
 std::function<void(int done, int total)> ProgressBar(const std::string& what);
 
 }  // namespace spanbench::cli

@@ -23,6 +23,7 @@ add_library(spanbench_loop
   src/method_variants.cpp
   src/paper_config.cpp
   src/paper_markdown.cpp
+  src/progress.cpp
   src/bound.cpp
   src/integrity.cpp
   src/render_scan.cpp

@@ -13,6 +13,7 @@
 #include "spanbench/common/config_reader.hpp"
 #include "spanbench/localizer/config_yaml.hpp"
 #include "spanbench/loop/errors.hpp"
+#include "spanbench/loop/progress.hpp"
 #include "spanbench/sim/flight_sampler.hpp"
 #include "spanbench/sim/recorder.hpp"
 #include "spanbench/worlds/generator.hpp"
@@ -73,11 +74,8 @@ std::unique_ptr<sim::SimulatedFlight> Fly(const worlds::World& world, const sim:
 }
 
 std::function<void(int, int)> Progress(bool on, const std::string& what) {
-    if (!on || !::isatty(STDERR_FILENO)) return {};
-    return [what](int done, int total) {
-        std::fprintf(stderr, "\r  %s %d/%d", what.c_str(), done, total);
-        if (done == total) std::fprintf(stderr, "\n");
-    };
+    if (!on) return {};
+    return StderrProgress(what);
 }
 
 namespace {

@@ -16,6 +16,7 @@
 #include "spanbench/common/config_reader.hpp"
 #include "spanbench/loop/errors.hpp"
 #include "spanbench/loop/experiment.hpp"
+#include "spanbench/loop/progress.hpp"
 #include "spanbench/loop/report.hpp"
 #include "spanbench/loop/snapshot.hpp"
 #include "spanbench/plot/error_plot.hpp"
@@ -277,6 +278,8 @@ ExperimentResult RunExperiment(const ExperimentConfig& c, const std::string& out
     ReportDoc doc;
     doc.name = c.name;
     if (!c.paper.rows.empty()) doc.paper = c.paper;
+    const auto grid_progress = o.progress ? StderrProgress("grid points") : nullptr;
+    int done = 0;
     for (const GridPoint& p : points) {
         const CachedMap& map = cache.Map(p);
         if (result.runs.empty()) result.map = map.summary;
@@ -288,6 +291,7 @@ ExperimentResult RunExperiment(const ExperimentConfig& c, const std::string& out
         io::WriteTextAtomically(out + "/" + p.name + "/run.json", entry + "\n");
         doc.runs.push_back(ParseRunEntry(entry, p.name + "/run.json"));
         cache.Done(p);
+        if (grid_progress) grid_progress(++done, int(points.size()));
     }
     doc.sim = result.sim;
     if (shard) {
