@@ -4,54 +4,49 @@
 
 namespace spanbench::localizer {
 
+namespace {
+
+// The keys both filters share: imu:, scan:, the iteration and status keys, map_error:; then
+// every key must have been read.
+template <class Config>
+void LoadFilterKeys(config::Reader& r, const Config& defaults, Config* c) {
+    config::Reader imu = r.Child("imu");
+    c->imu = LoadEskfNoiseConfig(imu, defaults.imu);
+    config::Reader scan = r.Child("scan");
+    c->scan = LoadScanConfig(scan, defaults.scan);
+    r.Optional("max_iterations", &c->max_iterations);
+    r.Check(c->max_iterations >= 1 && c->max_iterations <= 50, "max_iterations", "in [1, 50]");
+    r.Optional("convergence_m", &c->convergence_m);
+    r.Check(c->convergence_m > 0.0, "convergence_m", "> 0");
+    r.Optional("convergence_deg", &c->convergence_deg);
+    r.Check(c->convergence_deg > 0.0, "convergence_deg", "> 0");
+    r.Optional("degenerate_eigenvalue", &c->degenerate_eigenvalue);
+    r.Check(c->degenerate_eigenvalue >= 0.0, "degenerate_eigenvalue", ">= 0");
+    r.Optional("lost_after_s", &c->lost_after_s);
+    r.Check(c->lost_after_s >= 0.0, "lost_after_s", ">= 0");
+    config::Reader map_error = r.Child("map_error");
+    c->map_error = LoadMapErrorConfig(map_error, defaults.map_error);
+    r.Finish();
+}
+
+}  // namespace
+
 SecantPlusLocalizerConfig LoadSecantPlusLocalizerConfig(config::Reader& r,
                                                         const SecantPlusLocalizerConfig& defaults) {
     SecantPlusLocalizerConfig c = defaults;
-    config::Reader imu = r.Child("imu");
-    c.imu = LoadEskfNoiseConfig(imu, defaults.imu);
     config::Reader measurement = r.Child("measurement");
     c.measurement = LoadWireAidConfig(measurement, defaults.measurement);
-    config::Reader scan = r.Child("scan");
-    c.scan = LoadScanConfig(scan, defaults.scan);
-    r.Optional("max_iterations", &c.max_iterations);
-    r.Check(c.max_iterations >= 1 && c.max_iterations <= 50, "max_iterations", "in [1, 50]");
-    r.Optional("convergence_m", &c.convergence_m);
-    r.Check(c.convergence_m > 0.0, "convergence_m", "> 0");
-    r.Optional("convergence_deg", &c.convergence_deg);
-    r.Check(c.convergence_deg > 0.0, "convergence_deg", "> 0");
-    r.Optional("degenerate_eigenvalue", &c.degenerate_eigenvalue);
-    r.Check(c.degenerate_eigenvalue >= 0.0, "degenerate_eigenvalue", ">= 0");
-    r.Optional("lost_after_s", &c.lost_after_s);
-    r.Check(c.lost_after_s >= 0.0, "lost_after_s", ">= 0");
-    config::Reader map_error = r.Child("map_error");
-    c.map_error = LoadMapErrorConfig(map_error, defaults.map_error);
-    r.Finish();
+    LoadFilterKeys(r, defaults, &c);
     return c;
 }
 
 LioLocalizerConfig LoadLioLocalizerConfig(config::Reader& r, const LioLocalizerConfig& defaults) {
     LioLocalizerConfig c = defaults;
-    config::Reader imu = r.Child("imu");
-    c.imu = LoadEskfNoiseConfig(imu, defaults.imu);
     config::Reader measurement = r.Child("measurement");
     c.measurement = LoadLioMatchConfig(measurement, defaults.measurement);
     config::Reader hold = r.Child("hold");
     c.hold = LoadLioHoldConfig(hold, defaults.hold);
-    config::Reader scan = r.Child("scan");
-    c.scan = LoadScanConfig(scan, defaults.scan);
-    r.Optional("max_iterations", &c.max_iterations);
-    r.Check(c.max_iterations >= 1 && c.max_iterations <= 50, "max_iterations", "in [1, 50]");
-    r.Optional("convergence_m", &c.convergence_m);
-    r.Check(c.convergence_m > 0.0, "convergence_m", "> 0");
-    r.Optional("convergence_deg", &c.convergence_deg);
-    r.Check(c.convergence_deg > 0.0, "convergence_deg", "> 0");
-    r.Optional("degenerate_eigenvalue", &c.degenerate_eigenvalue);
-    r.Check(c.degenerate_eigenvalue >= 0.0, "degenerate_eigenvalue", ">= 0");
-    r.Optional("lost_after_s", &c.lost_after_s);
-    r.Check(c.lost_after_s >= 0.0, "lost_after_s", ">= 0");
-    config::Reader map_error = r.Child("map_error");
-    c.map_error = LoadMapErrorConfig(map_error, defaults.map_error);
-    r.Finish();
+    LoadFilterKeys(r, defaults, &c);
     return c;
 }
 

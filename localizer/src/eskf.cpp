@@ -5,6 +5,22 @@
 
 namespace spanbench::localizer {
 
+NominalState StartState(const LocalizerInit& init) {
+    NominalState x;
+    const Eigen::Isometry3d T_map_imu = init.T_map_lidar0 * init.T_imu_lidar.inverse();
+    x.p = T_map_imu.translation();
+    x.R = T_map_imu.rotation();
+    x.v = init.v_map0;
+    return x;
+}
+
+ImuSample Midpoint(const ImuSample& a, const ImuSample& b) {
+    ImuSample m = b;
+    m.gyro = 0.5 * (a.gyro + b.gyro);
+    m.accel = 0.5 * (a.accel + b.accel);
+    return m;
+}
+
 Eigen::Matrix3d Skew(const Eigen::Vector3d& w) {
     Eigen::Matrix3d S;
     S << 0.0, -w.z(), w.y(), w.z(), 0.0, -w.x(), -w.y(), w.x(), 0.0;

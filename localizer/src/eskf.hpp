@@ -33,6 +33,11 @@ struct NominalState {
     Vector15d Minus(const NominalState& other) const;
 };
 
+/// The IMU's state at the known start pose (T_map_lidar0, the extrinsic) and start velocity.
+NominalState StartState(const LocalizerInit& init);
+/// The reading held over [a.t, b.t]: the two samples' mean (the midpoint rule), stamped b.t.
+ImuSample Midpoint(const ImuSample& a, const ImuSample& b);
+
 Eigen::Matrix3d Skew(const Eigen::Vector3d& w);
 Eigen::Matrix3d ExpSO3(const Eigen::Vector3d& w);
 Eigen::Vector3d LogSO3(const Eigen::Matrix3d& R);

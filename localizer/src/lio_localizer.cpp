@@ -12,23 +12,6 @@
 namespace spanbench::localizer {
 namespace {
 
-// Held reading over [a.t, b.t]: the two samples' mean (midpoint rule, as secant_plus).
-ImuSample Mid(const ImuSample& a, const ImuSample& b) {
-    ImuSample m = b;
-    m.gyro = 0.5 * (a.gyro + b.gyro);
-    m.accel = 0.5 * (a.accel + b.accel);
-    return m;
-}
-
-NominalState StartState(const LocalizerInit& init) {
-    NominalState x;
-    const Eigen::Isometry3d T_map_imu = init.T_map_lidar0 * init.T_imu_lidar.inverse();
-    x.p = T_map_imu.translation();
-    x.R = T_map_imu.rotation();
-    x.v = init.v_map0;
-    return x;
-}
-
 // The start-hold detector of the IMU-aided predictions (motion.hpp), with lio's IMU model.
 MotionConfig HoldDetector(const LioLocalizerConfig& c) {
     MotionConfig m;
@@ -112,7 +95,7 @@ void LioLocalizer::PropagateTo(double t) {
         has_held_ = true;
     }
     while (!buffer_.empty() && buffer_.front().t <= t) {
-        eskf_.Propagate(Mid(held_, buffer_.front()), buffer_.front().t);
+        eskf_.Propagate(Midpoint(held_, buffer_.front()), buffer_.front().t);
         held_ = buffer_.front();
         buffer_.pop_front();
     }
@@ -123,7 +106,7 @@ SweepDeskew LioLocalizer::PropagateSweep(double t_end) {
     std::vector<SweepPose> poses;
     const Eigen::Vector3d g = eskf_.gravity();
     while (!buffer_.empty() && buffer_.front().t <= t_end) {
-        const ImuSample m = Mid(held_, buffer_.front());
+        const ImuSample m = Midpoint(held_, buffer_.front());
         poses.push_back(SweepPoseOf(eskf_.x(), m.gyro, m.accel, g, eskf_.t()));
         eskf_.Propagate(m, buffer_.front().t);
         held_ = buffer_.front();

@@ -12,23 +12,6 @@
 namespace spanbench::localizer {
 namespace {
 
-// Held reading over [a.t, b.t]: the two samples' mean (midpoint rule).
-ImuSample Mid(const ImuSample& a, const ImuSample& b) {
-    ImuSample m = b;
-    m.gyro = 0.5 * (a.gyro + b.gyro);
-    m.accel = 0.5 * (a.accel + b.accel);
-    return m;
-}
-
-NominalState StartState(const LocalizerInit& init) {
-    NominalState x;
-    const Eigen::Isometry3d T_map_imu = init.T_map_lidar0 * init.T_imu_lidar.inverse();
-    x.p = T_map_imu.translation();
-    x.R = T_map_imu.rotation();
-    x.v = init.v_map0;
-    return x;
-}
-
 // Three offset components per map-error group when the map error persists (Schmidt consider
 // parameters, carried by the filter); none when it is drawn afresh every scan or is zero.
 int ConsiderDims(const SecantPlusLocalizerConfig& c, const MapFeatures& map) {
@@ -109,7 +92,7 @@ void SecantPlusLocalizer::PropagateTo(double t) {
         has_held_ = true;
     }
     while (!buffer_.empty() && buffer_.front().t <= t) {
-        eskf_.Propagate(Mid(held_, buffer_.front()), buffer_.front().t);
+        eskf_.Propagate(Midpoint(held_, buffer_.front()), buffer_.front().t);
         held_ = buffer_.front();
         buffer_.pop_front();
     }
@@ -126,7 +109,7 @@ std::vector<SecantPlusLocalizer::StampedImuPose> SecantPlusLocalizer::Revolution
     double t = t_start;
     for (const ImuSample& s : buffer_) {
         if (s.t <= t) continue;
-        const ImuSample m = Mid(held, s);
+        const ImuSample m = Midpoint(held, s);
         x = IntegrateNominal(x, m.gyro, m.accel, eskf_.gravity(), s.t - t);
         t = s.t;
         held = s;

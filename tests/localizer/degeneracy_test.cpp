@@ -26,6 +26,18 @@ std::vector<Eigen::Vector3f> Plane(const Eigen::Vector3f& origin, const Eigen::V
     return pts;
 }
 
+// Three 20 m planes meeting at a corner (ground and two walls).
+std::vector<Eigen::Vector3f> Corner() {
+    auto target = Plane({0, 0, 0}, Eigen::Vector3f::UnitX(), Eigen::Vector3f::UnitY(), 20, 0.3f);
+    for (const auto& p :
+         Plane({10, 0, 10}, Eigen::Vector3f::UnitY(), Eigen::Vector3f::UnitZ(), 20, 0.3f))
+        target.push_back(p);
+    for (const auto& p :
+         Plane({0, 10, 10}, Eigen::Vector3f::UnitX(), Eigen::Vector3f::UnitZ(), 20, 0.3f))
+        target.push_back(p);
+    return target;
+}
+
 Degeneracy Evaluate(const std::vector<Eigen::Vector3f>& target) {
     const IntegrityConfig config;
     return StructureInformation(target, config).Evaluate(target, Eigen::Isometry3d::Identity());
@@ -51,14 +63,7 @@ TEST(IntegrityDegeneracy, AGroundPlaneLeavesTheHorizontalFree) {
 }
 
 TEST(IntegrityDegeneracy, ACornerOfThreePlanesPinsEverything) {
-    auto target = Plane({0, 0, 0}, Eigen::Vector3f::UnitX(), Eigen::Vector3f::UnitY(), 20, 0.3f);
-    for (const auto& p :
-         Plane({10, 0, 10}, Eigen::Vector3f::UnitY(), Eigen::Vector3f::UnitZ(), 20, 0.3f))
-        target.push_back(p);
-    for (const auto& p :
-         Plane({0, 10, 10}, Eigen::Vector3f::UnitX(), Eigen::Vector3f::UnitZ(), 20, 0.3f))
-        target.push_back(p);
-    const Degeneracy d = Evaluate(target);
+    const Degeneracy d = Evaluate(Corner());
     EXPECT_GT(d.translation_ratio, 0.1);
     // Each plane's points pin its normal: the information's trace counts them, 1/sigma^2 each.
     const double trace = d.information.topLeftCorner<3, 3>().trace();
@@ -67,14 +72,7 @@ TEST(IntegrityDegeneracy, ACornerOfThreePlanesPinsEverything) {
 
 // The covariance the information implies is its inverse; a wire's free direction has none.
 TEST(IntegrityDegeneracy, CovarianceIsTheInformationsInverseWhereItPinsEverything) {
-    auto target = Plane({0, 0, 0}, Eigen::Vector3f::UnitX(), Eigen::Vector3f::UnitY(), 20, 0.3f);
-    for (const auto& p :
-         Plane({10, 0, 10}, Eigen::Vector3f::UnitY(), Eigen::Vector3f::UnitZ(), 20, 0.3f))
-        target.push_back(p);
-    for (const auto& p :
-         Plane({0, 10, 10}, Eigen::Vector3f::UnitX(), Eigen::Vector3f::UnitZ(), 20, 0.3f))
-        target.push_back(p);
-    const Degeneracy d = Evaluate(target);
+    const Degeneracy d = Evaluate(Corner());
     Eigen::Matrix<double, 6, 6> p;
     ASSERT_TRUE(IntegrityMonitor::Covariance(d, &p));
     EXPECT_LT((p * d.information - Eigen::Matrix<double, 6, 6>::Identity()).norm(), 1e-6);

@@ -10,13 +10,6 @@ namespace spanbench::plot {
 
 namespace {
 
-// One colour per estimate, matching the renderer's trajectory colours (render/colors.cpp).
-const char* CurveColor(std::size_t i) {
-    static const char* kColors[] = {"#c800a0", "#0096dc", "#dc1e1e", "#00823c",
-                                    "#965a00", "#6e3cc8", "#e68c00"};
-    return kColors[i % 7];
-}
-
 // The log axes' floor [m, deg]: errors from a millimetre to kilometres share one figure, so
 // the best method is no flat line on zero beside one that diverged.
 constexpr double kFloor = 1e-3;
@@ -52,13 +45,20 @@ std::string PlotCommand(const std::vector<ErrorSeries>& series, int column) {
     for (std::size_t i = 0; i < series.size(); ++i) {
         if (i) cmd += ", \\\n     ";
         cmd += Quote("est" + std::to_string(i) + ".dat") + " using 1:" + std::to_string(column) +
-               " with lines linewidth 2 linecolor rgb " + Quote(CurveColor(i)) + " title " +
+               " with lines linewidth 2 linecolor rgb " + Quote(EstimateColor(i)) + " title " +
                Quote(series[i].name);
     }
     return cmd + "\n";
 }
 
 }  // namespace
+
+// Matching the renderer's trajectory colours (render/colors.cpp).
+const char* EstimateColor(std::size_t i) {
+    static const char* kColors[] = {"#c800a0", "#0096dc", "#dc1e1e", "#00823c",
+                                    "#965a00", "#6e3cc8", "#e68c00"};
+    return kColors[i % 7];
+}
 
 ErrorPlotResult ErrorPlot(const PlotInput& input, const std::string& png_path) {
     if (input.groundtruth.empty()) throw InputError("the ground truth has no poses");

@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 
+#include "spanbench/plot/error_plot.hpp"
 #include "spanbench/plot/gnuplot.hpp"
 
 namespace spanbench::plot {
@@ -96,8 +97,6 @@ void SeriesPlot(const std::string& csv_path, const std::string& x_col,
         }
         data << "\n";
     }
-    static const char* kColors[] = {"#c800a0", "#0096dc", "#dc1e1e", "#00823c",
-                                    "#965a00", "#6e3cc8", "#e68c00"};
     std::ostringstream gp;
     gp << PngTerminal(options.width_px, options.height_px) << "set output \"out.png\"\n";
     if (!options.title.empty()) gp << "set title " << Quote(options.title) << "\n";
@@ -113,7 +112,7 @@ void SeriesPlot(const std::string& csv_path, const std::string& x_col,
     for (std::size_t i = 0; i < yi.size(); ++i) {
         if (i) gp << ", \\\n     ";
         gp << "\"series.dat\" using 1:" << i + 2 << " with linespoints linewidth 2 pointtype 7 "
-           << "pointsize 1.2 linecolor rgb " << Quote(kColors[i % 7]) << " title "
+           << "pointsize 1.2 linecolor rgb " << Quote(EstimateColor(i)) << " title "
            << Quote(y_cols[i]);
     }
     gp << "\n";

@@ -5,17 +5,11 @@
 #include <cstdio>
 #include <sstream>
 
+#include "spanbench/plot/error_plot.hpp"
 #include "spanbench/plot/gnuplot.hpp"
 
 namespace spanbench::plot {
 namespace {
-
-// The error plot's colours, in the same method order (error_plot.cpp).
-const char* Color(std::size_t i) {
-    static const char* kColors[] = {"#c800a0", "#0096dc", "#dc1e1e", "#00823c",
-                                    "#965a00", "#6e3cc8", "#e68c00"};
-    return kColors[i % 7];
-}
 
 constexpr double kFloor = 1e-3;  // [m]: errors and levels below it are drawn on it
 
@@ -76,12 +70,12 @@ std::string Panel(const std::vector<StanfordSeries>& series, double alert_m, con
         std::string title = series[i].name;
         if (without > 0) title += " (" + std::to_string(without) + " frames without a level)";
         if (files[name].empty()) {
-            cmd += ", NaN with points pointtype 7 linecolor rgb " + Quote(Color(i)) + " title " +
-                   Quote(title);
+            cmd += ", NaN with points pointtype 7 linecolor rgb " + Quote(EstimateColor(i)) +
+                   " title " + Quote(title);
             continue;
         }
         cmd += ", \\\n     " + Quote(name) + " using 1:2 with points pointtype 7 pointsize 0.4 " +
-               "linecolor rgb " + Quote(Color(i)) + " title " + Quote(title);
+               "linecolor rgb " + Quote(EstimateColor(i)) + " title " + Quote(title);
     }
     return gp.str() + cmd + "\n";
 }

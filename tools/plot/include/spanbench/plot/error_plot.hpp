@@ -58,6 +58,9 @@ struct ErrorPlotResult {
     std::vector<std::string> skipped;  ///< estimates with no matched pose (not drawn)
 };
 
+/// The colour of the i-th estimate in every plot (the renderer's trajectory colours, seven).
+const char* EstimateColor(std::size_t i);
+
 /// Writes the two-panel PNG. Throws InputError when no estimate matches the ground truth,
 /// PlotError when gnuplot fails.
 ErrorPlotResult ErrorPlot(const PlotInput& input, const std::string& png_path);
