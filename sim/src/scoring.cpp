@@ -134,7 +134,7 @@ Score ScoreTrajectory(const std::vector<io::StampedPose>& groundtruth,
                       const std::vector<io::StampedPose>& estimate, const worlds::World* world,
                       const ScoreOptions& options) {
     Score score;
-    std::vector<double> trans[3], rot[3], along;  // all, tower, span
+    std::vector<double> trans[3], rot[3], along[3], lateral[3], vertical[3];  // all, tower, span
     std::vector<Eigen::Isometry3d> gt_poses, est_poses;
     std::vector<double> dist;
     const std::vector<double> travelled_to = DistanceTravelled(groundtruth);
@@ -163,12 +163,16 @@ Score ScoreTrajectory(const std::vector<io::StampedPose>& groundtruth,
             span_dir = (world->towers[s + 1].base - world->towers[s].base).head<2>().normalized();
         }
         f.along_m = std::abs(err.head<2>().dot(span_dir));
+        f.lateral_m = std::abs(err.x() * -span_dir.y() + err.y() * span_dir.x());
+        f.vertical_m = std::abs(err.z());
         const int zone = f.zone.kind == worlds::Zone::Kind::kTower ? 1 : 2;
         for (int k : {0, zone}) {
             trans[k].push_back(f.trans_m);
             rot[k].push_back(f.rot_deg);
+            along[k].push_back(f.along_m);
+            lateral[k].push_back(f.lateral_m);
+            vertical[k].push_back(f.vertical_m);
         }
-        if (zone == 2) along.push_back(f.along_m);
         score.frames.push_back(f);
         gt_poses.push_back(g);
         est_poses.push_back(e.T);
@@ -180,7 +184,12 @@ Score ScoreTrajectory(const std::vector<io::StampedPose>& groundtruth,
     score.are_all = Stats(rot[0]);
     score.are_tower = Stats(rot[1]);
     score.are_span = Stats(rot[2]);
-    score.along_span = Stats(along);
+    for (int k = 0; k < 3; ++k) {
+        score.along[k] = Stats(along[k]);
+        score.lateral[k] = Stats(lateral[k]);
+        score.vertical[k] = Stats(vertical[k]);
+    }
+    score.along_span = score.along[2];
     Drift(gt_poses, est_poses, dist, options.segment_lengths_m, score);
     Areas(score);
     Cruise(speeds, options, score);

@@ -39,6 +39,24 @@ TEST(Scoring, ConstantOffsetGivesThatError) {
     EXPECT_EQ(s.unmatched, 0);
 }
 
+// The error split along the span (x without a world), across it and vertically; no frame in
+// a tower zone without a world: its statistics count none.
+TEST(Scoring, ErrorDecomposesAlongAcrossAndVertical) {
+    const auto gt = Line();
+    auto est = gt;
+    for (auto& p : est) p.T.translation() += Eigen::Vector3d(-1.0, 2.0, -3.0);
+    const Score s = ScoreTrajectory(gt, est, nullptr);
+    for (int zone : {0, 2}) {
+        EXPECT_NEAR(s.along[zone].rmse, 1.0, 1e-9);
+        EXPECT_NEAR(s.lateral[zone].rmse, 2.0, 1e-9);
+        EXPECT_NEAR(s.vertical[zone].rmse, 3.0, 1e-9);
+        EXPECT_EQ(s.vertical[zone].count, int(gt.size()));
+    }
+    EXPECT_EQ(s.along[1].count, 0);
+    EXPECT_NEAR(s.frames[7].lateral_m, 2.0, 1e-9);
+    EXPECT_DOUBLE_EQ(s.along_span.rmse, s.along[2].rmse);
+}
+
 TEST(Scoring, ScaleDriftShowsAsKittiTranslationRate) {
     const auto gt = Line();
     auto est = gt;

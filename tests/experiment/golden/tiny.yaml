@@ -36,7 +36,8 @@
 # are the protection-level rule's over the scored frames (no method here states a covariance:
 # every frame degraded). ndt and gicp report the covariance of their scan's information against
 # the map (plus the map's survey error), csm and imu_csm its sum over their frames: their NEES
-# and integrity counts appeared, ndt's and gicp's frames became ok; no estimate moved. A change
+# and integrity counts appeared, ndt's and gicp's frames became ok; no estimate moved. Each
+# method's error is also split along / across / vertical per zone (decomposition_m). A change
 # that moves a number must say so here.
 name: tiny
 # The ideal pipeline's regression: ideal conditions and per-frame map noise, named explicitly.

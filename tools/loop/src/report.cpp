@@ -47,6 +47,11 @@ void ScoreFields(JsonWriter& j, const sim::Score& s) {
     Zones(j, "ate_m", s.ate_all, s.ate_tower, s.ate_span);
     Zones(j, "are_deg", s.are_all, s.are_tower, s.are_span);
     Stats(j, "along_span_m", s.along_span);
+    j.Key("decomposition_m").BeginObject();
+    Zones(j, "along", s.along[0], s.along[1], s.along[2]);
+    Zones(j, "lateral", s.lateral[0], s.lateral[1], s.lateral[2]);
+    Zones(j, "vertical", s.vertical[0], s.vertical[1], s.vertical[2]);
+    j.EndObject();
     j.Key("areas").BeginObject();
     for (const sim::AreaScore& a : s.areas) {
         j.Key(a.name).BeginObject().Key("zone").String(ZoneName(a.zone));

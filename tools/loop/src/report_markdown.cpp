@@ -66,6 +66,19 @@ void RunTables(std::ostringstream& o, const YAML::Node& run) {
           << Integrity(m["integrity"]) << " | " << Or(V(m["bound_ratio"]), "%.1f") << " |\n";
     }
     o << "\n";
+    o << "Error decomposition, rms [m] along the span / across it / vertical:\n\n"
+         "| method | all | tower | span |\n|---|---|---|---|\n";
+    for (const auto& kv : run["methods"]) {
+        const YAML::Node& d = kv.second["decomposition_m"];
+        o << "| " << kv.first.Scalar();
+        for (const char* zone : {"all", "tower", "span"}) {
+            o << " | " << Or(V(d["along"][zone]["rmse"]), "%.3f") << " / "
+              << Or(V(d["lateral"][zone]["rmse"]), "%.3f") << " / "
+              << Or(V(d["vertical"][zone]["rmse"]), "%.3f");
+        }
+        o << " |\n";
+    }
+    o << "\n";
     // The paper's Tables 2–3: ATE / ARE mean per area in flight order.
     const YAML::Node& areas = run["methods"].begin()->second["areas"];
     if (areas.size() == 0) return;

@@ -23,6 +23,8 @@ struct FrameError {
     double distance_m = 0.0;  ///< travelled along the whole ground truth up to this frame
     double trans_m = 0.0;     ///< ‖p_est − p_gt‖
     double along_m = 0.0;     ///< |error · span direction| (the secant method's weak axis)
+    double lateral_m = 0.0;   ///< |horizontal error across the span|
+    double vertical_m = 0.0;  ///< |error · up|
     double rot_deg = 0.0;     ///< angle of R_estᵀ R_gt
     double speed_mps = 0.0;   ///< ground-truth speed at this frame
     worlds::Zone zone;
@@ -49,11 +51,14 @@ struct Score {
     ErrorStats ate_all, ate_tower, ate_span;  ///< translation [m]
     ErrorStats are_all, are_tower, are_span;  ///< rotation [deg]
     ErrorStats along_span;                    ///< along-span translation in span zones [m]
-    std::vector<AreaScore> areas;             ///< zones in flight order
-    ErrorStats ate_cruise, are_cruise;        ///< frames at cruise speed only
-    double trans_err_pct = 0.0;               ///< KITTI drift, translation %
-    double rot_err_deg_per_100m = 0.0;        ///< KITTI drift, rotation
-    int unmatched = 0;                        ///< estimates with no ground truth within max_dt_s
+    /// The translation error split along the span, across it (horizontal) and vertically, per
+    /// zone: all, tower, span [m].
+    ErrorStats along[3], lateral[3], vertical[3];
+    std::vector<AreaScore> areas;       ///< zones in flight order
+    ErrorStats ate_cruise, are_cruise;  ///< frames at cruise speed only
+    double trans_err_pct = 0.0;         ///< KITTI drift, translation %
+    double rot_err_deg_per_100m = 0.0;  ///< KITTI drift, rotation
+    int unmatched = 0;                  ///< estimates with no ground truth within max_dt_s
 };
 
 /// Cumulative path length at each pose [m].
