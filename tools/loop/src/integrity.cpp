@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "spanbench/loop/json.hpp"
+
 namespace spanbench::loop {
 namespace {
 
@@ -13,6 +15,16 @@ void CheckRisk(double risk) {
 }
 
 double Fraction(int n, int of) { return of > 0 ? double(n) / of : 0.0; }
+
+void Stanford(JsonWriter& j, const char* key, const StanfordCounts& c, double alert_m) {
+    j.Key(key).BeginObject().Key("alert_m").Number(alert_m);
+    j.Key("normal").Integer(c.normal).Key("misleading").Integer(c.misleading);
+    j.Key("hazardous").Integer(c.hazardous).Key("unavailable").Integer(c.unavailable);
+    j.Key("unavailable_misleading").Integer(c.unavailable_misleading);
+    j.Key("availability").Number(c.availability());
+    j.Key("misleading_rate").Number(c.misleading_rate());
+    j.Key("hazardous_rate").Number(c.hazardous_rate()).EndObject();
+}
 
 // The regularized lower incomplete gamma function P(a, x): its series below a + 1, Lentz's
 // continued fraction of Q = 1 - P above (both converge fast there).
@@ -141,6 +153,14 @@ void AddFrame(IntegrityResult& r, const Eigen::Vector3d& e, const ProtectionLeve
     } else {
         ++r.degraded_frames;
     }
+}
+
+void WriteIntegrity(JsonWriter& j, const IntegrityResult& r) {
+    j.Key("integrity").BeginObject().Key("risk").Number(r.settings.risk);
+    j.Key("frames").Integer(r.horizontal.frames).Key("ok_frames").Integer(r.ok_frames);
+    Stanford(j, "horizontal", r.horizontal, r.settings.horizontal_alert_m);
+    Stanford(j, "vertical", r.vertical, r.settings.vertical_alert_m);
+    j.EndObject();
 }
 
 }  // namespace spanbench::loop

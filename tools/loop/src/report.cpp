@@ -1,4 +1,4 @@
-// report.json (DESIGN.md schema spanbench.report/1): a run's entry, the report around the
+// report.json (schema spanbench.report/1, tools/README.md): a run's entry, the report around the
 // entries, and the files written beside it (sweep.csv, summary.csv, sweep_ate.png).
 #include "spanbench/loop/report.hpp"
 
@@ -71,25 +71,6 @@ void ScoreFields(JsonWriter& j, const sim::Score& s) {
     j.Key("unmatched").Integer(s.unmatched);
 }
 
-void Stanford(JsonWriter& j, const char* key, const StanfordCounts& c, double alert_m) {
-    j.Key(key).BeginObject().Key("alert_m").Number(alert_m);
-    j.Key("normal").Integer(c.normal).Key("misleading").Integer(c.misleading);
-    j.Key("hazardous").Integer(c.hazardous).Key("unavailable").Integer(c.unavailable);
-    j.Key("unavailable_misleading").Integer(c.unavailable_misleading);
-    j.Key("availability").Number(c.availability());
-    j.Key("misleading_rate").Number(c.misleading_rate());
-    j.Key("hazardous_rate").Number(c.hazardous_rate()).EndObject();
-}
-
-void IntegrityFields(JsonWriter& j, const IntegrityResult& r) {
-    j.Key("integrity").BeginObject().Key("risk").Number(r.settings.risk);
-    j.Key("frames").Integer(r.horizontal.frames);
-    j.Key("ok_frames").Integer(r.ok_frames);
-    Stanford(j, "horizontal", r.horizontal, r.settings.horizontal_alert_m);
-    Stanford(j, "vertical", r.vertical, r.settings.vertical_alert_m);
-    j.EndObject();
-}
-
 }  // namespace
 
 std::string ScoreJson(const sim::Score& score) {
@@ -131,7 +112,7 @@ std::string RunEntryJson(const RunResult& run) {
         j.Key("lost_frames").Integer(m.lost_frames);
         j.Key("degraded_frames").Integer(m.degraded_frames);
         j.Key("confidently_wrong_frames").Integer(m.confidently_wrong_frames);
-        IntegrityFields(j, m.integrity);
+        WriteIntegrity(j, m.integrity);
         if (m.nees >= 0) {
             j.Key("nees").Number(m.nees);
         } else {
@@ -208,8 +189,8 @@ void Summary(JsonWriter& j, const std::vector<SummaryPoint>& summary) {
         Tree(j, p.ci95);
         j.Break().Key("anees").BeginObject();
         for (const auto& [method, t] : p.anees) {
-            j.Key(method).BeginObject().Key("per_dof").Number(t.per_dof);
-            j.Key("lo").Number(t.lo).Key("hi").Number(t.hi).Key("runs").Integer(t.runs);
+            j.Key(method).BeginObject().Key("per_dof").Number(t.per_dof).Key("lo").Number(t.lo);
+            j.Key("hi").Number(t.hi).Key("runs").Integer(t.runs);
             j.Key("verdict").String(t.verdict()).EndObject();
         }
         j.EndObject().EndObject();

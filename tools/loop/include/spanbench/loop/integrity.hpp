@@ -11,6 +11,8 @@
 
 namespace spanbench::loop {
 
+class JsonWriter;
+
 struct IntegritySettings {
     double risk = 1e-7;               ///< per frame and axis: P(error > PL) the PL allows
     double horizontal_alert_m = 1.0;  ///< HAL: the largest horizontal error tolerated
@@ -69,6 +71,10 @@ struct AneesTest {
     const char* verdict() const;
 };
 AneesTest TestAnees(const std::vector<double>& nees_per_dof, int dof);
+
+/// report.json's `integrity` object of one method: the risk, the frames, ok frames and each
+/// axis's Stanford counts and rates.
+void WriteIntegrity(JsonWriter& j, const IntegrityResult& result);
 
 /// Adds one scored frame (`error` = estimate - truth, map frame); a lost frame states no bound.
 void AddFrame(IntegrityResult& result, const Eigen::Vector3d& error, const ProtectionLevels& pl,
