@@ -5,6 +5,13 @@
 
 namespace spanbench::localizer {
 
+Eigen::Matrix<double, 6, 6> PoseBlock(const Matrix15d& P) {
+    Eigen::Matrix<double, 6, 6> pose;
+    pose << P.block<3, 3>(eskf::kP, eskf::kP), P.block<3, 3>(eskf::kP, eskf::kTheta),
+        P.block<3, 3>(eskf::kTheta, eskf::kP), P.block<3, 3>(eskf::kTheta, eskf::kTheta);
+    return pose;
+}
+
 NominalState StartState(const LocalizerInit& init) {
     NominalState x;
     const Eigen::Isometry3d T_map_imu = init.T_map_lidar0 * init.T_imu_lidar.inverse();

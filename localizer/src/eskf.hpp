@@ -33,6 +33,8 @@ struct NominalState {
     Vector15d Minus(const NominalState& other) const;
 };
 
+/// The (dp, dtheta) blocks of the 15 error states' covariance: the pose's, position first.
+Eigen::Matrix<double, 6, 6> PoseBlock(const Matrix15d& P);
 /// The IMU's state at the known start pose (T_map_lidar0, the extrinsic) and start velocity.
 NominalState StartState(const LocalizerInit& init);
 /// The reading held over [a.t, b.t]: the two samples' mean (the midpoint rule), stamped b.t.

@@ -255,9 +255,7 @@ UpdateResult IteratedUpdate(const NominalState& x_pred, const Matrix15d& P_pred,
         shape_reach = std::max(shape_reach,
                                std::abs(shapes.mean[k].x()) + 3.0 * std::sqrt(shapes.Cov(k)(0, 0)));
     }
-    Matrix6d P_pose;  // the (dp, dtheta) blocks of the 15 states
-    P_pose << P_pred.block<3, 3>(eskf::kP, eskf::kP), P_pred.block<3, 3>(eskf::kP, eskf::kTheta),
-        P_pred.block<3, 3>(eskf::kTheta, eskf::kP), P_pred.block<3, 3>(eskf::kTheta, eskf::kTheta);
+    const Matrix6d P_pose = PoseBlock(P_pred);
     std::vector<Eigen::Matrix3d> S_points(pts.size());
     std::vector<double> radii(pts.size());
     for (std::size_t i = 0; i < pts.size(); ++i) {

@@ -186,19 +186,7 @@ void LioLocalizer::Report(const NominalState& start_prior, const NominalState& e
     J.topLeftCorner<3, 3>().setIdentity();
     J.topRightCorner<3, 3>() = -T_map_imu.rotation() * Skew(T_imu_lidar_.translation());
     J.bottomRightCorner<3, 3>() = T_map_imu.rotation();
-    const Matrix6d JA = J * A;
-    const Matrix15d& P = eskf_.P();
-    Matrix6d P_pose;
-    P_pose << P.block<3, 3>(eskf::kP, eskf::kP), P.block<3, 3>(eskf::kP, eskf::kTheta),
-        P.block<3, 3>(eskf::kTheta, eskf::kP), P.block<3, 3>(eskf::kTheta, eskf::kTheta);
-    out->covariance = JA * P_pose * JA.transpose();
-    AddMapError(config_.map_error, &out->covariance);
-    out->has_covariance = true;
-    const Matrix6d JA_inv = JA.inverse();
-    const Matrix6d info = JA_inv.transpose() * u.information * JA_inv;
-    const Eigen::SelfAdjointEigenSolver<Matrix6d> es(0.5 * (info + info.transpose()));
-    out->weakest_eigenvalue = es.eigenvalues()(0);
-    out->weakest_direction = es.eigenvectors().col(0);
+    ReportPoseCovariance(J * A, PoseBlock(eskf_.P()), u.information, config_.map_error, out);
 }
 
 std::unique_ptr<Localizer> MakeLioLocalizer(const LioLocalizerConfig& config, const PriorMap& map,

@@ -13,14 +13,6 @@ using Vector6d = Eigen::Matrix<double, 6, 1>;
 
 double Huber(double e, double k) { return e <= k ? 1.0 : k / e; }
 
-// The (dp, dtheta) blocks of the 15 states.
-Matrix6d PoseBlock(const Matrix15d& P) {
-    Matrix6d out;
-    out << P.block<3, 3>(eskf::kP, eskf::kP), P.block<3, 3>(eskf::kP, eskf::kTheta),
-        P.block<3, 3>(eskf::kTheta, eskf::kP), P.block<3, 3>(eskf::kTheta, eskf::kTheta);
-    return out;
-}
-
 // The pose information and its right-hand side, put into the 15 error states.
 void Embed(const Matrix6d& A, const Vector6d& b, Matrix15d* M, Vector15d* v) {
     M->setZero();

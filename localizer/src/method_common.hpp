@@ -19,6 +19,15 @@ std::vector<Eigen::Vector3f> PrepareScan(const LidarFrame& frame, const MotionMo
 /// first, map frame): what an estimate relative to the map cannot know of the map's offset.
 void AddMapError(const MapErrorConfig& map_error, Eigen::Matrix<double, 6, 6>* covariance);
 
+/// A filter's pose covariance and information reported for the lidar pose: `J` maps the
+/// filter's (dp, dtheta) error to the lidar pose's (map frame), `pose_covariance` is that
+/// error's covariance and `information` the update's over it. Sets the covariance (with the
+/// map's own error, AddMapError) and the information's weakest direction.
+void ReportPoseCovariance(const Eigen::Matrix<double, 6, 6>& J,
+                          const Eigen::Matrix<double, 6, 6>& pose_covariance,
+                          const Eigen::Matrix<double, 6, 6>& information,
+                          const MapErrorConfig& map_error, FrameResult* out);
+
 class Stopwatch {
   public:
     double ms() const {

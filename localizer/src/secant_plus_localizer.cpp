@@ -166,18 +166,7 @@ void SecantPlusLocalizer::Report(const UpdateResult& u, FrameResult* out) const 
     J.topLeftCorner<3, 3>().setIdentity();
     J.topRightCorner<3, 3>() = -x.R * Skew(T_imu_lidar_.translation());
     J.bottomRightCorner<3, 3>() = x.R;
-    const Matrix15d& P = eskf_.P();
-    Matrix6d P_pose;
-    P_pose << P.block<3, 3>(eskf::kP, eskf::kP), P.block<3, 3>(eskf::kP, eskf::kTheta),
-        P.block<3, 3>(eskf::kTheta, eskf::kP), P.block<3, 3>(eskf::kTheta, eskf::kTheta);
-    out->covariance = J * P_pose * J.transpose();
-    AddMapError(config_.map_error, &out->covariance);
-    out->has_covariance = true;
-    const Matrix6d J_inv = J.inverse();
-    const Matrix6d info = J_inv.transpose() * u.information * J_inv;
-    const Eigen::SelfAdjointEigenSolver<Matrix6d> es(0.5 * (info + info.transpose()));
-    out->weakest_eigenvalue = es.eigenvalues()(0);
-    out->weakest_direction = es.eigenvectors().col(0);
+    ReportPoseCovariance(J, PoseBlock(eskf_.P()), u.information, config_.map_error, out);
 }
 
 std::unique_ptr<Localizer> MakeSecantPlusLocalizer(const SecantPlusLocalizerConfig& config,
