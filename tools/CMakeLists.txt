@@ -25,6 +25,16 @@ add_executable(spanbench
   cli/world_cmd.cpp
 )
 target_include_directories(spanbench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_compile_definitions(spanbench PRIVATE SPANBENCH_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(spanbench PRIVATE SPANBENCH_VERSION="${PROJECT_VERSION}"
+  SPANBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SPANBENCH_BINARY_DIR="${PROJECT_BINARY_DIR}")
 target_link_libraries(spanbench PRIVATE spanbench_loop spanbench_rosbag)
 spanbench_configure_target(spanbench)
+
+# `cmake --install build [--prefix P]`: the CLI, and the configs and world presets it finds from
+# any folder in P/share/spanbench (tools/cli/main.cpp, SetDataRoots).
+include(GNUInstallDirs)
+set_target_properties(spanbench PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS spanbench spanbench_localizer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs DESTINATION share/spanbench)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/worlds/presets DESTINATION share/spanbench/worlds)

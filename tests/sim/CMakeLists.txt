@@ -15,6 +15,7 @@ if(SPANBENCH_CHEAP_ROOMS_ONLY)
 endif()
 spanbench_add_test(sim_cli_test SOURCES cli_test.cpp LIBS spanbench_sim)
 add_dependencies(sim_cli_test spanbench)
+target_compile_definitions(sim_cli_test PRIVATE SPANBENCH_BINARY_DIR="${PROJECT_BINARY_DIR}")
 spanbench_add_test(sim_conditions_test SOURCES imu_errors_test.cpp ideal_conditions_test.cpp
                    conditions_flight_test.cpp gap_placement_test.cpp
                    LIBS spanbench_sim)

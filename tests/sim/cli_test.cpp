@@ -21,16 +21,18 @@ struct CliRun {
     std::string output;
 };
 
-CliRun Cli(const std::string& args) {
-    const std::string cmd = std::string(SPANBENCH_CLI) + " " + args + " 2>&1";
+// `command` as a shell runs it (a `cd` first, another binary).
+CliRun CliIn(const std::string& command) {
     CliRun r;
-    FILE* p = popen(cmd.c_str(), "r");
+    FILE* p = popen((command + " 2>&1").c_str(), "r");
     char buf[512];
     while (p && fgets(buf, sizeof(buf), p)) r.output += buf;
     const int status = p ? pclose(p) : -1;
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return r;
 }
+
+CliRun Cli(const std::string& args) { return CliIn(std::string(SPANBENCH_CLI) + " " + args); }
 
 void Write(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
 
@@ -95,6 +97,40 @@ TEST_F(FlyCli, ShortFlightIsCompleteAndReadable) {
     }
     EXPECT_GT(tower, 20);
     EXPECT_GT(conductor, 5);
+}
+
+// The shipped configs are found from any working folder: the defaults and the configs/... names
+// resolve to the source tree for this build tree's binary; a copy in the working folder wins.
+TEST_F(FlyCli, FindsTheShippedConfigsFromAnotherFolder) {
+    const std::string in_dir = "cd " + dir_.string() + " && ";
+    const std::string fly = std::string(SPANBENCH_CLI) +
+                            " fly --world world --flight configs/flights/inspect.yaml --frames 2 ";
+    const CliRun here = CliIn(in_dir + fly + "--out from_other_folder");
+    ASSERT_EQ(here.code, 0) << here.output;
+    EXPECT_EQ(FlightReader((dir_ / "from_other_folder").string()).frame_count(), 2);
+    fs::create_directories(dir_ / "configs" / "sensors");
+    Write(dir_ / "configs" / "sensors" / "vlp16.yaml", "rotation_hz: 10\nsubrays: 40\n");
+    const CliRun own = CliIn(in_dir + fly + "--out with_own_sensor");
+    EXPECT_EQ(own.code, 2) << own.output;
+    EXPECT_NE(own.output.find("configs/sensors/vlp16.yaml:2: subrays"), std::string::npos)
+        << own.output;
+    fs::remove_all(dir_ / "configs");
+}
+
+// `cmake --install` puts the CLI beside share/spanbench, where an installed binary finds the
+// configs and world presets from any folder.
+TEST_F(FlyCli, InstalledBinaryFindsItsShareFolder) {
+    const fs::path prefix = dir_ / "prefix";
+    const CliRun install = CliIn("cmake --install " + std::string(SPANBENCH_BINARY_DIR) +
+                                 " --prefix " + prefix.string() + " > /dev/null");
+    ASSERT_EQ(install.code, 0) << install.output;
+    ASSERT_TRUE(fs::is_regular_file(prefix / "share/spanbench/configs/sensors/vlp16.yaml"));
+    ASSERT_TRUE(fs::is_regular_file(prefix / "share/spanbench/worlds/presets/default.yaml"));
+    const CliRun r = CliIn("cd " + dir_.string() + " && " + (prefix / "bin/spanbench").string() +
+                           " fly --world world --flight configs/flights/inspect.yaml --frames 2 "
+                           "--out installed_flight");
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_EQ(FlightReader((dir_ / "installed_flight").string()).frame_count(), 2);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
-// spanbench: one executable, one subcommand per verb of DESIGN.md's command line.
+// spanbench: one executable, one subcommand per verb of docs/design.md's command line.
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include "spanbench/common/atomic_file.hpp"
 #include "spanbench/common/config_reader.hpp"
 #include "spanbench/common/data_error.hpp"
+#include "spanbench/common/data_path.hpp"
 #include "spanbench/loop/errors.hpp"
 #include "spanbench/plot/gnuplot.hpp"
 #include "spanbench/worlds/generator.hpp"
@@ -64,9 +66,28 @@ void PrintUsage(std::FILE* to) {
     std::fputs(kExitCodes, to);
 }
 
+// Where the shipped configs and world presets are when not in the working folder: the share
+// folder beside an installed binary (<prefix>/bin/../share/spanbench), or the source tree for the
+// binary of a build tree; SPANBENCH_DATA (a folder) comes first.
+void SetDataRoots() {
+    namespace fs = std::filesystem;
+    auto& roots = spanbench::config::DataRoots();
+    if (const char* env = std::getenv("SPANBENCH_DATA"); env != nullptr && *env != '\0') {
+        roots.push_back(env);
+    }
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (ec) return;
+    const fs::path share = exe.parent_path().parent_path() / "share" / "spanbench";
+    if (fs::is_directory(share / "configs", ec)) roots.push_back(share.string());
+    const std::string build_tree = SPANBENCH_BINARY_DIR;
+    if (exe.string().rfind(build_tree + "/", 0) == 0) roots.push_back(SPANBENCH_SOURCE_DIR);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+    SetDataRoots();
     if (argc == 2 && !std::strcmp(argv[1], "--version")) {
         std::printf("spanbench %s\n", SPANBENCH_VERSION);
         return 0;

@@ -60,7 +60,8 @@ void CheckValue(config::Reader& r, const std::string& key, const GridValue& v,
                 bool inspection_flight, PointSettings* s) {
     const std::string bad = ApplyGridValue(v, s);
     r.Check(bad.empty(), key, bad);
-    if (key == "world" || key == "conditions") RequireFile(r, key, v.text);
+    if (key == "world") RequireFile(r, key, *s->world);
+    if (key == "conditions") RequireFile(r, key, *s->conditions);
     if (key == "lateral_offset_m" && inspection_flight) {
         r.Check(*s->lateral_offset_m >= 5.0, key, "in [5, 100] (hard minimum 5 m)");
     }
@@ -145,7 +146,8 @@ std::string HashOfFile(const std::string& path) {
 
 }  // namespace
 
-ExperimentConfig LoadExperimentConfigFile(const std::string& path, std::size_t max_points) {
+ExperimentConfig LoadExperimentConfigFile(const std::string& given, std::size_t max_points) {
+    const std::string path = config::DataPath(given);
     config::Reader r = config::Reader::FromFile(path);
     const int lines = LinesOfCompleteFile(path);
     ExperimentConfig c;
@@ -154,9 +156,11 @@ ExperimentConfig LoadExperimentConfigFile(const std::string& path, std::size_t m
          {std::pair{"world", &c.world}, std::pair{"sensor", &c.sensor}, std::pair{"imu", &c.imu},
           std::pair{"mapping_flight", &c.mapping_flight}, std::pair{"flight", &c.flight}}) {
         r.Optional(key, field);
+        *field = config::DataPath(*field);
         RequireFile(r, key, *field);
     }
     r.Optional("conditions", &c.conditions);
+    c.conditions = config::DataPath(c.conditions);
     RequireFile(r, "conditions", c.conditions);
     r.Optional("world_sample_seed", &c.world_sample_seed);
     std::string noise = MapNoiseModelName(c.map_noise.model);
@@ -164,6 +168,7 @@ ExperimentConfig LoadExperimentConfigFile(const std::string& path, std::size_t m
     r.Check(ParseMapNoiseModel(noise, &c.map_noise.model), "map_noise", "survey or iid");
     if (r.Has("map_survey")) LoadSurveyNoise(r.Child("map_survey"), &c.map_noise);
     r.Optional("localizer_configs", &c.localizer_configs);
+    c.localizer_configs = config::DataPath(c.localizer_configs);
     if (r.Has("methods")) ReadMethods(r, &c);
     for (const std::string& m : c.methods) {
         bool variant = false;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <set>
 
+#include "spanbench/common/data_path.hpp"
 #include "spanbench/sim/flight_sampler.hpp"
 
 namespace spanbench::loop {
@@ -55,7 +56,7 @@ std::string ApplyGridValue(const GridValue& v, PointSettings* s) {
         s->map_content = content;
     } else if (v.key == "world") {
         if (v.text.empty()) return "a world preset path";
-        s->world = v.text;
+        s->world = config::DataPath(v.text);
     } else if (v.key == "world_sample") {
         if (!(x >= 0.0 && x <= 9999.0)) return "a sample index in [0, 9999]";
         s->world_sample = static_cast<int>(x);
@@ -65,7 +66,7 @@ std::string ApplyGridValue(const GridValue& v, PointSettings* s) {
         s->flight_pattern = v.text;
     } else if (v.key == "conditions") {
         if (v.text.empty()) return "a conditions file path";
-        s->conditions = v.text;
+        s->conditions = config::DataPath(v.text);
     } else if (v.key == "start_hold_s") {
         if (!(x >= 0.0 && x <= 600.0)) return "in [0, 600]";
         s->start_hold_s = x;

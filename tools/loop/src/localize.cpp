@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "spanbench/common/data_path.hpp"
 #include "spanbench/loop/errors.hpp"
 #include "spanbench/loop/frames.hpp"
 #include "spanbench/sim/recording.hpp"
@@ -17,11 +18,11 @@ namespace {
 std::unique_ptr<localizer::Localizer> Make(const MethodSpec& spec, const localizer::PriorMap& map,
                                            const sim::FlightRecord& flight) {
     if (spec.config) return localizer::MakeLocalizer(*spec.config, map, LocalizerInitOf(flight));
-    if (!std::filesystem::is_regular_file(spec.config_file)) {
+    const std::string file = config::DataPath(spec.config_file);
+    if (!std::filesystem::is_regular_file(file)) {
         throw InputError(spec.config_file + ": no such method config for '" + spec.name + "'");
     }
-    return localizer::MakeLocalizerFromFile(spec.name, spec.config_file, map,
-                                            LocalizerInitOf(flight));
+    return localizer::MakeLocalizerFromFile(spec.name, file, map, LocalizerInitOf(flight));
 }
 
 }  // namespace

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "spanbench/common/data_error.hpp"
+#include "spanbench/common/data_path.hpp"
 
 namespace spanbench::config {
 
@@ -52,9 +53,11 @@ class Reader {
         if (!node_.IsMap()) Fail("", "expected a mapping");
     }
 
-    /// Reads `file`: a regular file holding one YAML mapping (an empty document is refused:
+    /// Reads `given`: a regular file holding one YAML mapping (an empty document is refused:
     /// no loader reads "all defaults" from an empty file), within the limits of CheckBounds.
-    static Reader FromFile(const std::string& file) {
+    /// Shipped data (`configs/...`, `worlds/...`) is found from any folder (DataPath).
+    static Reader FromFile(const std::string& given) {
+        const std::string file = DataPath(given);
         std::string text;
         try {
             text = io::ReadFileBytes(file, kMaxFileBytes);
