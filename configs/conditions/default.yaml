@@ -87,13 +87,13 @@ returns:
   # datasheet's ±3 cm: 3 cm at the threshold, 0 at E_ref.
   range_walk_m: 0.03
   # Single-ray mode: a wire is detected with the probability d/w of the footprint it covers
-  # (physical-defaults.md "Thin wires"; divergence mode gets this from its sub-rays).
+  # (docs/physical-defaults.md "Thin wires"; divergence mode gets this from its sub-rays).
   wire_beam_fraction: true
   # Amplitude noise is 1/SNR, growing as √(E_ref/E) like the range; the timing jitter
   # σ_t = t_rise/SNR (Kilpelä 2004) gives SNR = 20 for σ_0 = 3 cm with a 4 ns rise time
   # (assumed), i.e. 5 %.
   intensity_noise_pct: 5
-  # physical-defaults.md's 905 nm ranges (conductor 0.4–0.6, steel 0.25–0.40) span ±20–25 %
+  # docs/physical-defaults.md's 905 nm ranges (conductor 0.4–0.6, steel 0.25–0.40) span ±20–25 %
   # about the class values: a lognormal σ of 15 % per object.
   albedo_spread_pct: 15
 vegetation:

@@ -1,4 +1,4 @@
-# Velodyne VLP-16 (physical-defaults.md): lasers in firing order, timing from the manual,
+# Velodyne VLP-16 (docs/physical-defaults.md): lasers in firing order, timing from the manual,
 # vertical offsets from ros-drivers/velodyne VLP16db.yaml.
 name: vlp16
 elevation_deg: [-15, 1, -13, 3, -11, 5, -9, 7, -7, 9, -5, 11, -3, 13, -1, 15]

@@ -1,5 +1,5 @@
-// map.yaml + towers.pcd (+ wires.pcd on `full` maps): the prior map on disk (DESIGN.md "Data on
-// disk"), loaded back exactly.
+// map.yaml + towers.pcd (+ wires.pcd on `full` maps): the prior map on disk (docs/design.md "Data
+// on disk"), loaded back exactly.
 #include "spanbench/localizer/map_io.hpp"
 
 #include <cmath>

@@ -10,7 +10,7 @@
 namespace spanbench::localizer {
 namespace {
 
-// A level 400 m span with a = 1787 m (240/40 conductor at 20 % RTS, physical-defaults.md),
+// A level 400 m span with a = 1787 m (240/40 conductor at 20 % RTS, docs/physical-defaults.md),
 // running along direction `yaw` from (x0, y0); s in [0, 400].
 struct Catenary {
     double a = 1787.0, span = 400.0, yaw = 0.6, x0 = 120.0, y0 = -40.0, c = 30.0;

@@ -197,7 +197,7 @@ TEST(Wire, SampledCurveStaysWithinOneMillimetre) {
 namespace spanbench::sim {
 namespace {
 
-// physical-defaults.md, observation geometry: a 400 m span (sag 11.2 m, Ø 22 mm), thin rays at
+// docs/physical-defaults.md, observation geometry: a 400 m span (sag 11.2 m, Ø 22 mm), thin rays at
 // 10 Hz, 3 cm noise. Upright sensor at mid-span; wire points per scan as the quick model says.
 double WirePointsPerScan(double lateral_m, double height_m) {
     worlds::World w;

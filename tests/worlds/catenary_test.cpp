@@ -10,7 +10,7 @@ namespace {
 constexpr double kMm = 1e-3;
 
 TEST(Catenary, LevelSpanSagMatchesClosedForm) {
-    // physical-defaults.md: 240/40 on 400 m with a ≈ 1787 m sags ≈ 11.2 m.
+    // docs/physical-defaults.md: 240/40 on 400 m with a ≈ 1787 m sags ≈ 11.2 m.
     const double a = 1787.0, L = 400.0;
     const Catenary c({0, 0, 50}, {L, 0, 50}, a);
     EXPECT_NEAR(c.s0(), L / 2, kMm);

@@ -15,7 +15,7 @@ struct ClassDefaults {
     double bundle_spacing_m, clearance_m;
 };
 
-// physical-defaults.md, "Towers and spans".
+// docs/physical-defaults.md, "Towers and spans".
 constexpr ClassDefaults kClasses[] = {
     {110, 35.0, 8.0, 1.6, 4.0, 1, 0.40, 6.4},
     {220, 50.0, 16.0, 2.5, 6.0, 2, 0.40, 7.0},
@@ -67,7 +67,7 @@ void LoadTrees(config::Reader r, TreeRecipe& t) {
 }  // namespace
 
 ConductorType LookUpConductor(const std::string& name) {
-    // physical-defaults.md, "Conductors".
+    // docs/physical-defaults.md, "Conductors".
     // Mechanics (area, final modulus E, thermal expansion α):
     // acsr_240_40: DIN 48204 / EN 50182 243-AL1/39-ST1A, 282.5 mm², 77 GPa, 18.9e-6 /K
     //   (also Kiessling et al., Overhead Power Lines, Springer 2003, conductor tables);

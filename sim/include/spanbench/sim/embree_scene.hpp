@@ -70,7 +70,7 @@ struct CurveSamplingConfig {
 std::vector<double> SampleCatenary(const worlds::Catenary& curve, double s_begin, double s_end,
                                    const CurveSamplingConfig& config = {});
 
-/// Lambertian albedo near 905 nm per label (physical-defaults.md, reflectivity table).
+/// Lambertian albedo near 905 nm per label (docs/physical-defaults.md, reflectivity table).
 double AlbedoOf(worlds::Label label);
 
 /// What a ray hit, in world terms.

@@ -1,5 +1,5 @@
 // VLP-16 model configuration (configs/sensors/vlp16.yaml). Defaults are the datasheet / driver
-// figures of physical-defaults.md.
+// figures of docs/physical-defaults.md.
 #pragma once
 
 #include <yaml-cpp/yaml.h>

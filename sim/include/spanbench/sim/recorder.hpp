@@ -1,5 +1,5 @@
 // A simulated flight streamed frame by frame (SimulatedFlight), written to a directory when
-// asked (FlightWriter, DESIGN.md "Data on disk"); RecordFlight = both, for `spanbench fly`.
+// asked (FlightWriter, docs/design.md "Data on disk"); RecordFlight = both, for `spanbench fly`.
 #pragma once
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-// A recorded flight on disk (DESIGN.md "Data on disk"): the reader the localizer side and the
+// A recorded flight on disk (docs/design.md "Data on disk"): the reader the localizer side and the
 // renderer use, and the writers `spanbench fly` uses.
 #pragma once
 
