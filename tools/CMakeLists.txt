@@ -32,9 +32,8 @@ spanbench_configure_target(spanbench)
 
 # `cmake --install build [--prefix P]`: the CLI, and the configs and world presets it finds from
 # any folder in P/share/spanbench (tools/cli/main.cpp, SetDataRoots).
-include(GNUInstallDirs)
-set_target_properties(spanbench PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-install(TARGETS spanbench spanbench_localizer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# The localizer library installs itself into lib/ (localizer/CMakeLists.txt).
+set_target_properties(spanbench PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")
+install(TARGETS spanbench RUNTIME DESTINATION bin)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs DESTINATION share/spanbench)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/worlds/presets DESTINATION share/spanbench/worlds)
