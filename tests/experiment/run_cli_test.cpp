@@ -14,6 +14,9 @@ TEST(RunCli, TinyExperimentWritesAScoredReport) {
                         dir / "log.txt"),
               0)
         << Slurp(dir / "log.txt");
+    // The tiny flight stays in the tower zone: the span statistic is over no frame, printed "-".
+    EXPECT_NE(Slurp(dir / "log.txt").find("span       -)"), std::string::npos)
+        << Slurp(dir / "log.txt");
     const YAML::Node report = YAML::LoadFile((dir / "out/report.json").string());
     EXPECT_EQ(report["schema"].as<std::string>(), "spanbench.report/1");
     EXPECT_GT(report["sim"]["rays"].as<long long>(), 0);

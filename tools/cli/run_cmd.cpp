@@ -9,6 +9,7 @@
 #include "spanbench/common/atomic_file.hpp"
 #include "spanbench/loop/experiment.hpp"
 #include "spanbench/loop/report.hpp"
+#include "stat_text.hpp"
 
 namespace spanbench::cli {
 namespace {
@@ -66,11 +67,12 @@ int RunAndSummarize(const Args& args, const std::string& experiment, const std::
     for (const loop::RunResult& run : r.runs) {
         std::printf("%s (%.0f km/h):\n", run.point.name.c_str(), run.speed_kmh);
         for (const loop::MethodResult& m : run.methods) {
-            std::printf(
-                "  %-8s ATE mean %7.3f m (tower %6.3f, span %7.3f)  ARE mean %6.3f deg  "
-                "lost %d\n",
-                m.name.c_str(), m.score.ate_all.mean, m.score.ate_tower.mean, m.score.ate_span.mean,
-                m.score.are_all.mean, m.lost_frames);
+            const sim::Score& s = m.score;
+            std::printf("  %-8s ATE mean %7s m (tower %6s, span %7s)  ARE mean %6s deg  lost %d\n",
+                        m.name.c_str(), StatText(s.ate_all, s.ate_all.mean).c_str(),
+                        StatText(s.ate_tower, s.ate_tower.mean).c_str(),
+                        StatText(s.ate_span, s.ate_span.mean).c_str(),
+                        StatText(s.are_all, s.are_all.mean).c_str(), m.lost_frames);
         }
     }
     std::cout << "wrote " << out << "/report.json" << (options.shard_count ? " (partial)" : "")

@@ -10,6 +10,7 @@
 #include "spanbench/sim/scoring.hpp"
 #include "spanbench/worlds/generator.hpp"
 #include "spanbench/worlds/world_io.hpp"
+#include "stat_text.hpp"
 
 namespace spanbench::cli {
 namespace {
@@ -55,14 +56,22 @@ int RunScore(int argc, char** argv) {
             continue;
         }
         std::printf("%s: %zu frames (%d unmatched)\n", name.c_str(), s.frames.size(), s.unmatched);
-        std::printf("  ATE [m]   all mean %.3f rmse %.3f max %.3f | tower %.3f | span %.3f\n",
-                    s.ate_all.mean, s.ate_all.rmse, s.ate_all.max, s.ate_tower.mean,
-                    s.ate_span.mean);
-        std::printf("  ARE [deg] all mean %.3f rmse %.3f max %.3f | tower %.3f | span %.3f\n",
-                    s.are_all.mean, s.are_all.rmse, s.are_all.max, s.are_tower.mean,
-                    s.are_span.mean);
-        std::printf("  along-span [m] mean %.3f max %.3f; drift %.2f %% , %.3f deg/100 m\n",
-                    s.along_span.mean, s.along_span.max, s.trans_err_pct, s.rot_err_deg_per_100m);
+        std::printf("  ATE [m]   all mean %s rmse %s max %s | tower %s | span %s\n",
+                    StatText(s.ate_all, s.ate_all.mean).c_str(),
+                    StatText(s.ate_all, s.ate_all.rmse).c_str(),
+                    StatText(s.ate_all, s.ate_all.max).c_str(),
+                    StatText(s.ate_tower, s.ate_tower.mean).c_str(),
+                    StatText(s.ate_span, s.ate_span.mean).c_str());
+        std::printf("  ARE [deg] all mean %s rmse %s max %s | tower %s | span %s\n",
+                    StatText(s.are_all, s.are_all.mean).c_str(),
+                    StatText(s.are_all, s.are_all.rmse).c_str(),
+                    StatText(s.are_all, s.are_all.max).c_str(),
+                    StatText(s.are_tower, s.are_tower.mean).c_str(),
+                    StatText(s.are_span, s.are_span.mean).c_str());
+        std::printf("  along-span [m] mean %s max %s; drift %.2f %% , %.3f deg/100 m\n",
+                    StatText(s.along_span, s.along_span.mean).c_str(),
+                    StatText(s.along_span, s.along_span.max).c_str(), s.trans_err_pct,
+                    s.rot_err_deg_per_100m);
     }
     if (args.Has("json")) std::cout << json << "}\n";
     return 0;
