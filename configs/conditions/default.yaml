@@ -1,6 +1,6 @@
 # Realistic conditions for an ADIS16448 on a multirotor with an unsynchronised VLP-16, mapping
 # on a cool still morning and inspecting a loaded line in a light breeze. σ values are drawn
-# per flight seed (sim/README.md "Conditions"). Sources next to each value; where the figure
+# per flight seed (docs/sim-model.md "Conditions"). Sources next to each value; where the figure
 # is an assumption rather than a citation, the comment says so.
 name: default
 imu:
@@ -44,7 +44,7 @@ conductors:
   # EN 50341-1:2012 §4.4.1.2 / IEC 60826:2017 §7.2.3.1: drag factor 1.0 for stranded
   # conductors (gust response factor G_c = 1: mean wind).
   drag_coefficient: 1.0
-  # Slow sway about the blow-out in the gusts (sim/README.md "Conductor sway"): each wire a
+  # Slow sway about the blow-out in the gusts (docs/sim-model.md "Conditions"): each wire a
   # rigid pendulum about its chord, period 2π√(0.8·sag/g): ~6 s for 11 m of sag, within 2 % of
   # a shallow cable's first out-of-plane mode 2L/√(H/m) (Irvine, Cable Structures, MIT Press
   # 1981, ch. 2), driven by the uav block's Dryden gusts averaged over the span and damped by
@@ -73,7 +73,7 @@ inspection:
   vegetation_growth_months: 0
 returns:
   # How the echo's energy E (returns.hpp: Σ w·ρ·cosθ·(100 m/r)², detection threshold 0.1) acts
-  # on the range and intensity (sim/README.md "Returns and porous crowns").
+  # on the range and intensity (docs/sim-model.md "Returns and porous crowns").
   # Range precision of a pulsed ranger is 1/SNR-limited, SNR ∝ √E in the shot-noise limit:
   # σ_r = σ_0·√(E_ref/E), σ_0 the datasheet's 3 cm. Empirical σ_r ∝ I^-0.5 on laser scanners:
   # Wujanz et al., ISPRS J. Photogramm. 125 (2017); Schmitz et al., Sensors 19:1466 (2019).
@@ -111,7 +111,7 @@ vegetation_growth:
   # Assumed: the crown keeps the generator's shape (base radius 0.22 of the height).
   crown_radius_m_per_year: 0.13
 uav:
-  # How both flights are flown (sim/README.md "Flight control and wind"). The mean wind is the
+  # How both flights are flown (docs/sim-model.md "Flight control and wind"). The mean wind is the
   # flight's `wind_speed_mps` / `wind_from_deg` above: the same air that blows the conductors out.
   model: multirotor
   # A waypoint autopilot (PX4 missions, DJI Pilot 2 waypoint routes) flies straight legs between

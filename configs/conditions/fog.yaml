@@ -1,5 +1,5 @@
 # Fog on the inspection flight, everything else ideal (the mapping flight in clear air): only
-# the atmosphere's effects on the returns (sim/README.md "Rain and fog").
+# the atmosphere's effects on the returns (docs/sim-model.md "Sensor-side faults").
 name: fog
 inspection:
   # Visibility 400 m (fog: < 1 km, WMO). Extinction by Koschmieder σ = 3.912 / V = 0.0098 /m:

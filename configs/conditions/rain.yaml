@@ -1,5 +1,5 @@
 # Rain on the inspection flight, everything else ideal (the mapping flight dry): only the
-# atmosphere's effects on the returns (sim/README.md "Rain and fog").
+# atmosphere's effects on the returns (docs/sim-model.md "Sensor-side faults").
 name: rain
 inspection:
   # Heavy rain, 8 mm/h (AMS glossary: heavy > 7.6 mm/h). ITU-R P.1814-0 (2007) rain

@@ -1,8 +1,8 @@
 # The flight model alone: the multirotor of default.yaml's `uav:` (its defaults: PX4 gains,
 # rotor drag, Dryden gusts, straight legs between the tower offsets) in default.yaml's winds,
 # with the conductors at their reference temperature and an ideal IMU and clock. The winds
-# also blow the conductors out, as they must (one air for both). For "What the flight model
-# does to the closed loop" in sim/README.md.
+# also blow the conductors out, as they must (one air for both): the flight model's share of
+# the realistic conditions' effect on the closed loop.
 name: uav_wind
 uav:
   model: multirotor

@@ -5,7 +5,7 @@
 # x both map contents, under realistic conditions, the prior map from a survey-grade mapping
 # trajectory, no start hold (the filters estimate the IMU's turn-on biases in flight).
 # Two-span flights (towers 0-2). Spread it: spanbench run ... --shard 1/2 and --shard 2/2 side
-# by side, then spanbench merge (README); `spanbench world --sample 24 --seed 1` writes the
+# by side, then spanbench merge (docs/experiments.md); `spanbench world --sample 24 --seed 1` writes the
 # same recipes out for a look or a re-run of one cell.
 name: any_world
 conditions: configs/conditions/default.yaml

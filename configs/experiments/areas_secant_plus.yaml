@@ -1,5 +1,5 @@
 # The `paper` points of areas.yaml for secant_plus alone, five seeds: its along-span error
-# against the bound (README, "Both maps at 20 and 50 km/h"). 10 grid points.
+# against the bound. 10 grid points.
 name: areas_secant_plus
 conditions: configs/conditions/default.yaml   # realistic (ideal.yaml only as an ablation)
 mapping_flight: configs/flights/mapping_three_towers.yaml

@@ -7,7 +7,7 @@
 # = the mean of its rotation angle / length in deg per 100 m. The paper does not define its
 # "translation error percentage (%)" or "rotation error percentage (%)"; its Figs. 14-15 are
 # plots whose values the text does not give, only the levels quoted below.
-# 45 grid points: long; spread it with --shard K/N and spanbench merge (README).
+# 45 grid points: long; spread it with --shard K/N and spanbench merge (docs/experiments.md).
 name: paper_speeds
 conditions: configs/conditions/default.yaml   # realistic (ideal.yaml only as an ablation)
 mapping_flight: configs/flights/mapping_three_towers.yaml

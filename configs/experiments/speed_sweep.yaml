@@ -3,7 +3,7 @@
 # every method, five seeds per speed (each seed its own IMU noise, scans, dropouts and prior
 # map; the terrain is the world's). 25 grid points; report.json/report.md carry the mean and
 # 95 % interval per speed.
-# Long: spread it over cores or machines with --shard K/N and spanbench merge (README).
+# Long: spread it over cores or machines with --shard K/N and spanbench merge (docs/experiments.md).
 name: speed_sweep
 conditions: configs/conditions/default.yaml   # realistic (ideal.yaml only as an ablation)
 mapping_flight: configs/flights/mapping_three_towers.yaml
