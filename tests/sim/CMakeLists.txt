@@ -23,7 +23,7 @@ add_dependencies(sim_conditions_test spanbench)
 spanbench_add_test(sim_flight_control_test SOURCES turbulence_test.cpp conductor_sway_test.cpp
                    flight_control_test.cpp
                    flight_policy_test.cpp LIBS spanbench_sim)
-# Flights as ROS bags and KITTI folders (issue 13); the independent reader is python3-rosbag,
+# Flights as ROS bags and KITTI folders; the independent reader is python3-rosbag,
 # found here (Debian's /usr/bin/python3 has it; a pyenv python on PATH usually does not).
 find_package(RosbagStorage REQUIRED)
 set(SPANBENCH_ROSBAG_PYTHON "")

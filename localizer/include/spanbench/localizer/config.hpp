@@ -183,7 +183,7 @@ struct NdtParams {
     double step_size_m = 0.1;   ///< More-Thuente maximum step
     double epsilon = 1e-4;      ///< transformation epsilon (0.01 stops PCL 1.13 after one step)
     /// The frame's work bound: 10 steps of <= step_size_m reach 1 m, far beyond the IMU
-    /// prediction's error over 0.1 s; more only walk a bad start further off (issue 9 item 4).
+    /// prediction's error over 0.1 s; more only walk a bad start further off.
     int max_iterations = 10;
 };
 
