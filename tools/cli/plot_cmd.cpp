@@ -27,7 +27,8 @@ const char* kHelp =
        spanbench plot --csv FILE --x COLUMN --y COLUMN[,COLUMN...] --out series.png
   error curves: translation and rotation error against distance along the flight, one curve
   per estimate (estimate_<method>.tum names it), tower zones shaded when the world is known
-  (--world, or the flight's own world).
+  (--world, or the flight's own world). Every frame of an estimate is drawn, a start hold's
+  too, as in a run's errors.png (the run's report leaves the hold out of its scores).
   --flight DIR          flight recording (its groundtruth.tum and world)
   --groundtruth FILE    ground truth as TUM instead of a flight
   --estimate FILE.tum   repeatable
