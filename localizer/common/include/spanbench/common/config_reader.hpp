@@ -53,9 +53,8 @@ class Reader {
         if (!node_.IsMap()) Fail("", "expected a mapping");
     }
 
-    /// Reads `given`: a regular file holding one YAML mapping (an empty document is refused:
-    /// no loader reads "all defaults" from an empty file), within the limits of CheckBounds.
-    /// Shipped data (`configs/...`, `worlds/...`) is found from any folder (DataPath).
+    /// Reads `given` (shipped data found from any folder: DataPath): a regular file holding one
+    /// YAML mapping (an empty one is refused, not read as all defaults), within CheckBounds.
     static Reader FromFile(const std::string& given) {
         const std::string file = DataPath(given);
         std::string text;
