@@ -1,5 +1,6 @@
 // Bounded decoding of serialized ROS messages (see rosbag_decode.hpp): a walk over the bytes
-// that checks every length before ROS's own deserializer allocates anything.
+// that checks every length before ROS's own deserializer allocates anything. Also the bag
+// epoch's text (rosbag.hpp), which the CLI and the meta text share.
 #include "rosbag_decode.hpp"
 
 #include <ros/serialization.h>
@@ -12,6 +13,36 @@
 #include "spanbench/common/config_reader.hpp"
 #include "spanbench/common/data_error.hpp"
 #include "spanbench/sim/recording.hpp"
+#include "spanbench/sim/rosbag.hpp"
+
+namespace spanbench::sim {
+
+std::optional<std::int64_t> ParseBagEpoch(const std::string& seconds) {
+    const std::size_t dot = seconds.find('.');
+    const std::string whole = seconds.substr(0, dot);
+    const std::string frac = dot == std::string::npos ? "" : seconds.substr(dot + 1);
+    auto digits = [](const std::string& s) {
+        return s.find_first_not_of("0123456789") == std::string::npos;
+    };
+    if (whole.empty() || whole.size() > 10 || !digits(whole) || frac.size() > 9 || !digits(frac) ||
+        (dot != std::string::npos && frac.empty())) {
+        return std::nullopt;
+    }
+    const std::int64_t s = std::stoll(whole);
+    if (s >= (std::int64_t(1) << 32)) return std::nullopt;
+    return s * rosbag_io::kNsPerS +
+           (frac.empty() ? 0 : std::stoll(frac + std::string(9 - frac.size(), '0')));
+}
+
+std::string FormatBagEpoch(std::int64_t epoch_ns) {
+    char text[48];
+    std::snprintf(text, sizeof(text), "%lld.%09lld",
+                  static_cast<long long>(epoch_ns / rosbag_io::kNsPerS),
+                  static_cast<long long>(epoch_ns % rosbag_io::kNsPerS));
+    return text;
+}
+
+}  // namespace spanbench::sim
 
 namespace spanbench::sim::rosbag_io {
 namespace {
@@ -136,9 +167,9 @@ void Decode(const std::uint8_t* d, std::size_t n, const std::string& where, std_
     Deserialize(d, n, where, WalkString, out);
 }
 
-ImuRecord ImuSample(const sensor_msgs::Imu& imu, const std::string& where) {
+ImuRecord ImuSample(const sensor_msgs::Imu& imu, const std::string& where, std::int64_t epoch_ns) {
     ImuRecord r;
-    r.t = FromRosTime(imu.header.stamp);
+    r.t = FromRosTime(imu.header.stamp, epoch_ns);
     const auto& w = imu.angular_velocity;
     const auto& a = imu.linear_acceleration;
     r.gyro = Eigen::Vector3d(w.x, w.y, w.z);
@@ -160,10 +191,18 @@ io::StampedPose PoseSample(double t, const geometry_msgs::Pose& p, const std::st
     return *pose;
 }
 
-FlightRecord MetaSetup(const std::string& text, const std::string& where) {
+FlightRecord MetaSetup(const std::string& text, const std::string& where, std::int64_t* epoch_ns) {
     FlightRecord setup;
     try {
-        ReadFlightSetup(config::Reader::FromString(text, where).node(), where, setup);
+        config::Reader meta = config::Reader::FromString(text, where);
+        ReadFlightSetup(meta.node(), where, setup);
+        std::string epoch;
+        *epoch_ns = 0;  // an export that recorded none: stamps were the flight's times
+        if (meta.Optional(kEpochKey, &epoch)) {
+            const std::optional<std::int64_t> ns = ParseBagEpoch(epoch);
+            if (!ns) meta.Fail(kEpochKey, "'" + epoch + "' is no epoch (decimal s in [0, 2^32))");
+            *epoch_ns = *ns;
+        }
     } catch (const YAML::Exception& e) {
         throw io::DataError(where, 0, e.what());
     }

@@ -37,9 +37,10 @@ void Decode(const std::uint8_t* data, std::size_t size, const std::string& where
 void Decode(const std::uint8_t* data, std::size_t size, const std::string& where,
             std_msgs::String* out);
 
-/// An IMU message as a sample; throws io::DataError naming `where` unless its rates and
-/// accelerations are finite.
-ImuRecord ImuSample(const sensor_msgs::Imu& imu, const std::string& where);
+/// An IMU message as a sample, its time the stamp less `epoch_ns`; throws io::DataError naming
+/// `where` unless its rates and accelerations are finite.
+ImuRecord ImuSample(const sensor_msgs::Imu& imu, const std::string& where,
+                    std::int64_t epoch_ns = 0);
 
 /// A pose at time `t`, built as io::ParseTumLine builds it from its TUM text (so a spanbench
 /// export, whose numbers are that text's, reads back bit for bit); throws io::DataError naming
@@ -47,8 +48,9 @@ ImuRecord ImuSample(const sensor_msgs::Imu& imu, const std::string& where);
 io::StampedPose PoseSample(double t, const geometry_msgs::Pose& p, const std::string& where);
 
 /// The flight's setup (scan period, mounts, world) from a spanbench export's /spanbench/meta
-/// text (its meta.yaml); throws config::ConfigError or io::DataError naming `where`.
-FlightRecord MetaSetup(const std::string& text, const std::string& where);
+/// text (its meta.yaml), and in `*epoch_ns` its bag_epoch_s (0 when absent: an export whose
+/// stamps were the flight's times); throws config::ConfigError or io::DataError naming `where`.
+FlightRecord MetaSetup(const std::string& text, const std::string& where, std::int64_t* epoch_ns);
 
 /// Throws io::DataError naming `file` and `scan` ("topic '/x': scan N") unless every point's
 /// time is finite and within 1.5 scan periods of the scan's stamp (a driver's stamps read with

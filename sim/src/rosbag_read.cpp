@@ -92,6 +92,7 @@ struct BagReader::Impl {
     std::vector<rosbag::MessageInstance> scans;  // header-stamp order
     std::vector<CloudLayout> layouts;
     std::string lidar_frame;
+    std::int64_t epoch_ns = 0;  // what the stamps count from (a spanbench export's meta)
     int next = 0;
 
     std::string Where(const std::string& topic, std::size_t message) const {
@@ -107,7 +108,8 @@ struct BagReader::Impl {
     void ReadImu();
     std::vector<io::StampedPose> ReadGroundTruth(const StaticTree& tree);
     StaticTree ReadStatic();
-    void ReadSetup(const StaticTree& tree);
+    bool ReadMeta();
+    void ReadForeignSetup(const StaticTree& tree);
 };
 
 void BagReader::Impl::Open() {
@@ -151,7 +153,7 @@ void BagReader::Impl::ReadScans() {
         if (!cloud) Fail("topic '" + topics.lidar + "' holds a message that is no PointCloud2");
         layouts.push_back(ResolveLayout(*cloud, Where(topics.lidar, found.size())));
         if (found.empty()) lidar_frame = cloud->header.frame_id;
-        order.emplace_back(FromRosTime(cloud->header.stamp), found.size());
+        order.emplace_back(FromRosTime(cloud->header.stamp, epoch_ns), found.size());
         found.push_back(m);
     }
     if (found.empty()) Fail("topic '" + topics.lidar + "' has no messages");
@@ -177,7 +179,7 @@ void BagReader::Impl::ReadImu() {
     for (const rosbag::MessageInstance& m : view) {
         const auto imu = Instantiate<sensor_msgs::Imu>(m, Where(topics.imu, n));
         if (!imu) Fail("topic '" + topics.imu + "' holds a message that is no sensor_msgs/Imu");
-        record.imu.push_back(ImuSample(*imu, Where(topics.imu, n)));
+        record.imu.push_back(ImuSample(*imu, Where(topics.imu, n), epoch_ns));
         ++n;
     }
     if (record.imu.empty()) Fail("topic '" + topics.imu + "' has no messages");
@@ -209,9 +211,10 @@ std::vector<io::StampedPose> BagReader::Impl::ReadGroundTruth(const StaticTree& 
         const std::string where = Where(topics.ground_truth, poses.size());
         if (const auto odom = Instantiate<nav_msgs::Odometry>(m, where)) {
             child = odom->child_frame_id;
-            poses.push_back(PoseSample(FromRosTime(odom->header.stamp), odom->pose.pose, where));
+            poses.push_back(
+                PoseSample(FromRosTime(odom->header.stamp, epoch_ns), odom->pose.pose, where));
         } else if (const auto ps = Instantiate<geometry_msgs::PoseStamped>(m, where)) {
-            poses.push_back(PoseSample(FromRosTime(ps->header.stamp), ps->pose, where));
+            poses.push_back(PoseSample(FromRosTime(ps->header.stamp, epoch_ns), ps->pose, where));
         } else {
             throw io::DataError(where, 0, "pose: not a nav_msgs/Odometry or PoseStamped");
         }
@@ -231,20 +234,25 @@ std::vector<io::StampedPose> BagReader::Impl::ReadGroundTruth(const StaticTree& 
     return poses;
 }
 
-void BagReader::Impl::ReadSetup(const StaticTree& tree) {
+// A spanbench export: the set-up and the epoch its stamps count from.
+bool BagReader::Impl::ReadMeta() {
     rosbag::View view(bag, rosbag::TopicQuery(kMetaTopic));
     for (const rosbag::MessageInstance& m : view) {
         const std::string where = path + ":" + kMetaTopic;
         const auto text = Instantiate<std_msgs::String>(m, where);
         if (!text) continue;
-        const FlightRecord setup = MetaSetup(text->data, where);
+        const FlightRecord setup = MetaSetup(text->data, where, &epoch_ns);
         record.scan_period_s = setup.scan_period_s;
         record.T_body_lidar = setup.T_body_lidar;
         record.T_body_imu = setup.T_body_imu;
         record.world_dir = setup.world_dir;
-        return;
+        return true;
     }
-    // Anyone's bag: the body is the lidar, the IMU where /tf_static puts it.
+    return false;
+}
+
+// Anyone's bag: the body is the lidar, the IMU where /tf_static puts it.
+void BagReader::Impl::ReadForeignSetup(const StaticTree& tree) {
     std::string imu_frame;
     for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(topics.imu))) {
         if (const auto imu = Instantiate<sensor_msgs::Imu>(m, Where(topics.imu, 0))) {
@@ -282,10 +290,11 @@ BagReader::BagReader(const std::string& bag_path, const BagTopics& topics)
         d.RequireTopic(types, topics.imu, {"sensor_msgs/Imu"});
         d.RequireTopic(types, topics.ground_truth,
                        {"nav_msgs/Odometry", "geometry_msgs/PoseStamped"});
+        const bool spanbench_export = d.ReadMeta();
         d.ReadScans();
         d.ReadImu();
         const StaticTree tree = d.ReadStatic();
-        d.ReadSetup(tree);
+        if (!spanbench_export) d.ReadForeignSetup(tree);
         d.record.trajectory = d.ReadGroundTruth(tree);
     } catch (const rosbag::BagException& e) {
         d.Fail(std::string("not a readable ROS 1 bag, truncated or corrupt (") + e.what() + ")");
@@ -321,8 +330,9 @@ RecordedFrame BagReader::Next() {
         const auto cloud =
             Instantiate<sensor_msgs::PointCloud2>(d.scans[d.next], d.path + ": " + scan);
         if (!cloud) d.Fail(scan + " is no PointCloud2");
-        f.points =
-            rosbag_io::ToScanPoints(*cloud, d.layouts[d.next], f.t_start, d.path + ": " + scan);
+        // Absolute point times count from the stamp itself, not from the epoch.
+        f.points = rosbag_io::ToScanPoints(*cloud, d.layouts[d.next],
+                                           FromRosTime(cloud->header.stamp), d.path + ": " + scan);
         CheckPointTimes(f.points, d.record.scan_period_s, d.path, scan);
     } catch (const rosbag::BagException& e) {
         d.Fail(std::string("not a readable ROS 1 bag, truncated or corrupt (") + e.what() + ")");

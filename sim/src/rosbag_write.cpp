@@ -16,6 +16,8 @@
 
 #include "rosbag_names.hpp"
 #include "spanbench/common/atomic_file.hpp"
+#include "spanbench/common/config_reader.hpp"
+#include "spanbench/sim/imu.hpp"
 #include "spanbench/sim/rosbag.hpp"
 
 namespace spanbench::sim {
@@ -138,13 +140,32 @@ nav_msgs::Odometry ToOdometry(const std::vector<std::array<double, 8>>& rows,
     return o;
 }
 
-sensor_msgs::Imu ToImu(const ImuRecord& r, const ros::Time& stamp, std::uint32_t seq) {
+// The per-sample variance of the IMU's white noise, as the simulator draws it: σ = v·N·√rate
+// (N the noise density, v the vibration multiplier), so σ² = (v·N)²·rate; per axis, the axes
+// independent. The bias random walk and a device's errors (conditions) are not white: not in it.
+struct ImuVariance {
+    double gyro = 0.0;   ///< [(rad/s)²]
+    double accel = 0.0;  ///< [(m/s²)²]
+};
+
+ImuVariance WhiteNoiseVariance(const ImuConfig& c) {
+    const double g = c.vibration_multiplier * c.gyroscope_noise_density;
+    const double a = c.vibration_multiplier * c.accelerometer_noise_density;
+    return {g * g * c.rate_hz, a * a * c.rate_hz};
+}
+
+sensor_msgs::Imu ToImu(const ImuRecord& r, const ImuVariance& var, const ros::Time& stamp,
+                       std::uint32_t seq) {
     sensor_msgs::Imu m;
     m.header.stamp = stamp;
     m.header.seq = seq;
     m.header.frame_id = kImuFrame;
     m.orientation.w = 1.0;
     m.orientation_covariance[0] = -1.0;  // REP 145: no orientation estimate
+    for (int i = 0; i < 3; ++i) {
+        m.angular_velocity_covariance[4 * i] = var.gyro;
+        m.linear_acceleration_covariance[4 * i] = var.accel;
+    }
     m.angular_velocity.x = r.gyro.x();
     m.angular_velocity.y = r.gyro.y();
     m.angular_velocity.z = r.gyro.z();
@@ -157,7 +178,7 @@ sensor_msgs::Imu ToImu(const ImuRecord& r, const ros::Time& stamp, std::uint32_t
 // The bag's receipt time: the stamp, but rosbag refuses times below ros::TIME_MIN (1 ns).
 ros::Time BagTime(const ros::Time& t) { return t < ros::TIME_MIN ? ros::TIME_MIN : t; }
 
-void WriteAll(rosbag::Bag& bag, const FlightReader& flight) {
+void WriteAll(rosbag::Bag& bag, const FlightReader& flight, const BagExportOptions& options) {
     namespace fs = std::filesystem;
     const FlightRecord& rec = flight.record();
     const std::string gt_path = (fs::path(flight.dir()) / "groundtruth.tum").string();
@@ -166,10 +187,22 @@ void WriteAll(rosbag::Bag& bag, const FlightReader& flight) {
         throw io::DataError(gt_path, 0, "pose count changed while exporting");
     }
     const std::string imu_path = (fs::path(flight.dir()) / "imu.csv").string();
-    const ros::Time t0 = ToRosTime(std::min(rec.groundtruth.front().t, rec.imu.front().t), gt_path);
+    const std::int64_t epoch = options.epoch_ns;
+    const ros::Time t0 =
+        ToRosTime(std::min(rec.groundtruth.front().t, rec.imu.front().t), epoch, gt_path);
 
+    // The meta text: meta.yaml, then the epoch the reader subtracts from every stamp.
+    const std::string meta_path = (fs::path(flight.dir()) / "meta.yaml").string();
     std_msgs::String meta;
-    meta.data = io::ReadFileBytes((fs::path(flight.dir()) / "meta.yaml").string(), 1 << 24);
+    meta.data = io::ReadFileBytes(meta_path, 1 << 24);
+    config::Reader meta_yaml = config::Reader::FromString(meta.data, meta_path);
+    if (meta_yaml.Has(kEpochKey)) {
+        meta_yaml.Fail(kEpochKey, "a flight's meta.yaml has no bag epoch (an export adds it)");
+    }
+    config::Reader imu_yaml = meta_yaml.Child("imu");
+    const ImuVariance var = WhiteNoiseVariance(LoadImuConfig(imu_yaml));
+    if (!meta.data.empty() && meta.data.back() != '\n') meta.data += '\n';
+    meta.data += std::string(kEpochKey) + ": " + FormatBagEpoch(epoch) + "\n";
     bag.write(kMetaTopic, BagTime(t0), meta);
     // Latched as tf2's static broadcaster publishes it (rosbag play re-latches it); a given
     // connection header replaces rosbag's own, so it carries the type fields too.
@@ -190,19 +223,21 @@ void WriteAll(rosbag::Bag& bag, const FlightReader& flight) {
     std::size_t i = 0;  // next IMU sample
     auto imu_until = [&](double t_end) {
         for (; i < rec.imu.size() && rec.imu[i].t < t_end; ++i) {
-            const ros::Time s = ToRosTime(rec.imu[i].t, imu_path);
-            bag.write("/imu", BagTime(s), ToImu(rec.imu[i], s, static_cast<std::uint32_t>(i)));
+            const ros::Time s = ToRosTime(rec.imu[i].t, epoch, imu_path);
+            bag.write("/imu", BagTime(s), ToImu(rec.imu[i], var, s, static_cast<std::uint32_t>(i)));
         }
     };
     for (int k = 0; k < rec.frames; ++k) {
         const double t = rec.groundtruth[k].t;
         imu_until(t);
-        const ros::Time s = ToRosTime(t, gt_path);
+        const ros::Time s = ToRosTime(t, epoch, gt_path);
         bag.write("/ground_truth", BagTime(s), ToOdometry(rows, rec.groundtruth, k, s));
-        tf2_msgs::TFMessage tf;
-        tf.transforms.push_back(
-            Stamped(s, kMapFrame, kBodyFrame, rec.groundtruth[k].T * T_lidar_body));
-        bag.write(kTfTopic, BagTime(s), tf);
+        if (options.tf) {
+            tf2_msgs::TFMessage tf;
+            tf.transforms.push_back(
+                Stamped(s, kMapFrame, kBodyFrame, rec.groundtruth[k].T * T_lidar_body));
+            bag.write(kTfTopic, BagTime(s), tf);
+        }
         bag.write("/velodyne_points", BagTime(s), ToCloud(flight.Frame(k), s));
     }
     imu_until(1e300);
@@ -210,14 +245,15 @@ void WriteAll(rosbag::Bag& bag, const FlightReader& flight) {
 
 }  // namespace
 
-void ExportRosbag(const FlightReader& flight, const std::string& bag_path) {
+void ExportRosbag(const FlightReader& flight, const std::string& bag_path,
+                  const BagExportOptions& options) {
     namespace fs = std::filesystem;
     std::error_code ec;
     const std::string tmp = io::FileStage(bag_path);
     try {
         rosbag::Bag bag;
         bag.open(tmp, rosbag::bagmode::Write);
-        WriteAll(bag, flight);
+        WriteAll(bag, flight, options);
         bag.close();
     } catch (const rosbag::BagException& e) {
         fs::remove(tmp, ec);

@@ -63,9 +63,15 @@ void Read(int type, const std::uint8_t* data, std::size_t size) {
         case 4:
             Message<tf2_msgs::TFMessage>(data, size);
             break;
-        default:
-            MetaSetup(Message<std_msgs::String>(data, size).data, "fuzz.bag:/spanbench/meta");
+        default: {
+            std::int64_t epoch_ns = -1;
+            MetaSetup(Message<std_msgs::String>(data, size).data, "fuzz.bag:/spanbench/meta",
+                      &epoch_ns);
+            if (epoch_ns < 0 || epoch_ns >= kStampEndNs) {
+                spanbench::fuzz::Finding("an epoch outside a ROS stamp's range accepted");
+            }
             break;
+        }
     }
 }
 

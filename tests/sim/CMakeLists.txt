@@ -39,6 +39,7 @@ if(NOT SPANBENCH_ROSBAG_PYTHON)
                   "the export with it will skip")
 endif()
 spanbench_add_test(sim_rosbag_test SOURCES rosbag_test.cpp bag_formats_test.cpp bag_decode_test.cpp
+                   bag_export_test.cpp
                    LIBS spanbench_rosbag spanbench_rosbag_messages spanbench_loop
                         RosbagStorage::RosbagStorage)
 target_compile_definitions(sim_rosbag_test PRIVATE

@@ -1,14 +1,19 @@
 #!/usr/bin/python3
 """An exported flight read by python3-rosbag, the ROS reference reader: topics, types, counts,
-the Velodyne driver's point fields and the flight's own stamps against the recording's files.
-usage: read_bag.py FLIGHT.bag FLIGHT_DIR; prints "ok: N scans, M IMU samples" or fails."""
+the Velodyne driver's point fields, stamps = epoch + the recording's times (exact, in integer
+nanoseconds), none of them 0, and the IMU covariances from meta.yaml's noise densities.
+usage: read_bag.py FLIGHT.bag FLIGHT_DIR [EPOCH_SECONDS [no-tf]] (the epoch as given to
+`spanbench export --epoch`, default 1700000000); prints "ok: N scans, M IMU samples" or fails."""
 import os
 import struct
 import sys
 
 import rosbag
+import yaml
 
 bag_path, flight = sys.argv[1], sys.argv[2]
+epoch_text = sys.argv[3] if len(sys.argv) > 3 else "1700000000"
+with_tf = not (len(sys.argv) > 4 and sys.argv[4] == "no-tf")
 
 
 def check(cond, what):
@@ -22,8 +27,21 @@ def rows(path, sep=None, skip=0):
     return [l.split(sep) for l in lines]
 
 
+def ns(text):
+    """Decimal seconds as integer nanoseconds, exactly."""
+    sign = -1 if text.startswith("-") else 1
+    whole, _, frac = text.lstrip("-").partition(".")
+    return sign * (int(whole) * 10**9 + int((frac + "000000000")[:9]))
+
+
+epoch = ns(epoch_text)
+
+
 def stamp(s):
-    return "%d.%09d" % (s.secs, s.nsecs)
+    """A stamp as the flight time it stands for, "%.9f" text."""
+    t = s.secs * 10**9 + s.nsecs - epoch
+    return "%s%d.%09d" % ("-" if t < 0 else "", abs(t) // 10**9, abs(t) % 10**9)
+
 
 
 gt = rows(os.path.join(flight, "groundtruth.tum"))
@@ -36,6 +54,8 @@ want = {"/velodyne_points": ("sensor_msgs/PointCloud2", len(gt)),
         "/tf": ("tf2_msgs/TFMessage", len(gt)),
         "/tf_static": ("tf2_msgs/TFMessage", 1),
         "/spanbench/meta": ("std_msgs/String", 1)}
+if not with_tf:
+    del want["/tf"]
 check(sorted(info) == sorted(want), "topics %s" % sorted(info))
 for topic, (kind, count) in want.items():
     check(info[topic].msg_type == kind, "%s is %s" % (topic, info[topic].msg_type))
@@ -82,4 +102,33 @@ for _, m, _ in bag.read_messages(topics=["/tf"]):
 for _, m, _ in bag.read_messages(topics=["/tf_static"]):
     check(sorted((t.header.frame_id, t.child_frame_id) for t in m.transforms)
           == [("base_link", "imu"), ("base_link", "velodyne")], "/tf_static frames")
+
+# /spanbench/meta: meta.yaml byte for byte, then the epoch.
+with open(os.path.join(flight, "meta.yaml")) as f:
+    meta_yaml = f.read()
+for _, m, _ in bag.read_messages(topics=["/spanbench/meta"]):
+    head, _, last = m.data.rstrip("\n").rpartition("\n")
+    check(head + "\n" == meta_yaml, "/spanbench/meta is not meta.yaml and one line")
+    key, _, value = last.partition(": ")
+    check(key == "bag_epoch_s" and ns(value) == epoch, "/spanbench/meta's last line %r" % last)
+
+# The white noise's per-sample variance on the diagonals: (vibration x density)^2 x rate.
+cfg = yaml.safe_load(meta_yaml)["imu"]
+v, rate = cfg["vibration_multiplier"], cfg["rate_hz"]
+g, a = v * cfg["gyroscope_noise_density"], v * cfg["accelerometer_noise_density"]
+var_g, var_a = g * g * rate, a * a * rate
+for i, (_, m, _) in enumerate(bag.read_messages(topics=["/imu"])):
+    check(tuple(m.angular_velocity_covariance) == (var_g, 0, 0, 0, var_g, 0, 0, 0, var_g)
+          and tuple(m.linear_acceleration_covariance) == (var_a, 0, 0, 0, var_a, 0, 0, 0, var_a),
+          "IMU %d covariances %s %s, expected %r %r" % (i, m.angular_velocity_covariance,
+                                                       m.linear_acceleration_covariance,
+                                                       var_g, var_a))
+
+# No stamp of 0 (ROS 1 tf reads it as "latest"): neither a record's time nor a header's.
+if epoch > 0:
+    for topic, m, t in bag.read_messages():
+        check(t.to_nsec() > 0, "%s: a record at time 0" % topic)
+        headers = [m.header] if hasattr(m, "header") else [
+            x.header for x in getattr(m, "transforms", [])]
+        check(all(h.stamp.to_nsec() > 0 for h in headers), "%s: a stamp of 0" % topic)
 print("ok: %d scans, %d IMU samples" % (k, len(imu)))

@@ -99,12 +99,15 @@ TEST_F(BagRoundTrip, LocalizeCommandGivesByteIdenticalTum) {
     }
 }
 
-// A bag as others record it: no /spanbench/meta, so the extrinsic comes from /tf_static and the
-// scan period from the stamps; the estimates agree with the folder's to rounding. Its ground
-// truth of the body (/tf's map -> base_link as Odometry) is moved to the lidar by /tf_static.
+// A bag as others record it: no /spanbench/meta, so the times are the stamps (exported with
+// epoch 0 here, so they are the flight's), the extrinsic comes from /tf_static and the scan
+// period from the stamps; the estimates agree with the folder's to rounding. Its ground truth of
+// the body (/tf's map -> base_link as Odometry) is moved to the lidar by /tf_static.
 TEST_F(BagRoundTrip, ForeignBagTakesTheExtrinsicFromTfStatic) {
+    Must("export --flight " + Shared("flight") + " --format rosbag --epoch 0 --out " +
+         Path("epoch0.bag"));
     {
-        rosbag::Bag in(Shared("flight.bag"));
+        rosbag::Bag in(Path("epoch0.bag"));
         rosbag::Bag out(Path("foreign.bag"), rosbag::bagmode::Write);
         for (const rosbag::MessageInstance& m : rosbag::View(in)) {
             if (m.getTopic() != "/spanbench/meta") out.write(m.getTopic(), m.getTime(), m);

@@ -13,16 +13,24 @@
 namespace spanbench::cli {
 
 int RunExport(int argc, char** argv) {
-    const Args args(argc, argv, {"flight", "format", "out"}, {"force"});
+    const Args args(argc, argv, {"flight", "format", "out", "epoch"}, {"force", "no-tf"});
     if (args.help()) {
         std::cout
             << "usage: spanbench export --flight DIR --format rosbag|kitti --out PATH [--force]\n"
+               "                        [--epoch SECONDS] [--no-tf]\n"
                "rosbag: a ROS 1 bag with /velodyne_points (sensor_msgs/PointCloud2, the Velodyne\n"
                "  driver's x y z intensity ring time, frame velodyne), /imu (sensor_msgs/Imu,\n"
-               "  every sample, frame imu), /ground_truth (nav_msgs/Odometry map -> velodyne),\n"
+               "  every sample, frame imu, the white noise's variance from meta.yaml's imu on\n"
+               "  the covariance diagonals), /ground_truth (nav_msgs/Odometry map -> velodyne),\n"
                "  /tf (map -> base_link), /tf_static (base_link -> velodyne, imu) and\n"
-               "  /spanbench/meta (meta.yaml); the flight's stamps. `spanbench localize --bag`\n"
-               "  reads it back.\n"
+               "  /spanbench/meta (meta.yaml and the epoch). `spanbench localize --bag` reads it\n"
+               "  back, the flight's times bit for bit.\n"
+               "  --epoch SECONDS  stamps are SECONDS + the flight's time, exact to the ns\n"
+               "                   (default 1700000000, 2023-11-14 22:13:20 UTC; up to 9\n"
+               "                   decimals; 0 gives the flight's own times, a first stamp of 0,\n"
+               "                   which ROS 1 tf reads as \"latest\")\n"
+               "  --no-tf          no /tf: for a localizer that publishes its own map -> body\n"
+               "                   (the truth stays on /ground_truth, /tf_static stays)\n"
                "kitti: PATH/velodyne/%06d.bin (float32 x y z reflectance), poses.txt (3x4, camera\n"
                "  0 in the first scan's frame), times.txt, calib.txt (P0-P3, Tr), as the KITTI\n"
                "  odometry devkit reads them.\n"
@@ -33,12 +41,28 @@ int RunExport(int argc, char** argv) {
     if (format != "rosbag" && format != "kitti") {
         throw UsageError("--format '" + format + "': expected rosbag or kitti");
     }
+    if (format != "rosbag") {
+        for (const char* o : {"epoch", "no-tf"}) {
+            if (args.Has(o)) throw UsageError(std::string("--") + o + " needs --format rosbag");
+        }
+    }
+    sim::BagExportOptions bag;
+    if (args.Has("epoch")) {
+        const std::optional<std::int64_t> epoch = sim::ParseBagEpoch(args.Require("epoch"));
+        if (!epoch) {
+            throw UsageError("--epoch '" + args.Require("epoch") +
+                             "': expected seconds since 1970 in [0, 4294967296), up to 9 "
+                             "decimals");
+        }
+        bag.epoch_ns = *epoch;
+    }
+    bag.tf = !args.Has("no-tf");
     const std::string out = args.Require("out");
     RefuseOutputOverInputs(args, "out", {"flight"});
     ClaimOutput(args, "out", format == "rosbag" ? kBagOutput : kKittiOutput);
     const std::unique_ptr<sim::FlightReader> flight = OpenRecordedFlight(args.Require("flight"));
     if (format == "rosbag") {
-        sim::ExportRosbag(*flight, out);
+        sim::ExportRosbag(*flight, out, bag);
     } else {
         sim::ExportKitti(*flight, out);
     }
