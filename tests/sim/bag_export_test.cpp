@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <sstream>
 
 #include "bag_fixture.hpp"
 #include "spanbench/sim/recording.hpp"
@@ -174,6 +175,31 @@ TEST_F(BagExport, BadEpochOrRosbagOptionsElsewhereAreExit2) {
                              {"--no-tf", "--format rosbag"});
     bad_input::ExpectRefused(Cli("export --format kitti --epoch 5" + to + Path("kitti")),
                              {"--epoch", "--format rosbag"});
+}
+
+// A pipeline's estimate of the bag is stamped from the bag's epoch: the ground truth so stamped
+// scores every frame, and perfectly, with score --epoch, and no frame without.
+TEST_F(BagExport, ScoreEpochSubtractsTheBagsEpochFromAnEstimate) {
+    const sim::FlightReader flight(Shared("flight"));
+    std::istringstream in(Read(fs::path(Shared("flight")) / "groundtruth.tum"));
+    std::string tum;
+    for (std::string line; std::getline(in, line);) {
+        if (line.empty() || line[0] == '#') continue;
+        const std::size_t dot = line.find('.');
+        tum +=
+            std::to_string(1700000000 + std::stoll(line.substr(0, dot))) + line.substr(dot) + "\n";
+    }
+    bad_input::Write(Path("ros.tum"), tum);
+    const std::string common = "score --world " + flight.world_dir() + " --flight " +
+                               Shared("flight") + " --estimate " + Path("ros.tum");
+    const CliRun on = Cli(common + " --epoch 1700000000");
+    ASSERT_EQ(on.code, 0) << on.output;
+    EXPECT_NE(on.output.find("ros: 20 frames (0 unmatched)"), std::string::npos) << on.output;
+    EXPECT_NE(on.output.find("ATE [m]   all mean 0.000 rmse 0.000 max 0.000"), std::string::npos)
+        << on.output;
+    const CliRun off = Cli(common);
+    EXPECT_NE(off.output.find("ros: 0 frames (20 unmatched)"), std::string::npos) << off.output;
+    bad_input::ExpectRefused(Cli(common + " --epoch soon"), {"--epoch", "soon"});
 }
 
 }  // namespace

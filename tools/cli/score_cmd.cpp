@@ -1,4 +1,5 @@
-// spanbench score --world W (--flight F | --groundtruth GT.tum) --estimate E.tum [...] [--json]
+// spanbench score --world W (--flight F | --groundtruth GT.tum) --estimate E.tum [...]
+// [--epoch S] [--json]
 #include <filesystem>
 #include <iostream>
 
@@ -7,6 +8,7 @@
 #include "flight_input.hpp"
 #include "spanbench/loop/experiment.hpp"
 #include "spanbench/loop/json.hpp"
+#include "spanbench/sim/rosbag.hpp"
 #include "spanbench/sim/scoring.hpp"
 #include "spanbench/worlds/generator.hpp"
 #include "spanbench/worlds/world_io.hpp"
@@ -21,15 +23,18 @@ std::vector<io::StampedPose> ReadTrajectory(const std::string& path) { return io
 }  // namespace
 
 int RunScore(int argc, char** argv) {
-    const Args args(argc, argv, {"world", "flight", "groundtruth", "estimate*"}, {"json"});
+    const Args args(argc, argv, {"world", "flight", "groundtruth", "estimate*", "epoch"}, {"json"});
     if (args.help()) {
         std::cout << "usage: spanbench score --world DIR (--flight DIR | --groundtruth FILE.tum) "
-                     "--estimate FILE.tum [--estimate ...] [--json]\n"
+                     "--estimate FILE.tum [--estimate ...] [--epoch SECONDS] [--json]\n"
                      "Scores estimates against FLIGHT/groundtruth.tum (or a ground-truth TUM "
                      "file, such as a run folder's of spanbench run or demo) as evo_ape does "
                      "(no alignment), split into tower and span zones, plus KITTI drift. Every "
                      "frame of the estimate is scored (a run's report leaves out its start "
-                     "hold).\n";
+                     "hold).\n"
+                     "--epoch SECONDS: the estimates are stamped from this epoch (a pipeline's on "
+                     "a bag of spanbench export, whose stamps start at its --epoch, by default "
+                     "1700000000); it is subtracted from their stamps before they are matched.\n";
         return 0;
     }
     if (args.Has("flight") == args.Has("groundtruth")) {
@@ -45,11 +50,23 @@ int RunScore(int argc, char** argv) {
     } else {
         gt = ReadTrajectory(args.Require("groundtruth"));
     }
+    double epoch_s = 0.0;
+    if (args.Has("epoch")) {
+        const std::optional<std::int64_t> ns = sim::ParseBagEpoch(args.Require("epoch"));
+        if (!ns) {
+            throw UsageError("--epoch '" + args.Require("epoch") +
+                             "': expected seconds since 1970 in [0, 4294967296), up to 9 "
+                             "decimals");
+        }
+        epoch_s = double(*ns / 1000000000) + double(*ns % 1000000000) * 1e-9;
+    }
     const std::vector<std::string> estimates = args.GetAll("estimate");
     if (estimates.empty()) throw UsageError("missing required option --estimate");
     std::string json = "{";
     for (std::size_t i = 0; i < estimates.size(); ++i) {
-        const sim::Score s = sim::ScoreTrajectory(gt, ReadTrajectory(estimates[i]), &world);
+        std::vector<io::StampedPose> estimate = ReadTrajectory(estimates[i]);
+        for (io::StampedPose& p : estimate) p.t -= epoch_s;
+        const sim::Score s = sim::ScoreTrajectory(gt, estimate, &world);
         const std::string name = std::filesystem::path(estimates[i]).stem().string();
         if (args.Has("json")) {
             json += (i ? ", " : "") + loop::JsonQuote(name) + ": " + loop::ScoreJson(s);
