@@ -1,4 +1,4 @@
-// Bad configs and command lines (issue 12's classes, one case per loader and per class): exit
+// Bad configs and command lines (one case per loader and per class of error): exit
 // 2 with one line naming file, line and key (or the option), and nothing complete left.
 #include <algorithm>
 #include <chrono>

@@ -64,7 +64,7 @@ std::string TumText(const std::vector<io::StampedPose>& poses) {
     return text;
 }
 
-// Issue 13's done-when: the bag reproduces the folder's estimates, every method, in process...
+// The bag reproduces the folder's estimates, every method, in process...
 TEST_F(BagRoundTrip, EveryMethodGivesByteIdenticalTumFromTheBag) {
     const localizer::PriorMap map = localizer::LoadMap(Shared("map"));
     std::vector<loop::MethodSpec> methods;
