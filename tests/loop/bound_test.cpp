@@ -163,10 +163,12 @@ TEST(Bound, APersistentMapOffsetIsNotAveragedAway) {
 // One scan against the closed form, brute force: P⁺ = P − P Hᵀ (H P Hᵀ + R)⁻¹ H P with the
 // map offset folded into the noise, R = σ² I + σ_m² A Aᵀ (rows of A the normals): what the
 // augmented state gives after marginalising the offset, and exactly the old per-scan bound.
+// (σ on both normals: the isotropic model; the beam model's noise is bound_noise_test's.)
 TEST(Bound, OneScanEqualsTheClosedFormWithTheOffsetInTheNoise) {
     const sim::FlightRecord r = LevelFlight(1.0);
     const worlds::World world = WireWorld(false);
     BoundOptions o = Priors();
+    o.beam_model = false;
     o.position_prior_m = 1.0;
     o.attitude_prior_deg = 1.0;
     o.map_error_m = 0.1;

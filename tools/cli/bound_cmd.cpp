@@ -1,7 +1,7 @@
 // spanbench bound --world W --flight F [--map M] [--map-error-m S] [--forget-after-s T]
 //                 [--out bound.csv]
-// The physical limit of a recorded flight (loop/bound.hpp): per-frame σ along the span,
-// lateral and vertical, and their rms over the span frames.
+// The posterior Cramér–Rao bound of a recorded flight (loop/bound.hpp): per-frame σ along the
+// span, lateral and vertical, and their rms over the span frames.
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -20,6 +20,7 @@
 #include "spanbench/loop/bound.hpp"
 #include "spanbench/sim/lidar_config.hpp"
 #include "spanbench/sim/recording.hpp"
+#include "spanbench/sim/return_effects.hpp"
 #include "spanbench/worlds/world_io.hpp"
 
 namespace spanbench::cli {
@@ -34,12 +35,13 @@ int RunBound(int argc, char** argv) {
             << "usage: spanbench bound --world DIR --flight DIR [--map DIR] [--map-error-m 0]\n"
                "                       [--forget-after-s 5] [--out bound.csv [--force]]\n"
                "Posterior Cramér-Rao bound of a 15-state IMU + returns filter along the\n"
-               "flight's true trajectory (the IMU and sensor noise of its meta.yaml): σ\n"
+               "flight's true trajectory (the IMU, sensor and returns model of its\n"
+               "meta.yaml: range noise along the beam, the footprint across it): σ\n"
                "along the span, lateral, vertical per frame; rms over the span frames.\n"
                "Each map element's offset is a state while in view (persistent).\n"
                "  --map DIR           only the wires and towers this map holds count, each\n"
-               "                      with its own error against the world's truth; the\n"
-               "                      ground (if the map is `full`) with --map-error-m\n"
+               "                      with its own error against the world's truth (on a\n"
+               "                      `full` map trees and ground tiles too)\n"
                "  --map-error-m S     σ per axis of every element without its own [m]\n"
                "  --forget-after-s T  marginalise an element unseen this long (0: a new\n"
                "                      independent map error at every scan)\n"
@@ -65,7 +67,17 @@ int RunBound(int argc, char** argv) {
     config::Reader imu_reader(meta["imu"], meta_path);
     config::Reader lidar_reader(meta["sensor"], meta_path);
     loop::BoundOptions o;
-    o.range_noise_sigma_m = sim::LoadLidarConfig(lidar_reader).range_noise_sigma_m;
+    // The recording's sensor, and its returns' physics (SNR model, crowns) when it had them.
+    sim::ReturnEffectsConfig effects;
+    if (meta["conditions"] && meta["conditions"]["returns"]) {
+        config::Reader r(meta["conditions"]["returns"], meta_path, "conditions.returns");
+        sim::LoadReturnEffects(r, &effects);
+    }
+    if (meta["conditions"] && meta["conditions"]["vegetation"]) {
+        config::Reader r(meta["conditions"]["vegetation"], meta_path, "conditions.vegetation");
+        sim::LoadVegetation(r, &effects);
+    }
+    loop::SetSensor(&o, sim::LoadLidarConfig(lidar_reader), effects);
     o.map_error_m = args.GetDouble("map-error-m", 0.0, 0.0, 100.0);
     o.forget_after_s = args.GetDouble("forget-after-s", o.forget_after_s, 0.0, 1e6);
     o.position_prior_m = args.GetDouble("position-prior-m", o.position_prior_m, 0.0, 1e6);
@@ -86,6 +98,7 @@ int RunBound(int argc, char** argv) {
         const localizer::PriorMap map = localizer::LoadMap(args.Get("map", ""));
         o.map = loop::MeasureMapErrors(map, world, o.tower_normal_search_m);
         o.terrain = map.content == localizer::MapContent::kFull;
+        o.trees = o.terrain;
         for (const auto& [name, held] :
              {std::pair{"wire", &o.map->wires}, {"tower", &o.map->towers}}) {
             std::printf("map %ss (true id: σ per axis [m]):", name);

@@ -36,7 +36,7 @@ const Command kCommands[] = {
      "run a localizer over a recorded flight or a ROS bag"},
     {"export", spanbench::cli::RunExport, "a recorded flight as a ROS bag or a KITTI folder"},
     {"bound", spanbench::cli::RunBound,
-     "physical limit of a flight (posterior Cramer-Rao bound along, lateral, vertical)"},
+     "approximate posterior Cramer-Rao bound of a flight (along, lateral, vertical)"},
     {"bench", spanbench::cli::RunBench, "throughput figures side by side (bench sim|localizer)"},
     {"score", spanbench::cli::RunScore, "score estimates against a flight's ground truth"},
     {"render", spanbench::cli::RunRender,

@@ -25,6 +25,8 @@ add_library(spanbench_loop
   src/paper_markdown.cpp
   src/progress.cpp
   src/bound.cpp
+  src/bound_noise.cpp
+  src/bound_summary.cpp
   src/integrity.cpp
   src/render_scan.cpp
   src/report.cpp

@@ -37,8 +37,11 @@
 # every frame degraded). ndt and gicp report the covariance of their scan's information against
 # the map (plus the map's survey error), csm and imu_csm its sum over their frames: their NEES
 # and integrity counts appeared, ndt's and gicp's frames became ok; no estimate moved. Each
-# method's error is also split along / across / vertical per zone (decomposition_m). A change
-# that moves a number must say so here.
+# method's error is also split along / across / vertical per zone (decomposition_m). The bound's
+# returns carry the simulator's noise (loop/bound_noise.hpp) and its ratios are also lateral and
+# vertical (bound_ratio_lateral, bound_ratio_vertical): null here, like bound_ratio, as neither
+# run reaches a span frame (the bound's span_frames stay 0); no number moved. A change that
+# moves a number must say so here.
 name: tiny
 # The ideal pipeline's regression: ideal conditions and per-frame map noise, named explicitly.
 conditions: configs/conditions/ideal.yaml

@@ -3,7 +3,9 @@
 //   δp' = δv,  δv' = −[R a_m]× δθ − R δb_a − R n_a,  δθ' = −R δb_g − R n_g,
 //   δb_a' = n_ba,  δb_g' = n_bg.
 // Augmented with one 3-state offset m_e per map element in view (static, prior σ_e² I): a
-// return's residual nᵀ(w − curve) is hᵀδx − nᵀm_e + noise.
+// return's residual nᵀ(w − curve) is hᵀδx − nᵀm_e + noise, the noise the simulator's
+// (bound_noise.hpp): a wire return's two residuals with their 2×2 covariance C, whitened by
+// C^(−1/2); a plane return's with its variance along the normal.
 #include "spanbench/loop/bound.hpp"
 
 #include <Eigen/Cholesky>
@@ -13,6 +15,8 @@
 #include <cstdio>
 #include <map>
 
+#include "spanbench/loop/bound_noise.hpp"
+#include "spanbench/sim/embree_scene.hpp"
 #include "spanbench/sim/tum.hpp"
 #include "spanbench/worlds/random.hpp"
 #include "tower_faces.hpp"
@@ -38,8 +42,8 @@ Row15 ResidualRow(const Eigen::Vector3d& n, const Eigen::Vector3d& w, const Eige
     return h;
 }
 
-// The sums of one map element's returns (rows h_i, normals n_i; `weight` the thinning stride):
-// the information of (δx, m_e) is σ⁻² [HᵀH, −HᵀA; −AᵀH, AᵀA] (rows of A = n_iᵀ).
+// The sums of one map element's whitened returns (rows h_i, normals n_i, each over its σ;
+// `weight` the thinning stride): the information of (δx, m_e) is [HᵀH, −HᵀA; −AᵀH, AᵀA].
 struct ElementSums {
     Mat15 HtH = Mat15::Zero();
     Eigen::Matrix<double, 15, 3> HtA = Eigen::Matrix<double, 15, 3>::Zero();
@@ -51,9 +55,20 @@ struct ElementSums {
     }
 };
 
-// The conductor nearest to w within 3 m, its two unit normals across the tangent; false if none.
+// A plane return along its face normal n.
+void AddPlane(ElementSums& sums, const BoundOptions& o, const BeamGeometry& beam,
+              const Eigen::Vector3d& n, const Eigen::Vector3d& w, const Eigen::Vector3d& p,
+              double weight, double extinction_per_m = 0.0) {
+    const double var = o.beam_model ? PlaneResidualVariance(beam, o.footprint, n, extinction_per_m)
+                                    : o.range_noise_sigma_m * o.range_noise_sigma_m;
+    const double s = 1.0 / std::sqrt(var);
+    sums.Add(s * ResidualRow(n, w, p), s * n, weight);
+}
+
+// The conductor nearest to w within 3 m, its two unit normals across the tangent (and the
+// tangent); null if none.
 const worlds::Wire* WireNormals(const worlds::World& world, const Eigen::Vector3d& w,
-                                Eigen::Vector3d* n1, Eigen::Vector3d* n2) {
+                                Eigen::Vector3d* n1, Eigen::Vector3d* n2, Eigen::Vector3d* t) {
     double best = 3.0;
     const worlds::Wire* nearest = nullptr;
     for (const worlds::Wire& wire : world.wires) {
@@ -70,14 +85,19 @@ const worlds::Wire* WireNormals(const worlds::World& world, const Eigen::Vector3
         Eigen::Vector3d(c.direction().x(), c.direction().y(), c.Slope(s)).normalized();
     *n1 = tangent.cross(Eigen::Vector3d::UnitZ()).normalized();  // horizontal, across
     *n2 = tangent.cross(*n1).normalized();                       // in the vertical plane
+    *t = tangent;
     return nearest;
 }
 
-// σ of a map element's offset (kind 0 wire, 1 tower, 2 ground); false if the map lacks it.
+// σ of a map element's offset (kind 0 wire, 1 tower, 2 ground tile, 3 tree); false if the map
+// lacks it. A map without measured ground tiles gives the ground `map_error_m`.
 bool MapSigma(const BoundOptions& o, int kind, int id, double* sigma) {
     *sigma = o.map_error_m;
-    if (kind == 2 || !o.map) return true;
-    const std::map<int, double>& held = kind == 0 ? o.map->wires : o.map->towers;
+    if (!o.map || (kind == 2 && o.map->ground.empty())) return true;
+    const std::map<int, double>& held = kind == 0   ? o.map->wires
+                                        : kind == 1 ? o.map->towers
+                                        : kind == 2 ? o.map->ground
+                                                    : o.map->trees;
     const auto it = held.find(id);
     if (it == held.end()) return false;
     *sigma = it->second;
@@ -95,27 +115,14 @@ Eigen::MatrixXd Normals(Eigen::Index rows, Eigen::Index cols, std::uint64_t key)
 
 }  // namespace
 
-Eigen::Matrix3d SpanAxes(const worlds::World& world, const Eigen::Vector3d& position) {
-    Eigen::Vector2d dir = Eigen::Vector2d::UnitX();
-    if (world.towers.size() >= 2) {
-        const worlds::Zone zone = world.ZoneAt(position.head<2>());
-        const int s = std::min<int>(zone.index, static_cast<int>(world.towers.size()) - 2);
-        dir = (world.towers[s + 1].base - world.towers[s].base).head<2>().normalized();
-    }
-    Eigen::Matrix3d axes;
-    axes.col(0) = Eigen::Vector3d(dir.x(), dir.y(), 0.0);
-    axes.col(1) = Eigen::Vector3d(-dir.y(), dir.x(), 0.0);
-    axes.col(2) = Eigen::Vector3d::UnitZ();
-    return axes;
-}
-
 BoundRecursion::BoundRecursion(const worlds::World& world, const sim::FlightRecord& flight,
                                const sim::ImuConfig& imu, const BoundOptions& options)
     : world_(world),
       flight_(flight),
       imu_(imu),
       options_(options),
-      towers_(std::make_unique<TowerFaces>(world.mesh)) {
+      towers_(std::make_unique<TowerFaces>(world.mesh)),
+      trees_(options.trees ? std::make_unique<TowerFaces>(world.mesh, true) : nullptr) {
     P_ = Eigen::MatrixXd::Zero(15, 15);
     const double deg = M_PI / 180.0;
     P_.block<3, 3>(0, 0).diagonal().setConstant(std::pow(options.position_prior_m, 2));
@@ -125,7 +132,6 @@ BoundRecursion::BoundRecursion(const worlds::World& world, const sim::FlightReco
     P_.block<3, 3>(12, 12).diagonal().setConstant(std::pow(options.gyro_bias_prior_radps, 2));
     const int runs = std::max(0, options.monte_carlo_runs);
     E_ = P_.diagonal().cwiseSqrt().asDiagonal() * Normals(15, runs, options.monte_carlo_seed);
-    run_along_sq_.assign(runs, 0.0);
     t_ = flight.groundtruth.empty() ? 0.0 : flight.groundtruth.front().t;
     while (next_imu_ < flight.imu.size() && flight.imu[next_imu_].t <= t_) ++next_imu_;
 }
@@ -228,27 +234,60 @@ void BoundRecursion::Add(const sim::RecordedFrame& frame) {
     FrameBound b;
     b.t = frame.t_start;
     double unused = 0.0;
+    const Eigen::Matrix3d R_lidar = T_world_lidar.rotation();
+    const double crowns = options_.returns.extinction_per_m();
     for (double x = 0.0; x < n; x += stride) {
         const std::size_t i = static_cast<std::size_t>(x);
-        const auto label = static_cast<worlds::Label>(frame.points[i].label);
+        const sim::ScanPoint& q = frame.points[i];
+        const auto label = static_cast<worlds::Label>(q.label);
         const Eigen::Vector3d& w = world_points[i];
+        const Eigen::Vector3d p_s(q.x, q.y, q.z);
+        auto beam = [&] {
+            const double sigma =
+                ReturnSigma(options_.range_noise_sigma_m, options_.returns, q.intensity, p_s.norm(),
+                            options_.energy_reference_range_m);
+            return BeamOf(p_s, R_lidar, sigma);
+        };
         if (label == worlds::Label::kConductor || label == worlds::Label::kShieldWire) {
-            Eigen::Vector3d n1, n2;
-            const worlds::Wire* wire = WireNormals(world_, w, &n1, &n2);
+            Eigen::Vector3d n1, n2, tangent;
+            const worlds::Wire* wire = WireNormals(world_, w, &n1, &n2, &tangent);
             if (wire == nullptr) continue;
             const int id = static_cast<int>(wire - world_.wires.data());
             if (!MapSigma(options_, 0, id, &unused)) continue;  // a wire the map does not hold
-            for (const Eigen::Vector3d& nrm : {n1, n2}) {
-                sums[{0, id}].Add(ResidualRow(nrm, w, p_imu), nrm, stride);
+            Eigen::Matrix<double, 2, 15> H;
+            H << ResidualRow(n1, w, p_imu), ResidualRow(n2, w, p_imu);
+            Eigen::Matrix<double, 2, 3> A;
+            A << n1.transpose(), n2.transpose();
+            Eigen::Matrix2d C = Eigen::Matrix2d::Identity() * options_.range_noise_sigma_m *
+                                options_.range_noise_sigma_m;
+            if (options_.beam_model) {
+                const double share =
+                    MinEnergyShare(options_.min_return_energy, sim::AlbedoOf(label), p_s.norm(),
+                                   options_.energy_reference_range_m);
+                C = WireResidualCovariance(beam(), options_.footprint, tangent,
+                                           0.5 * wire->diameter_m, n1, n2, share);
             }
+            // Whitened by L⁻¹ (C = L Lᵀ): two independent unit-variance residuals.
+            const Eigen::LLT<Eigen::Matrix2d> llt(C);
+            const Eigen::Matrix<double, 2, 15> Hw = llt.matrixL().solve(H);
+            const Eigen::Matrix<double, 2, 3> Aw = llt.matrixL().solve(A);
+            for (int k = 0; k < 2; ++k) sums[{0, id}].Add(Hw.row(k), Aw.row(k), stride);
             ++b.wire_returns;
         } else if (label == worlds::Label::kTower || label == worlds::Label::kInsulator) {
             Eigen::Vector3d nrm;
             const int tower = towers_->Nearest(w, options_.tower_normal_search_m, &nrm);
             if (tower < 0 || !MapSigma(options_, 1, tower, &unused)) continue;
-            sums[{1, tower}].Add(ResidualRow(nrm, w, p_imu), nrm, stride);
+            AddPlane(sums[{1, tower}], options_, beam(), nrm, w, p_imu, stride);
             ++b.tower_returns;
+        } else if (label == worlds::Label::kVegetation && trees_) {
+            // A porous crown's echo lies a free path 1/μ deep (canopy.hpp): along the beam.
+            Eigen::Vector3d nrm;
+            const int tree = trees_->Nearest(w, options_.tower_normal_search_m, &nrm);
+            if (tree < 0 || !MapSigma(options_, 3, tree, &unused)) continue;
+            AddPlane(sums[{3, tree}], options_, beam(), nrm, w, p_imu, stride, crowns);
         } else if (label == worlds::Label::kTerrain && options_.terrain) {
+            const int tile = GroundTile(w);
+            if (!MapSigma(options_, 2, tile, &unused)) continue;
             const double e = 0.5;  // central differences of the true terrain surface
             const worlds::Terrain& ground = world_.terrain;
             const Eigen::Vector3d nrm =
@@ -256,7 +295,7 @@ void BoundRecursion::Add(const sim::RecordedFrame& frame) {
                     -(ground.Height(w.x() + e, w.y()) - ground.Height(w.x() - e, w.y())),
                     -(ground.Height(w.x(), w.y() + e) - ground.Height(w.x(), w.y() - e)), 2.0 * e)
                     .normalized();
-            sums[{2, 0}].Add(ResidualRow(nrm, w, p_imu), nrm, stride);
+            AddPlane(sums[{2, tile}], options_, beam(), nrm, w, p_imu, stride);
         }
     }
     // States first (they resize P), then the joint information σ⁻²[HᵀH, −HᵀA; −AᵀH, AᵀA].
@@ -269,14 +308,13 @@ void BoundRecursion::Add(const sim::RecordedFrame& frame) {
             if (el.kind == key.first && el.id == key.second) el.last_seen = frame.t_start;
         }
     }
-    const double s2 = options_.range_noise_sigma_m * options_.range_noise_sigma_m;
     const Eigen::Index N = P_.rows();
     Eigen::MatrixXd J = Eigen::MatrixXd::Zero(N, N);
-    for (const auto& [key, e] : sums) J.topLeftCorner<15, 15>() += e.HtH / s2;
+    for (const auto& [key, e] : sums) J.topLeftCorner<15, 15>() += e.HtH;
     for (const auto& [k, e] : offsets) {
-        J.block<15, 3>(0, k) = -e->HtA / s2;
-        J.block<3, 15>(k, 0) = -e->HtA.transpose() / s2;
-        J.block<3, 3>(k, k) = e->AtA / s2;
+        J.block<15, 3>(0, k) = -e->HtA;
+        J.block<3, 15>(k, 0) = -e->HtA.transpose();
+        J.block<3, 3>(k, k) = e->AtA;
     }
     // P⁺ = (P⁻¹ + J)⁻¹ in the information-safe form P⁺ = P − P (I + J P)⁻¹ J P.
     const Eigen::MatrixXd JP = J * P_;
@@ -299,47 +337,17 @@ void BoundRecursion::Add(const sim::RecordedFrame& frame) {
     b.along_m = std::sqrt(std::max(0.0, Pp(0, 0)));
     b.lateral_m = std::sqrt(std::max(0.0, Pp(1, 1)));
     b.vertical_m = std::sqrt(std::max(0.0, Pp(2, 2)));
-    b.zone = world_.towers.size() >= 2 ? world_.ZoneAt(p_imu.head<2>())
+    // The zone of the lidar's position, as the score takes it.
+    b.zone = world_.towers.size() >= 2 ? world_.ZoneAt(T_world_lidar.translation().head<2>())
                                        : worlds::Zone{worlds::Zone::Kind::kSpan, 0};
     b.map_states = static_cast<int>(elements_.size());
-    if (b.zone.kind == worlds::Zone::Kind::kSpan) {
+    if (E_.cols() > 0) {
+        std::vector<double>& sq = run_along_sq_.emplace_back(E_.cols());
         for (Eigen::Index r = 0; r < E_.cols(); ++r) {
-            run_along_sq_[r] += std::pow(axes.col(0).dot(E_.col(r).head<3>()), 2);
+            sq[r] = std::pow(axes.col(0).dot(E_.col(r).head<3>()), 2);
         }
     }
     frames_.push_back(b);
-}
-
-std::string BoundCsv(const std::vector<FrameBound>& frames) {
-    std::string out = "t,along_m,lateral_m,vertical_m,zone,wire_returns,tower_returns,map_states\n";
-    char line[200];
-    for (const FrameBound& f : frames) {
-        std::snprintf(line, sizeof(line), "%.6f,%.6g,%.6g,%.6g,%s%d,%d,%d,%d\n", f.t, f.along_m,
-                      f.lateral_m, f.vertical_m,
-                      f.zone.kind == worlds::Zone::Kind::kTower ? "T" : "S", f.zone.index,
-                      f.wire_returns, f.tower_returns, f.map_states);
-        out += line;
-    }
-    return out;
-}
-
-BoundSummary BoundRecursion::Summary() const {
-    BoundSummary s;
-    for (const FrameBound& f : frames_) {
-        if (f.zone.kind != worlds::Zone::Kind::kSpan) continue;
-        s.along_rms_m += f.along_m * f.along_m;
-        s.lateral_rms_m += f.lateral_m * f.lateral_m;
-        s.vertical_rms_m += f.vertical_m * f.vertical_m;
-        ++s.span_frames;
-    }
-    if (s.span_frames > 0) {
-        s.along_rms_m = std::sqrt(s.along_rms_m / s.span_frames);
-        s.lateral_rms_m = std::sqrt(s.lateral_rms_m / s.span_frames);
-        s.vertical_rms_m = std::sqrt(s.vertical_rms_m / s.span_frames);
-        for (const double sq : run_along_sq_)
-            s.along_rms_runs_m.push_back(std::sqrt(sq / s.span_frames));
-    }
-    return s;
 }
 
 }  // namespace spanbench::loop

@@ -147,16 +147,21 @@ RunResult RunInspection(const ExperimentConfig& c, const Inputs& in, const GridP
         runners.push_back(std::make_unique<MethodRunner>(spec, map, record));
     }
     BoundOptions bound_options;
-    bound_options.range_noise_sigma_m = setup.lidar.range_noise_sigma_m;
-    // Only what the map holds, each wire and tower with its own error against the truth; the
-    // ground (a `full` map) with the mapping poses' noise.
+    // The simulator's measurement model: this sensor's range noise and footprint, this
+    // flight's SNR model and crowns (bound_noise.hpp).
+    SetSensor(&bound_options, setup.lidar, setup.conditions.returns);
+    // Exactly what the map holds, each wire, tower, tree and ground tile with its own error
+    // against the truth (trees and ground on a `full` map: what its cloud keeps).
     bound_options.map = MeasureMapErrors(map, flight->world(), bound_options.tower_normal_search_m);
-    // The ground's map error: per-frame noise, and a survey's vertical error on top.
+    bound_options.terrain = cached_map.content == localizer::MapContent::kFull;
+    bound_options.trees = bound_options.terrain;
+    // Ground tiles the map's points do not measure: the mapping noise as configured.
     const MapNoise& noise = c.map_noise;
     bound_options.map_error_m = std::hypot(
         noise.frame_sigma_m, noise.model == MapNoiseModel::kSurvey ? noise.vertical_sigma_m : 0.0);
-    bound_options.terrain = cached_map.content == localizer::MapContent::kFull;
-    // The IMU's turn-on biases as the flight draws them: unknown to every estimator.
+    // The IMU's turn-on biases as the flight draws them: unknown to every estimator. Its noise
+    // densities are the flight's (setup.imu, as SimulateImu draws them); the start state is
+    // the true pose every method is given (LocalizerInitOf).
     bound_options.accel_bias_prior_mps2 = setup.conditions.sensor.accel_bias_sigma_mps2;
     bound_options.gyro_bias_prior_radps = setup.conditions.sensor.gyro_bias_sigma_radps;
     BoundRecursion bound(flight->world(), record, setup.imu, bound_options);
@@ -186,7 +191,6 @@ RunResult RunInspection(const ExperimentConfig& c, const Inputs& in, const GridP
     std::vector<MethodRun> stored = runs;
     for (MethodRun& r : stored) r.estimate = StoredEstimate(r);
     io::WriteTum(dir + "/groundtruth.tum", flight->exact_record().groundtruth);
-    run.bound = bound.Summary();
     io::WriteTextAtomically(dir + "/bound.csv", BoundCsv(bound.frames()));
     WriteEstimates(dir, runs);
     // The start hold (at rest, the IMU's alignment) is not part of the pass: not scored.
@@ -195,6 +199,10 @@ RunResult RunInspection(const ExperimentConfig& c, const Inputs& in, const GridP
         static_cast<int>(std::ceil(setup.flight.start_hold_s / record.scan_period_s - 1e-9)));
     const ScoreSettings settings{setup.flight.speed_kmh / 3.6, c.confident_error_m,
                                  std::max(c.score_first_frame, hold_frames), c.integrity};
+    // The bound over the frames the score counts (ScoreRun's first scored frame on).
+    const int first_scored =
+        std::min<int>(settings.first_frame, static_cast<int>(bound.frames().size()) - 2);
+    run.bound = bound.Summary(first_scored > 0 ? bound.frames()[first_scored].t : -1e300);
     for (const MethodRun& r : runs) {
         run.methods.push_back(ScoreRun(r, record.groundtruth, world, settings));
     }

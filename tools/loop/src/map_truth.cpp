@@ -104,24 +104,46 @@ MapElementErrors MeasureMapErrors(const localizer::PriorMap& map, const worlds::
     for (const auto& [id, s] : wire_sums) {
         if (s.second > 0) out.wires[id] = std::sqrt(s.first / s.second / 2.0);
     }
-    // A tower's common offset: least squares over its map points' signed distances d_i along
-    // the true face normals n_i, m̂ = (Σ n nᵀ)⁻¹ Σ n d; σ per axis = |m̂| / √3.
-    const TowerFaces faces(world.mesh);
-    std::map<int, std::pair<Eigen::Matrix3d, Eigen::Vector3d>> normal_sums;
-    for (const Eigen::Vector3f& q : map.towers) {
-        Eigen::Vector3d n, on_face;
-        const int tower = faces.Nearest(q.cast<double>(), tower_normal_search_m, &n, &on_face);
-        if (tower < 0) continue;
-        auto [it, added] =
-            normal_sums.try_emplace(tower, Eigen::Matrix3d::Zero(), Eigen::Vector3d::Zero());
-        it->second.first += n * n.transpose();
-        it->second.second += n * n.dot(q.cast<double>() - on_face);
+    // A tower's (a tree's) common offset: least squares over its map points' signed distances
+    // d_i along the true face normals n_i, m̂ = (Σ n nᵀ)⁻¹ Σ n d; σ per axis = |m̂| / √3.
+    const TowerFaces faces(world.mesh), tree_faces(world.mesh, true);
+    for (const bool trees : {false, true}) {
+        if (trees && map.content != localizer::MapContent::kFull) continue;
+        const TowerFaces& f = trees ? tree_faces : faces;
+        std::map<int, std::pair<Eigen::Matrix3d, Eigen::Vector3d>> normal_sums;
+        for (const Eigen::Vector3f& q : map.towers) {
+            Eigen::Vector3d n, on_face;
+            const int id = f.Nearest(q.cast<double>(), tower_normal_search_m, &n, &on_face);
+            if (id < 0) continue;
+            auto [it, added] =
+                normal_sums.try_emplace(id, Eigen::Matrix3d::Zero(), Eigen::Vector3d::Zero());
+            it->second.first += n * n.transpose();
+            it->second.second += n * n.dot(q.cast<double>() - on_face);
+        }
+        for (const auto& [id, s] : normal_sums) {
+            // A direction no face normal sees (a lone flat face) holds no error: regularised.
+            const Eigen::Matrix3d N =
+                s.first + 1e-9 * s.first.trace() * Eigen::Matrix3d::Identity();
+            const Eigen::Vector3d offset = N.ldlt().solve(s.second);
+            if (offset.allFinite())
+                (trees ? out.trees : out.towers)[id] = offset.norm() / std::sqrt(3.0);
+        }
     }
-    for (const auto& [tower, s] : normal_sums) {
-        // A direction no face normal sees (a lone flat face) holds no error: regularised to 0.
-        const Eigen::Matrix3d N = s.first + 1e-9 * s.first.trace() * Eigen::Matrix3d::Identity();
-        const Eigen::Vector3d offset = N.ldlt().solve(s.second);
-        if (offset.allFinite()) out.towers[tower] = offset.norm() / std::sqrt(3.0);
+    // The ground (`full` maps): per tile the rms height of the map's points within 1 m of the
+    // true terrain and off every tower and tree face, σ along the terrain's normal.
+    if (map.content == localizer::MapContent::kFull && world.terrain.nx > 1) {
+        std::map<int, std::pair<double, long>> tiles;
+        Eigen::Vector3d n;
+        for (const Eigen::Vector3f& q : map.towers) {
+            const Eigen::Vector3d w = q.cast<double>();
+            const double dz = w.z() - world.terrain.Height(w.x(), w.y());
+            if (std::abs(dz) > 1.0 || faces.Nearest(w, 1.0, &n) >= 0 ||
+                tree_faces.Nearest(w, 1.0, &n) >= 0)
+                continue;
+            auto& [sum, count] = tiles[GroundTile(w)];
+            sum += dz * dz, ++count;
+        }
+        for (const auto& [tile, s] : tiles) out.ground[tile] = std::sqrt(s.first / s.second);
     }
     return out;
 }

@@ -118,11 +118,18 @@ std::string RunEntryJson(const RunResult& run) {
         } else {
             j.Key("nees").Null();
         }
-        // The method's along-span rms in the span over the bound's (1 = at the limit).
-        if (run.bound.along_rms_m > 0 && m.score.along_span.count > 0) {
-            j.Key("bound_ratio").Number(m.score.along_span.rmse / run.bound.along_rms_m);
-        } else {
-            j.Key("bound_ratio").Null();
+        // The method's rms in the span over the bound's, along (bound_ratio), lateral and
+        // vertical (1 = at the bound), over the same scored span frames.
+        const std::pair<const char*, std::pair<double, const sim::ErrorStats*>> ratios[] = {
+            {"bound_ratio", {run.bound.along_rms_m, &m.score.along[2]}},
+            {"bound_ratio_lateral", {run.bound.lateral_rms_m, &m.score.lateral[2]}},
+            {"bound_ratio_vertical", {run.bound.vertical_rms_m, &m.score.vertical[2]}}};
+        for (const auto& [key, v] : ratios) {
+            if (v.first > 0 && v.second->count > 0) {
+                j.Key(key).Number(v.second->rmse / v.first);
+            } else {
+                j.Key(key).Null();
+            }
         }
         j.EndObject();
     }

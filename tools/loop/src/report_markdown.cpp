@@ -43,16 +43,17 @@ std::string Integrity(const YAML::Node& g) {
 void RunTables(std::ostringstream& o, const YAML::Node& run) {
     const YAML::Node& b = run["bound"];
     o << "## " << run["name"].as<std::string>() << Fmt(" (%.0f km/h)\n\n", V(run["speed_kmh"]));
-    o << Fmt("Physical limit (posterior Cramér–Rao bound of a 15-state IMU + returns filter "
-             "along the true trajectory, span frames, rms): along-span %.3f m, lateral %.3f "
-             "m, ",
+    o << Fmt("Bound (approximate: posterior Cramér–Rao bound of a 15-state IMU + returns "
+             "filter along the true trajectory under the simulator's noise model, "
+             "loop/bound.hpp; scored span frames, rms): along-span %.3f m, lateral %.3f m, ",
              V(b["along_rms_m"]), V(b["lateral_rms_m"]))
-      << Fmt("vertical %.3f m.\n\n", V(b["vertical_rms_m"]));
+      << Fmt("vertical %.3f m. One run's ratio to it is one noise draw: read it over seeds.\n\n",
+             V(b["vertical_rms_m"]));
     o << "| method | ATE mean [m] | ATE tower | ATE span | along-span [m] | ARE mean [deg] | "
          "ARE tower | ARE span | ATE at cruise | drift [%] | drift [deg/100 m] | "
          "frame ms mean / p95 | lost | degraded | HMI h / v | MI h / v | available h / v | "
-         "along-span rms / bound |\n";
-    o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+         "span rms / bound along, lateral, vertical |\n";
+    o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& kv : run["methods"]) {
         const YAML::Node& m = kv.second;
         const YAML::Node &ate = m["ate_m"], &are = m["are_deg"];
@@ -63,7 +64,9 @@ void RunTables(std::ostringstream& o, const YAML::Node& run) {
           << Fmt(" | %.2f | %.3f", V(m["trans_err_pct"]), V(m["rot_err_deg_per_100m"]))
           << Fmt(" | %.1f / %.1f", V(m["frame_ms"]["mean"]), V(m["frame_ms"]["p95"])) << " | "
           << m["lost_frames"].Scalar() << " | " << m["degraded_frames"].Scalar() << " | "
-          << Integrity(m["integrity"]) << " | " << Or(V(m["bound_ratio"]), "%.1f") << " |\n";
+          << Integrity(m["integrity"]) << " | " << Or(V(m["bound_ratio"]), "%.1f") << ", "
+          << Or(V(m["bound_ratio_lateral"]), "%.1f") << ", "
+          << Or(V(m["bound_ratio_vertical"]), "%.1f") << " |\n";
     }
     o << "\n";
     o << "Error decomposition, rms [m] along the span / across it / vertical:\n\n"
@@ -117,9 +120,10 @@ std::string Anees(const SummaryPoint& p, const std::string& method) {
 void SummaryTable(std::ostringstream& o, const std::vector<SummaryPoint>& summary) {
     o << "## Over seeds: mean ± 95 % interval (Student t)\n\n";
     o << "| grid point | seeds | method | ATE mean [m] | ATE span | ATE at cruise | ARE mean "
-         "[deg] | along-span rms [m] | bound along [m] | along rms / bound | lost | "
+         "[deg] | along-span rms [m] | bound along [m] | rms / bound along | lateral | "
+         "vertical | lost | "
          "HMI h | HMI v | MI rate h | ANEES per dof [95 % interval] |\n";
-    o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const SummaryPoint& p : summary) {
         for (const auto& kv : p.mean["methods"]) {
             const std::string method = kv.first.Scalar();
@@ -132,6 +136,8 @@ void SummaryTable(std::ostringstream& o, const std::vector<SummaryPoint>& summar
               << PlusMinus(m["along_span_m"]["rmse"], c["along_span_m"]["rmse"]) << " | "
               << PlusMinus(p.mean["bound"]["along_rms_m"], p.ci95["bound"]["along_rms_m"]) << " | "
               << PlusMinus(m["bound_ratio"], c["bound_ratio"]) << " | "
+              << PlusMinus(m["bound_ratio_lateral"], c["bound_ratio_lateral"]) << " | "
+              << PlusMinus(m["bound_ratio_vertical"], c["bound_ratio_vertical"]) << " | "
               << PlusMinus(m["lost_frames"], c["lost_frames"]) << " | "
               << PlusMinus(m["integrity"]["horizontal"]["hazardous"],
                            c["integrity"]["horizontal"]["hazardous"])

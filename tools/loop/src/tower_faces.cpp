@@ -9,11 +9,11 @@ std::int64_t TowerFaces::Key(int x, int y, int z) {
            (static_cast<std::int64_t>(z) * 83492791);
 }
 
-TowerFaces::TowerFaces(const worlds::Mesh& m) : mesh_(m) {
+TowerFaces::TowerFaces(const worlds::Mesh& m, bool vegetation) : mesh_(m) {
     for (std::size_t f = 0; f < m.triangles.size(); ++f) {
-        if (m.labels[f] != worlds::Label::kTower && m.labels[f] != worlds::Label::kInsulator) {
-            continue;
-        }
+        const bool tower =
+            m.labels[f] == worlds::Label::kTower || m.labels[f] == worlds::Label::kInsulator;
+        if (vegetation ? m.labels[f] != worlds::Label::kVegetation : !tower) continue;
         Eigen::Vector3f lo = m.vertices[m.triangles[f][0]], hi = lo;
         for (int k = 1; k < 3; ++k) {
             lo = lo.cwiseMin(m.vertices[m.triangles[f][k]]);

@@ -1,5 +1,6 @@
 // Tower and insulator faces of the true mesh in a spatial hash: the true face normal of a
-// tower return (the bound's measurement model and the map's tower error, bound_map.cpp).
+// tower return (the bound's measurement model and the map's tower error, map_truth.cpp); the
+// same for the trees' faces.
 #pragma once
 
 #include <Eigen/Core>
@@ -13,7 +14,8 @@ namespace spanbench::loop {
 
 class TowerFaces {
   public:
-    explicit TowerFaces(const worlds::Mesh& mesh);
+    /// Tower and insulator faces, or (`vegetation`) the trees' faces.
+    explicit TowerFaces(const worlds::Mesh& mesh, bool vegetation = false);
     /// The face whose plane is nearest to w (within `max_d`, w's projection inside the face's
     /// bounding box + 5 cm): its unit normal, a point on it, and its tower instance; -1 if none.
     int Nearest(const Eigen::Vector3d& w, double max_d, Eigen::Vector3d* normal,

@@ -102,7 +102,7 @@ struct ScoreSettings {
 
 struct RunResult {
     GridPoint point;
-    BoundSummary bound;              ///< the physical limit of this flight (loop/bound.hpp)
+    BoundSummary bound;              ///< this flight's (approximate) bound (loop/bound.hpp)
     double speed_kmh = 0.0;          ///< as flown
     double missing_fraction = 0.0;   ///< as flown
     std::string world_dir, map_dir;  ///< relative to the experiment's out dir
