@@ -9,3 +9,10 @@ spanbench_add_test(loop_test
 spanbench_add_test(presets_test
   SOURCES presets_test.cpp
   LIBS spanbench_loop)
+# The bound against an efficient filter of its own model on the simulator's returns, over
+# seeds (Monte Carlo).
+spanbench_add_test(bound_validation_test
+  SOURCES bound_validation_test.cpp
+  LIBS spanbench_loop
+  LABELS slow)
+target_include_directories(bound_validation_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/loop/src)
