@@ -1,5 +1,6 @@
 spanbench_add_test(loop_test
-  SOURCES json_test.cpp flight_source_test.cpp bound_test.cpp bound_noise_test.cpp grid_test.cpp
+  SOURCES json_test.cpp flight_source_test.cpp bound_test.cpp bound_noise_test.cpp
+          bound_map_test.cpp grid_test.cpp
           summary_test.cpp
           map_noise_test.cpp experiment_config_test.cpp shard_inputs_test.cpp
           paper_test.cpp score_window_test.cpp integrity_test.cpp progress_test.cpp
