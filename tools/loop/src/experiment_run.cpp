@@ -155,7 +155,8 @@ RunResult RunInspection(const ExperimentConfig& c, const Inputs& in, const GridP
     bound_options.map = MeasureMapErrors(map, flight->world(), bound_options.tower_normal_search_m);
     bound_options.terrain = cached_map.content == localizer::MapContent::kFull;
     bound_options.trees = bound_options.terrain;
-    // Ground tiles the map's points do not measure: the mapping noise as configured.
+    // The ground of a `full` map none of whose points measure it: the mapping noise as
+    // configured (with measured tiles, a tile without points gives nothing).
     const MapNoise& noise = c.map_noise;
     bound_options.map_error_m = std::hypot(
         noise.frame_sigma_m, noise.model == MapNoiseModel::kSurvey ? noise.vertical_sigma_m : 0.0);

@@ -59,8 +59,9 @@ struct BoundOptions {
     sim::ReturnEffectsConfig returns;  ///< the SNR model and the crowns' extinction
     double energy_reference_range_m = 100.0;
     double min_return_energy = 0.0;  ///< the detection threshold (0: every crossing detected)
-    /// σ per axis of the map's error of every element `map` does not list — every wire and
-    /// tower without `map`, and the ground (0: a perfect map).
+    /// σ per axis of the map's error of every element without `map`, and of the ground when
+    /// `map` measures no ground tile (0: a perfect map). With `map`, an element (a ground tile)
+    /// it does not list gives nothing.
     double map_error_m = 0.0;
     /// The map's own wires and towers with their own errors; without it every true wire and
     /// tower counts, each with `map_error_m`.
