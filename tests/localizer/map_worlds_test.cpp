@@ -84,7 +84,7 @@ TEST_P(MapBuilderOnWorlds, MapsConductorsWithoutFragments) {
 // 0.799 1.82 m 2; 0.963 0.947 0.26 m 5. Since the ground is the lowest surface point (never a
 // wire nor a stray return) 400 kV recall rose from 0.48 / 0.10 to 0.80 / 0.95, and with it
 // came wires merged across phases (a diagonal from one phase at one tower to the next at the
-// other): the open problem of the 400 kV bundles (localizer/README.md). With 2 m tower columns
+// other): the open problem of the 400 kV bundles (docs/map-builder.md). With 2 m tower columns
 // (which find a lattice tower under a straight mapping flight) the triple bundle has 4
 // unmatched (was 2) and its error max fell from 1.82 to 0.97 m; the rest moved by < 0.015.
 INSTANTIATE_TEST_SUITE_P(

@@ -1,4 +1,4 @@
-// report.json (schema spanbench.report/1, tools/README.md): a run's entry, the report around the
+// report.json (schema spanbench.report/1, docs/design.md): a run's entry, the report around the
 // entries, and the files written beside it (sweep.csv, summary.csv, sweep_ate.png).
 #include "spanbench/loop/report.hpp"
 

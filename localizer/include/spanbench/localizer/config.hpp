@@ -280,16 +280,16 @@ struct WireAidConfig {
     double shape_walk_m_per_sqrt_s = 0.01;
     /// Prior correlation of the wires' shapes (one line's conductors share the weather and, per
     /// circuit, the current): vertical rho s_k s_j, swings rho cos(yaw_k - yaw_j) s_k s_j.
-    /// Considered shapes need it: independent, a span's dozen wires averaged their common sag
-    /// change away (long_spans_400kv, realistic: 0.8 m vertical error at sigma 0.14 m, ATE 27.7
-    /// m; 0.9: 1.36 m). Estimated shapes were worse with it (the demo's weather, 3.65 against
-    /// 0.95 m: one wind swings spans of different headings differently, beyond cos(dyaw)).
+    /// Considered shapes need it: independent, a long span's dozen wires would average their
+    /// common sag change away and the filter would trust a vertical it does not have.
+    /// Estimated shapes fare worse with it: one wind swings spans of different headings
+    /// differently, beyond cos(dyaw) (docs/methods.md, secant_plus).
     double shape_correlation = 0.9;
     /// true: the shapes are Schmidt consider parameters — their uncertainty widens the gates
     /// and enters the covariance (the filter knows a wire's slope may have changed), but they
     /// are never estimated; false: estimated with the state. Estimated, a shape learnt where a
-    /// span's bump is small absorbed the map's own tilt errors and was trusted over the rest of
-    /// the span (20 km/h, ideal: ATE 0.64 -> 7.0 m, NEES 6800; top-level README "Wire shapes").
+    /// span's bump is small can absorb the map's own tilt errors and be trusted over the rest
+    /// of the span (docs/methods.md, secant_plus; docs/results/ablations.md measures both).
     bool consider_shapes = true;
 };
 

@@ -31,7 +31,7 @@ struct AtmosphereConfig {
 double FogExtinction(double visibility_m);
 /// ITU-R P.1814-0 (2007, free-space optical links; Carbonneau's fit): γ = 1.076·R^0.67 dB/km,
 /// R in mm/h, i.e. σ = γ·ln 10 / 10⁴ per metre (drops ≫ λ: the same at 905 nm). P.1814-1
-/// (2025) makes k, α depend on the drop-size shape (sim/README.md "Sensor-side faults").
+/// (2025) makes k, α depend on the drop-size shape (docs/sim-model.md, "Sensor-side faults").
 double RainExtinction(double rain_rate_mmph);
 /// A false echo's range: density ∝ exp(−2σr)/r² on [r0, r1] (1/r² by inversion, then the
 /// attenuation by rejection).

@@ -1,6 +1,6 @@
 // Flights as ROS 1 bags (target spanbench_rosbag; no ROS type in this header): the export of a
 // recording and a reader of anyone's bags as a FrameSource. Topics, frames and fields are in
-// sim/README.md ("ROS bags and KITTI folders").
+// docs/sim-model.md ("ROS bags and KITTI folders").
 #pragma once
 
 #include <cstdint>
