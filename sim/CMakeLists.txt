@@ -44,6 +44,26 @@ target_link_libraries(spanbench_sim PUBLIC spanbench_worlds spanbench_common emb
                                             Eigen3::Eigen yaml-cpp)
 spanbench_configure_target(spanbench_sim)
 
+# spanbench_mcap: flights as ROS 2 recordings in MCAP (export, and a reader of anyone's), the
+# format, CDR and the messages written by hand: no ROS dependency, so in every build (the fuzz
+# build's too). Chunks in zstd or lz4 by Debian's libzstd-dev and liblz4-dev.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SPANBENCH_CODECS REQUIRED IMPORTED_TARGET libzstd liblz4)
+add_library(spanbench_mcap STATIC
+  src/mcap_bytes.cpp
+  src/mcap_file.cpp
+  src/mcap_read.cpp
+  src/mcap_write.cpp
+  src/mcap_writer.cpp
+  src/ros2_cloud.cpp
+  src/ros2_msgs.cpp
+)
+add_library(spanbench::mcap ALIAS spanbench_mcap)
+target_include_directories(spanbench_mcap PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                           INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(spanbench_mcap PUBLIC spanbench_sim PRIVATE PkgConfig::SPANBENCH_CODECS)
+spanbench_configure_target(spanbench_mcap)
+
 # spanbench_rosbag: flights as ROS 1 bags (export, and a reader of anyone's bags as a
 # FrameSource). Debian's librosbag-storage-dev (tools/run installs it); ROS headers only in
 # src/rosbag_*.cpp. Not in the cheap (sanitizer/fuzz) builds.

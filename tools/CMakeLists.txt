@@ -27,7 +27,7 @@ add_executable(spanbench
 target_include_directories(spanbench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_compile_definitions(spanbench PRIVATE SPANBENCH_VERSION="${PROJECT_VERSION}"
   SPANBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SPANBENCH_BINARY_DIR="${PROJECT_BINARY_DIR}")
-target_link_libraries(spanbench PRIVATE spanbench_loop spanbench_rosbag)
+target_link_libraries(spanbench PRIVATE spanbench_loop spanbench_rosbag spanbench_mcap)
 spanbench_configure_target(spanbench)
 
 # `cmake --install build [--prefix P]`: the CLI, and the configs and world presets it finds from

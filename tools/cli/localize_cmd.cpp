@@ -14,6 +14,7 @@
 #include "spanbench/common/atomic_file.hpp"
 #include "spanbench/localizer/map_io.hpp"
 #include "spanbench/loop/localize.hpp"
+#include "spanbench/sim/mcap.hpp"
 #include "spanbench/sim/recording.hpp"
 #include "spanbench/sim/rosbag.hpp"
 
@@ -26,14 +27,17 @@ int RunLocalize(int argc, char** argv) {
                     {"force"});
     if (args.help()) {
         std::cout
-            << "usage: spanbench localize --map DIR (--flight DIR | --bag FILE.bag) --method NAME\n"
+            << "usage: spanbench localize --map DIR (--flight DIR | --bag FILE) --method NAME\n"
                "         --out DIR [--config configs/localizer/NAME.yaml] [--frames N] [--threads "
                "N]\n"
                "         [--lidar-topic /velodyne_points] [--imu-topic /imu]\n"
                "         [--gt-topic /ground_truth] [--force]\n"
-               "--bag: a ROS 1 bag: sensor_msgs/PointCloud2 scans (x y z, and intensity, ring,\n"
-               "time/t/timestamp when present), sensor_msgs/Imu, and the ground truth\n"
-               "(nav_msgs/Odometry or geometry_msgs/PoseStamped) for the known start.\n"
+               "--bag: a ROS 1 bag, or a ROS 2 recording in MCAP (told apart by their first "
+               "bytes;\n"
+               "chunks uncompressed, zstd or lz4): sensor_msgs/PointCloud2 scans (x y z, and\n"
+               "intensity, ring, time/t/timestamp when present), sensor_msgs/Imu, the ground\n"
+               "truth (nav_msgs/Odometry or geometry_msgs/PoseStamped) for the known start, and\n"
+               "/tf_static for the extrinsics of anyone's recording.\n"
                "methods: csm imu_csm ndt gicp secant secant_plus lio. Starts from the flight's\n"
                "first ground-truth pose (the paper's known start). Writes OUT/estimate_NAME.tum\n"
                "and timing.csv.\n"
@@ -64,7 +68,12 @@ int RunLocalize(int argc, char** argv) {
         topics.lidar = args.Get("lidar-topic", topics.lidar);
         topics.imu = args.Get("imu-topic", topics.imu);
         topics.ground_truth = args.Get("gt-topic", topics.ground_truth);
-        flight = std::make_unique<sim::BagReader>(args.Require("bag"), topics);
+        const std::string bag = args.Require("bag");
+        if (sim::IsMcapFile(bag)) {
+            flight = std::make_unique<sim::McapReader>(bag, topics);
+        } else {
+            flight = std::make_unique<sim::BagReader>(bag, topics);
+        }
     } else {
         flight = OpenRecordedFlight(args.Require("flight"));
     }

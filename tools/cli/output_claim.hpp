@@ -25,6 +25,7 @@ inline constexpr OutputKind kEstimatesOutput{"a localize output", "timing.csv", 
 inline constexpr OutputKind kReportOutput{"an experiment report", "report.json", nullptr};
 inline constexpr OutputKind kKittiOutput{"a KITTI export", "calib.txt", nullptr};
 inline constexpr OutputKind kBagOutput{"a ROS bag", nullptr, "#ROSBAG V2.0\n"};
+inline constexpr OutputKind kMcapOutput{"an MCAP recording", nullptr, "\x89MCAP0\r\n"};
 inline constexpr OutputKind kPngOutput{"a PNG image", nullptr, "\x89PNG\r\n\x1a\n"};
 inline constexpr OutputKind kAviOutput{"an AVI video", nullptr, "RIFF????AVI "};
 inline constexpr OutputKind kBoundOutput{"a bound CSV", nullptr, "t,along_m,lateral_m,"};
