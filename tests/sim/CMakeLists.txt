@@ -44,3 +44,9 @@ spanbench_add_test(sim_rosbag_test SOURCES rosbag_test.cpp bag_formats_test.cpp 
 target_compile_definitions(sim_rosbag_test PRIVATE
                            SPANBENCH_ROSBAG_PYTHON="${SPANBENCH_ROSBAG_PYTHON}")
 add_dependencies(sim_rosbag_test spanbench)
+# Flights as ROS 2 recordings (MCAP): the export, its layout, and the reader on others' files.
+# The independent reader is npm's @mcap/core run by node, installed into the build on first use.
+spanbench_add_test(sim_mcap_test SOURCES mcap_test.cpp mcap_formats_test.cpp mcap_node_test.cpp
+                   LIBS spanbench_mcap spanbench_loop z)
+target_compile_definitions(sim_mcap_test PRIVATE SPANBENCH_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(sim_mcap_test spanbench)

@@ -31,7 +31,7 @@ int RunExport(int argc, char** argv) {
                "  stamps 1700000000 s + the flight's time, /imu covariances from meta.yaml's imu\n"
                "  (the white noise's variance), /spanbench/meta (meta.yaml and the epoch). Chunks\n"
                "  of 4 MiB (--compression: zstd by default, lz4 or none), each followed by its\n"
-               "  message indexes, and a summary section: Foxglove and the mcap tools seek in it.\n"
+               "  message indexes, and a summary section that indexed readers seek in.\n"
                "  The same flight gives the same bytes. `spanbench localize --bag` reads it back.\n"
                "kitti: PATH/velodyne/%06d.bin (float32 x y z reflectance), poses.txt (3x4, camera\n"
                "  0 in the first scan's frame), times.txt, calib.txt (P0-P3, Tr), as the KITTI\n"
