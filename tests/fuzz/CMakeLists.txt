@@ -1,7 +1,7 @@
 # libFuzzer targets of the config and data readers, built by the "fuzz" preset with
 # clang: fuzz_<target> over tests/fuzz/<target>/ (the seed corpus). ctest replays each corpus
 # once without fuzzing; `tools/run fuzz <target> <seconds>` fuzzes one target for a bounded time.
-set(SPANBENCH_FUZZ_TARGETS config pcd tum imu map merge)
+set(SPANBENCH_FUZZ_TARGETS config pcd tum imu map merge mcap)
 # fuzz_bag: the bag messages' own decoding, when the ROS message headers are there (tools/run
 # installs them).
 if(TARGET spanbench_rosbag_messages)
@@ -21,6 +21,7 @@ foreach(t IN LISTS SPANBENCH_FUZZ_TARGETS)
                    ${CMAKE_CURRENT_SOURCE_DIR}/${t})
 endforeach()
 target_link_libraries(fuzz_merge PRIVATE spanbench_shard_inputs)
+target_link_libraries(fuzz_mcap PRIVATE spanbench_mcap)
 if(TARGET fuzz_bag)
   target_link_libraries(fuzz_bag PRIVATE spanbench_rosbag_messages)
 endif()
