@@ -7,6 +7,8 @@ spanbench_add_test(sim_returns_test SOURCES return_effects_test.cpp canopy_test.
                    LIBS spanbench_sim)
 spanbench_add_test(sim_sensor_faults_test SOURCES scan_seam_test.cpp atmosphere_test.cpp
                    LIBS spanbench_sim)
+# The MCAP reader in process: also in the sanitizer build.
+spanbench_add_test(sim_mcap_reader_test SOURCES mcap_reader_test.cpp LIBS spanbench_mcap)
 if(SPANBENCH_CHEAP_ROOMS_ONLY)
   # The CLI tests need the spanbench binary, which the cheap (sanitizer) build does not build.
   spanbench_add_test(sim_conditions_test SOURCES imu_errors_test.cpp conditions_flight_test.cpp
