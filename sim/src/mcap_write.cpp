@@ -161,7 +161,7 @@ void WriteAll(mcap_io::McapWriter& w, const FlightReader& flight, const McapExpo
     const std::uint16_t tf_schema = schema(TFMessage{});
     const std::uint16_t meta_ch = w.AddChannel(schema(String{}), "/spanbench/meta", "cdr");
     const std::uint16_t static_ch = w.AddChannel(tf_schema, "/tf_static", "cdr");
-    const std::uint16_t tf_ch = w.AddChannel(tf_schema, "/tf", "cdr");
+    const std::uint16_t tf_ch = opt.tf ? w.AddChannel(tf_schema, "/tf", "cdr") : 0;
     const std::uint16_t imu_ch = w.AddChannel(schema(Imu{}), "/imu", "cdr");
     const std::uint16_t gt_ch = w.AddChannel(schema(Odometry{}), "/ground_truth", "cdr");
     const std::uint16_t cloud_ch = w.AddChannel(schema(PointCloud2{}), "/velodyne_points", "cdr");
@@ -190,10 +190,12 @@ void WriteAll(mcap_io::McapWriter& w, const FlightReader& flight, const McapExpo
         imu_until(t);
         const std::int64_t s = Stamp(t, opt.epoch_ns, gt_path);
         put(gt_ch, s, Encode(ToOdometry(rows, rec.groundtruth, k, s)));
-        TFMessage tf;
-        tf.transforms.push_back(
-            Stamped(s, kMapFrame, kBodyFrame, rec.groundtruth[k].T * T_lidar_body));
-        put(tf_ch, s, Encode(tf));
+        if (opt.tf) {
+            TFMessage tf;
+            tf.transforms.push_back(
+                Stamped(s, kMapFrame, kBodyFrame, rec.groundtruth[k].T * T_lidar_body));
+            put(tf_ch, s, Encode(tf));
+        }
         put(cloud_ch, s, Encode(ToCloud(flight.Frame(k), s)));
     }
     imu_until(1e300);

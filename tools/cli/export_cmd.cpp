@@ -14,25 +14,33 @@
 namespace spanbench::cli {
 
 int RunExport(int argc, char** argv) {
-    const Args args(argc, argv, {"flight", "format", "out", "compression"}, {"force"});
+    const Args args(argc, argv, {"flight", "format", "out", "compression", "epoch"},
+                    {"force", "no-tf"});
     if (args.help()) {
         std::cout
             << "usage: spanbench export --flight DIR --format rosbag|mcap|kitti --out PATH "
                "[--force]\n"
-               "                        [--compression zstd|lz4|none]\n"
+               "                        [--epoch SECONDS] [--no-tf] [--compression zstd|lz4|none]\n"
                "rosbag: a ROS 1 bag with /velodyne_points (sensor_msgs/PointCloud2, the Velodyne\n"
                "  driver's x y z intensity ring time, frame velodyne), /imu (sensor_msgs/Imu,\n"
-               "  every sample, frame imu), /ground_truth (nav_msgs/Odometry map -> velodyne),\n"
+               "  every sample, frame imu, the white noise's variance from meta.yaml's imu on\n"
+               "  the covariance diagonals), /ground_truth (nav_msgs/Odometry map -> velodyne),\n"
                "  /tf (map -> base_link), /tf_static (base_link -> velodyne, imu) and\n"
-               "  /spanbench/meta (meta.yaml); the flight's stamps. `spanbench localize --bag`\n"
-               "  reads it back.\n"
+               "  /spanbench/meta (meta.yaml and the epoch). `spanbench localize --bag` reads it\n"
+               "  back, the flight's times bit for bit.\n"
                "mcap: a ROS 2 recording (MCAP, profile ros2, ros2msg schemas, CDR) with the same\n"
-               "  topics in sensor_msgs/msg, nav_msgs/msg, tf2_msgs/msg and std_msgs/msg types,\n"
-               "  stamps 1700000000 s + the flight's time, /imu covariances from meta.yaml's imu\n"
-               "  (the white noise's variance), /spanbench/meta (meta.yaml and the epoch). Chunks\n"
-               "  of 4 MiB (--compression: zstd by default, lz4 or none), each followed by its\n"
-               "  message indexes, and a summary section that indexed readers seek in.\n"
-               "  The same flight gives the same bytes. `spanbench localize --bag` reads it back.\n"
+               "  topics in sensor_msgs/msg, nav_msgs/msg, tf2_msgs/msg and std_msgs/msg types.\n"
+               "  Chunks of 4 MiB (--compression: zstd by default, lz4 or none), each followed by\n"
+               "  its message indexes, and a summary section that indexed readers seek in. The\n"
+               "  same flight gives the same bytes. `spanbench localize --bag` reads it back.\n"
+               "  --epoch SECONDS  (rosbag, mcap) stamps are SECONDS + the flight's time, exact "
+               "to\n"
+               "                   the ns (default 1700000000, 2023-11-14 22:13:20 UTC; up to 9\n"
+               "                   decimals; 0 gives the flight's own times, a first stamp of 0,\n"
+               "                   which ROS 1 tf reads as \"latest\"; mcap: below 2^31 s)\n"
+               "  --no-tf          (rosbag, mcap) no /tf: for a localizer that publishes its own\n"
+               "                   map -> body (the truth stays on /ground_truth, /tf_static "
+               "stays)\n"
                "kitti: PATH/velodyne/%06d.bin (float32 x y z reflectance), poses.txt (3x4, camera\n"
                "  0 in the first scan's frame), times.txt, calib.txt (P0-P3, Tr), as the KITTI\n"
                "  odometry devkit reads them.\n"
@@ -52,6 +60,28 @@ int RunExport(int argc, char** argv) {
         }
         mcap.compression = c == "none" ? "" : c;
     }
+    if (format == "kitti") {
+        for (const char* o : {"epoch", "no-tf"}) {
+            if (args.Has(o)) {
+                throw UsageError(std::string("--") + o + " needs --format rosbag or mcap");
+            }
+        }
+    }
+    sim::BagExportOptions bag;
+    if (args.Has("epoch")) {
+        const std::optional<std::int64_t> epoch = sim::ParseBagEpoch(args.Require("epoch"));
+        if (!epoch) {
+            throw UsageError("--epoch '" + args.Require("epoch") +
+                             "': expected seconds since 1970 in [0, 4294967296), up to 9 "
+                             "decimals");
+        }
+        if (format == "mcap" && *epoch >= (std::int64_t(1) << 31) * 1000000000) {
+            throw UsageError("--epoch '" + args.Require("epoch") +
+                             "': a ROS 2 time holds at most 2147483647 s");
+        }
+        bag.epoch_ns = mcap.epoch_ns = *epoch;
+    }
+    bag.tf = mcap.tf = !args.Has("no-tf");
     const std::string out = args.Require("out");
     RefuseOutputOverInputs(args, "out", {"flight"});
     ClaimOutput(args, "out",
@@ -60,7 +90,7 @@ int RunExport(int argc, char** argv) {
                                    : kKittiOutput);
     const std::unique_ptr<sim::FlightReader> flight = OpenRecordedFlight(args.Require("flight"));
     if (format == "rosbag") {
-        sim::ExportRosbag(*flight, out);
+        sim::ExportRosbag(*flight, out, bag);
     } else if (format == "mcap") {
         sim::ExportMcap(*flight, out, mcap);
     } else {

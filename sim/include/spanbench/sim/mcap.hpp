@@ -20,6 +20,7 @@ struct McapExportOptions {
     std::int64_t epoch_ns = 1700000000LL * 1000000000LL;
     std::string compression = "zstd";      ///< of the chunks: "zstd", "lz4" or "" (none)
     std::uint64_t chunk_bytes = 4u << 20;  ///< a chunk is closed once it holds this many
+    bool tf = true;  ///< the ground truth on /tf too (off: for a localizer publishing its own)
 };
 
 /// Whether the file at `path` starts with MCAP's magic (the readers choose by it).
