@@ -116,6 +116,36 @@ TEST_F(McapRoundTrip, SameFlightSameBytesAndForceReplacesOnlyAnMcap) {
     EXPECT_EQ(Read(text), "not a recording\n");
 }
 
+// --epoch and --no-tf as for the ROS 1 bag: the reader gives the flight's times back bit for bit
+// from any epoch, a recording without /tf still reads, and an epoch past a ROS 2 time is refused.
+TEST_F(McapRoundTrip, EpochAndNoTfAsTheBagHasThem) {
+    const std::string out = Path("epoch_no_tf.mcap");
+    ASSERT_EQ(
+        Cli("export --flight " + Shared("flight") +
+            " --format mcap --compression none --epoch 1234567890.987654321 --no-tf --out " + out)
+            .code,
+        0);
+    const std::string tf_topic("\x03\x00\x00\x00/tf", 7);  // a channel's topic, length first
+    EXPECT_EQ(Read(out).find(tf_topic), std::string::npos);
+    EXPECT_NE(Read(Mcap("none")).find(tf_topic), std::string::npos);
+    EXPECT_NE(Read(out).find("bag_epoch_s: 1234567890.987654321"), std::string::npos);
+    sim::FlightReader folder(Shared("flight"));
+    sim::McapReader mcap(out);
+    ASSERT_EQ(mcap.record().frames, folder.record().frames);
+    for (int k = 0; k < folder.record().frames; ++k) {
+        EXPECT_EQ(mcap.record().groundtruth[k].t, folder.record().groundtruth[k].t) << k;
+    }
+    ASSERT_EQ(mcap.record().imu.size(), folder.record().imu.size());
+    EXPECT_EQ(mcap.record().imu.back().t, folder.record().imu.back().t);
+    const std::string late = Path("late.mcap");
+    const CliRun r = Cli("export --flight " + Shared("flight") +
+                         " --format mcap --epoch 3000000000 --out " + late);
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("a ROS 2 time holds at most 2147483647 s"), std::string::npos)
+        << r.output;
+    EXPECT_FALSE(std::filesystem::exists(late));
+}
+
 // The specification's layout, walked here: magic, Header, data records, DataEnd, summary groups
 // pointed at by SummaryOffset records, Footer, magic.
 struct Rec {
