@@ -7,6 +7,8 @@ spanbench_add_test(sim_returns_test SOURCES return_effects_test.cpp canopy_test.
                    LIBS spanbench_sim)
 spanbench_add_test(sim_sensor_faults_test SOURCES scan_seam_test.cpp atmosphere_test.cpp
                    LIBS spanbench_sim)
+# The MCAP reader in process: also in the sanitizer build.
+spanbench_add_test(sim_mcap_reader_test SOURCES mcap_reader_test.cpp LIBS spanbench_mcap)
 if(SPANBENCH_CHEAP_ROOMS_ONLY)
   # The CLI tests need the spanbench binary, which the cheap (sanitizer) build does not build.
   spanbench_add_test(sim_conditions_test SOURCES imu_errors_test.cpp conditions_flight_test.cpp
@@ -45,3 +47,9 @@ spanbench_add_test(sim_rosbag_test SOURCES rosbag_test.cpp bag_formats_test.cpp 
 target_compile_definitions(sim_rosbag_test PRIVATE
                            SPANBENCH_ROSBAG_PYTHON="${SPANBENCH_ROSBAG_PYTHON}")
 add_dependencies(sim_rosbag_test spanbench)
+# Flights as ROS 2 recordings (MCAP): the export, its layout, and the reader on others' files.
+# The independent reader is npm's @mcap/core run by node, installed into the build on first use.
+spanbench_add_test(sim_mcap_test SOURCES mcap_test.cpp mcap_formats_test.cpp mcap_node_test.cpp
+                   LIBS spanbench_mcap spanbench_loop z)
+target_compile_definitions(sim_mcap_test PRIVATE SPANBENCH_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(sim_mcap_test spanbench)

@@ -1,5 +1,5 @@
-// spanbench export --flight DIR --format rosbag|kitti --out PATH: a recorded flight as the field
-// exchanges flights (a ROS 1 bag, or a KITTI odometry folder).
+// spanbench export --flight DIR --format rosbag|mcap|kitti --out PATH: a recorded flight as the
+// field exchanges flights (a ROS 1 bag, a ROS 2 recording in MCAP, or a KITTI odometry folder).
 #include <cstdio>
 #include <iostream>
 
@@ -8,16 +8,19 @@
 #include "flight_input.hpp"
 #include "output_claim.hpp"
 #include "spanbench/sim/kitti.hpp"
+#include "spanbench/sim/mcap.hpp"
 #include "spanbench/sim/rosbag.hpp"
 
 namespace spanbench::cli {
 
 int RunExport(int argc, char** argv) {
-    const Args args(argc, argv, {"flight", "format", "out", "epoch"}, {"force", "no-tf"});
+    const Args args(argc, argv, {"flight", "format", "out", "compression", "epoch"},
+                    {"force", "no-tf"});
     if (args.help()) {
         std::cout
-            << "usage: spanbench export --flight DIR --format rosbag|kitti --out PATH [--force]\n"
-               "                        [--epoch SECONDS] [--no-tf]\n"
+            << "usage: spanbench export --flight DIR --format rosbag|mcap|kitti --out PATH "
+               "[--force]\n"
+               "                        [--epoch SECONDS] [--no-tf] [--compression zstd|lz4|none]\n"
                "rosbag: a ROS 1 bag with /velodyne_points (sensor_msgs/PointCloud2, the Velodyne\n"
                "  driver's x y z intensity ring time, frame velodyne), /imu (sensor_msgs/Imu,\n"
                "  every sample, frame imu, the white noise's variance from meta.yaml's imu on\n"
@@ -25,12 +28,19 @@ int RunExport(int argc, char** argv) {
                "  /tf (map -> base_link), /tf_static (base_link -> velodyne, imu) and\n"
                "  /spanbench/meta (meta.yaml and the epoch). `spanbench localize --bag` reads it\n"
                "  back, the flight's times bit for bit.\n"
-               "  --epoch SECONDS  stamps are SECONDS + the flight's time, exact to the ns\n"
-               "                   (default 1700000000, 2023-11-14 22:13:20 UTC; up to 9\n"
+               "mcap: a ROS 2 recording (MCAP, profile ros2, ros2msg schemas, CDR) with the same\n"
+               "  topics in sensor_msgs/msg, nav_msgs/msg, tf2_msgs/msg and std_msgs/msg types.\n"
+               "  Chunks of 4 MiB (--compression: zstd by default, lz4 or none), each followed by\n"
+               "  its message indexes, and a summary section that indexed readers seek in. The\n"
+               "  same flight gives the same bytes. `spanbench localize --bag` reads it back.\n"
+               "  --epoch SECONDS  (rosbag, mcap) stamps are SECONDS + the flight's time, exact "
+               "to\n"
+               "                   the ns (default 1700000000, 2023-11-14 22:13:20 UTC; up to 9\n"
                "                   decimals; 0 gives the flight's own times, a first stamp of 0,\n"
-               "                   which ROS 1 tf reads as \"latest\")\n"
-               "  --no-tf          no /tf: for a localizer that publishes its own map -> body\n"
-               "                   (the truth stays on /ground_truth, /tf_static stays)\n"
+               "                   which ROS 1 tf reads as \"latest\"; mcap: below 2^31 s)\n"
+               "  --no-tf          (rosbag, mcap) no /tf: for a localizer that publishes its own\n"
+               "                   map -> body (the truth stays on /ground_truth, /tf_static "
+               "stays)\n"
                "kitti: PATH/velodyne/%06d.bin (float32 x y z reflectance), poses.txt (3x4, camera\n"
                "  0 in the first scan's frame), times.txt, calib.txt (P0-P3, Tr), as the KITTI\n"
                "  odometry devkit reads them.\n"
@@ -38,12 +48,23 @@ int RunExport(int argc, char** argv) {
         return 0;
     }
     const std::string format = args.Require("format");
-    if (format != "rosbag" && format != "kitti") {
-        throw UsageError("--format '" + format + "': expected rosbag or kitti");
+    if (format != "rosbag" && format != "mcap" && format != "kitti") {
+        throw UsageError("--format '" + format + "': expected rosbag, mcap or kitti");
     }
-    if (format != "rosbag") {
+    sim::McapExportOptions mcap;
+    if (args.Has("compression")) {
+        if (format != "mcap") throw UsageError("--compression needs --format mcap");
+        const std::string c = args.Require("compression");
+        if (c != "zstd" && c != "lz4" && c != "none") {
+            throw UsageError("--compression '" + c + "': expected zstd, lz4 or none");
+        }
+        mcap.compression = c == "none" ? "" : c;
+    }
+    if (format == "kitti") {
         for (const char* o : {"epoch", "no-tf"}) {
-            if (args.Has(o)) throw UsageError(std::string("--") + o + " needs --format rosbag");
+            if (args.Has(o)) {
+                throw UsageError(std::string("--") + o + " needs --format rosbag or mcap");
+            }
         }
     }
     sim::BagExportOptions bag;
@@ -54,15 +75,24 @@ int RunExport(int argc, char** argv) {
                              "': expected seconds since 1970 in [0, 4294967296), up to 9 "
                              "decimals");
         }
-        bag.epoch_ns = *epoch;
+        if (format == "mcap" && *epoch >= (std::int64_t(1) << 31) * 1000000000) {
+            throw UsageError("--epoch '" + args.Require("epoch") +
+                             "': a ROS 2 time holds at most 2147483647 s");
+        }
+        bag.epoch_ns = mcap.epoch_ns = *epoch;
     }
-    bag.tf = !args.Has("no-tf");
+    bag.tf = mcap.tf = !args.Has("no-tf");
     const std::string out = args.Require("out");
     RefuseOutputOverInputs(args, "out", {"flight"});
-    ClaimOutput(args, "out", format == "rosbag" ? kBagOutput : kKittiOutput);
+    ClaimOutput(args, "out",
+                format == "rosbag" ? kBagOutput
+                : format == "mcap" ? kMcapOutput
+                                   : kKittiOutput);
     const std::unique_ptr<sim::FlightReader> flight = OpenRecordedFlight(args.Require("flight"));
     if (format == "rosbag") {
         sim::ExportRosbag(*flight, out, bag);
+    } else if (format == "mcap") {
+        sim::ExportMcap(*flight, out, mcap);
     } else {
         sim::ExportKitti(*flight, out);
     }
