@@ -80,8 +80,9 @@ void SetDataRoots() {
     if (ec) return;
     const fs::path share = exe.parent_path().parent_path() / "share" / "spanbench";
     if (fs::is_directory(share / "configs", ec)) roots.push_back(share.string());
-    const std::string build_tree = SPANBENCH_BINARY_DIR;
-    if (exe.string().rfind(build_tree + "/", 0) == 0) roots.push_back(SPANBENCH_SOURCE_DIR);
+    // /proc/self/exe has its symbolic links resolved: compare with the build tree's real path.
+    const std::string build_tree = fs::weakly_canonical(SPANBENCH_BINARY_DIR, ec).string();
+    if (!ec && exe.string().rfind(build_tree + "/", 0) == 0) roots.push_back(SPANBENCH_SOURCE_DIR);
 }
 
 }  // namespace
