@@ -8,6 +8,7 @@
 
 #include "mcap_bytes.hpp"
 #include "mcap_writer.hpp"
+#include "recording_text.hpp"
 #include "ros2_msgs.hpp"
 #include "spanbench/common/atomic_file.hpp"
 #include "spanbench/common/config_reader.hpp"
@@ -24,22 +25,6 @@ constexpr const char* kLidarFrame = "velodyne";
 constexpr const char* kImuFrame = "imu";
 constexpr const char* kBodyFrame = "base_link";
 constexpr const char* kMapFrame = "map";
-
-// groundtruth.tum as the numbers its text holds (t x y z qx qy qz qw), which the reader turns
-// back into the poses exactly as io::ParseTumLine does.
-std::vector<std::array<double, 8>> RawTumRows(const std::string& path) {
-    std::istringstream in(io::ReadFileBytes(path, std::uintmax_t(1) << 30));
-    std::vector<std::array<double, 8>> rows;
-    for (std::string line; std::getline(in, line);) {
-        if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
-        std::istringstream ss(line);
-        std::array<double, 8> row{};
-        for (double& v : row) ss >> v;
-        if (!ss) throw io::DataError(path, 0, "unreadable pose line '" + line + "'");
-        rows.push_back(row);
-    }
-    return rows;
-}
 
 TransformStamped Stamped(std::int64_t ns, const char* parent, const char* child,
                          const Eigen::Isometry3d& T) {
@@ -138,7 +123,7 @@ std::int64_t Stamp(double t, std::int64_t epoch_ns, const std::string& where) {
 void WriteAll(mcap_io::McapWriter& w, const FlightReader& flight, const McapExportOptions& opt) {
     const FlightRecord& rec = flight.record();
     const std::string gt_path = (fs::path(flight.dir()) / "groundtruth.tum").string();
-    const std::vector<std::array<double, 8>> rows = RawTumRows(gt_path);
+    const std::vector<std::array<double, 8>> rows = recording_text::RawTumRows(gt_path);
     if (rows.size() != rec.groundtruth.size()) {
         throw io::DataError(gt_path, 0, "pose count changed while exporting");
     }

@@ -7,6 +7,7 @@
 #include <initializer_list>
 #include <optional>
 
+#include "recording_text.hpp"
 #include "ros2_msgs.hpp"
 #include "spanbench/common/config_reader.hpp"
 #include "spanbench/common/data_error.hpp"
@@ -190,34 +191,14 @@ void CheckPointTimes(const std::vector<ScanPoint>& points, double scan_period_s,
 }
 
 std::int64_t TimeNs(double t, const std::string& where) {
-    if (!(std::abs(t) < 2147483648.0)) {
-        throw io::DataError(where, 0,
-                            "time " + std::to_string(t) + " s is outside a ROS 2 stamp's range");
-    }
-    char text[64];
-    std::snprintf(text, sizeof(text), "%.9f", std::abs(t));
-    const char* dot = std::strchr(text, '.');
-    const std::int64_t ns =
-        std::strtoll(text, nullptr, 10) * kNsPerS + std::strtoll(dot + 1, nullptr, 10);
-    return t < 0.0 ? -ns : ns;
+    return recording_text::ExactNs(t, 2147483648.0, "ROS 2", where);
 }
 
 double FlightTime(std::int64_t ns, std::int64_t epoch_ns) {
-    const std::int64_t d = ns - epoch_ns;
-    const std::uint64_t a = d < 0 ? std::uint64_t(-d) : std::uint64_t(d);
-    char text[64];
-    std::snprintf(text, sizeof(text), "%s%llu.%09llu", d < 0 ? "-" : "",
-                  static_cast<unsigned long long>(a / kNsPerS),
-                  static_cast<unsigned long long>(a % kNsPerS));
-    return std::strtod(text, nullptr);
+    return recording_text::FlightTime(ns, epoch_ns);
 }
 
-std::string FormatEpoch(std::int64_t epoch_ns) {
-    char text[48];
-    std::snprintf(text, sizeof(text), "%lld.%09lld", static_cast<long long>(epoch_ns / kNsPerS),
-                  static_cast<long long>(epoch_ns % kNsPerS));
-    return text;
-}
+std::string FormatEpoch(std::int64_t epoch_ns) { return recording_text::FormatEpoch(epoch_ns); }
 
 io::StampedPose PoseSample(double t, const Pose& p, const std::string& where) {
     char line[512];

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "recording_text.hpp"
 #include "rosbag_names.hpp"
 #include "spanbench/common/config_reader.hpp"
 #include "spanbench/common/data_error.hpp"
@@ -34,13 +35,7 @@ std::optional<std::int64_t> ParseBagEpoch(const std::string& seconds) {
            (frac.empty() ? 0 : std::stoll(frac + std::string(9 - frac.size(), '0')));
 }
 
-std::string FormatBagEpoch(std::int64_t epoch_ns) {
-    char text[48];
-    std::snprintf(text, sizeof(text), "%lld.%09lld",
-                  static_cast<long long>(epoch_ns / rosbag_io::kNsPerS),
-                  static_cast<long long>(epoch_ns % rosbag_io::kNsPerS));
-    return text;
-}
+std::string FormatBagEpoch(std::int64_t epoch_ns) { return recording_text::FormatEpoch(epoch_ns); }
 
 }  // namespace spanbench::sim
 

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <string>
 
+#include "recording_text.hpp"
 #include "spanbench/common/data_error.hpp"
 
 namespace spanbench::sim::rosbag_io {
@@ -26,23 +27,14 @@ inline constexpr const char* kImuFrame = "imu";
 inline constexpr const char* kBodyFrame = "base_link";
 inline constexpr const char* kMapFrame = "map";
 
-inline constexpr std::int64_t kNsPerS = 1000000000;
+inline constexpr std::int64_t kNsPerS = recording_text::kNsPerS;
 /// One past the last stamp a ros::Time holds (2^32 s).
 inline constexpr std::int64_t kStampEndNs = (std::int64_t(1) << 32) * kNsPerS;
 
 /// A time of the flight (a double as "%.9f" text gives it) in whole nanoseconds, through that
 /// text so it is exact. Throws io::DataError (naming `where`) at 2^32 s or more either way.
 inline std::int64_t TimeNs(double t, const std::string& where) {
-    if (!(std::abs(t) < 4294967296.0)) {
-        throw io::DataError(where, 0,
-                            "time " + std::to_string(t) + " s is outside a ROS stamp's range");
-    }
-    char text[64];
-    std::snprintf(text, sizeof(text), "%.9f", std::abs(t));
-    const char* dot = std::strchr(text, '.');
-    const std::int64_t ns =
-        std::strtoll(text, nullptr, 10) * kNsPerS + std::strtoll(dot + 1, nullptr, 10);
-    return t < 0.0 ? -ns : ns;
+    return recording_text::ExactNs(t, 4294967296.0, "ROS", where);
 }
 
 /// The stamp of flight time `t`: epoch + t, exact. Throws io::DataError (naming `where`)
@@ -65,13 +57,8 @@ inline ros::Time ToRosTime(double t, std::int64_t epoch_ns, const std::string& w
 /// The inverse: the double nearest to "sec.nsec" of stamp − epoch (what strtod of the TUM or
 /// CSV text gives).
 inline double FromRosTime(const ros::Time& t, std::int64_t epoch_ns = 0) {
-    const std::int64_t ns = std::int64_t(t.sec) * kNsPerS + std::int64_t(t.nsec) - epoch_ns;
-    const std::uint64_t a = ns < 0 ? std::uint64_t(-ns) : std::uint64_t(ns);
-    char text[64];
-    std::snprintf(text, sizeof(text), "%s%llu.%09llu", ns < 0 ? "-" : "",
-                  static_cast<unsigned long long>(a / kNsPerS),
-                  static_cast<unsigned long long>(a % kNsPerS));
-    return std::strtod(text, nullptr);
+    return recording_text::FlightTime(std::int64_t(t.sec) * kNsPerS + std::int64_t(t.nsec),
+                                      epoch_ns);
 }
 
 }  // namespace spanbench::sim::rosbag_io

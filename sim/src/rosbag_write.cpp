@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "recording_text.hpp"
 #include "rosbag_names.hpp"
 #include "spanbench/common/atomic_file.hpp"
 #include "spanbench/common/config_reader.hpp"
@@ -24,22 +25,6 @@ namespace spanbench::sim {
 namespace {
 
 using namespace rosbag_io;
-
-// groundtruth.tum as the numbers its text holds (t x y z qx qy qz qw): the reader rebuilds the
-// poses from these exactly as io::ParseTumLine does, so they come back bit for bit.
-std::vector<std::array<double, 8>> RawTumRows(const std::string& path) {
-    std::istringstream in(io::ReadFileBytes(path, std::uintmax_t(1) << 30));
-    std::vector<std::array<double, 8>> rows;
-    for (std::string line; std::getline(in, line);) {
-        if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
-        std::istringstream ss(line);
-        std::array<double, 8> row{};
-        for (double& v : row) ss >> v;
-        if (!ss) throw io::DataError(path, 0, "unreadable pose line '" + line + "'");
-        rows.push_back(row);
-    }
-    return rows;
-}
 
 geometry_msgs::Transform ToTransform(const Eigen::Isometry3d& T) {
     const Eigen::Quaterniond q(T.rotation());
@@ -182,7 +167,7 @@ void WriteAll(rosbag::Bag& bag, const FlightReader& flight, const BagExportOptio
     namespace fs = std::filesystem;
     const FlightRecord& rec = flight.record();
     const std::string gt_path = (fs::path(flight.dir()) / "groundtruth.tum").string();
-    const std::vector<std::array<double, 8>> rows = RawTumRows(gt_path);
+    const std::vector<std::array<double, 8>> rows = recording_text::RawTumRows(gt_path);
     if (rows.size() != rec.groundtruth.size()) {
         throw io::DataError(gt_path, 0, "pose count changed while exporting");
     }
