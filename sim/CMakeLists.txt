@@ -57,6 +57,7 @@ add_library(spanbench_mcap STATIC
   src/mcap_writer.cpp
   src/ros2_cloud.cpp
   src/ros2_msgs.cpp
+  src/ros2_viz.cpp
 )
 add_library(spanbench::mcap ALIAS spanbench_mcap)
 target_include_directories(spanbench_mcap PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

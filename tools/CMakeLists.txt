@@ -12,6 +12,7 @@ add_executable(spanbench
   cli/bound_cmd.cpp
   cli/clean_cmd.cpp
   cli/export_cmd.cpp
+  cli/export_view.cpp
   cli/flight_input.cpp
   cli/fly_cmd.cpp
   cli/localize_cmd.cpp

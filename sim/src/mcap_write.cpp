@@ -4,6 +4,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "mcap_bytes.hpp"
@@ -108,6 +109,60 @@ Imu ToImu(const ImuRecord& r, const ImuConfig& c, std::int64_t ns) {
     return m;
 }
 
+// The ros2 profile's offered_qos_profiles (rosbag2's YAML with its integer enums): reliable, keep
+// last; `latched` ones transient_local (a late subscriber of `ros2 bag play` still gets them),
+// the others volatile.
+std::map<std::string, std::string> Qos(bool latched) {
+    const std::string unset = ":\n    sec: 0\n    nsec: 0\n";  // a duration of 0: the default
+    return {{"offered_qos_profiles",
+             std::string("- history: 1\n  depth: ") + (latched ? "1" : "10") +
+                 "\n  reliability: 1\n  durability: " + (latched ? "1" : "2") + "\n  deadline" +
+                 unset + "  lifespan" + unset + "  liveliness: 1\n  liveliness_lease_duration" +
+                 unset + "  avoid_ros_namespace_conventions: false"}};
+}
+
+Pose ToPose(const Eigen::Isometry3d& T) {
+    const Eigen::Quaterniond q(T.rotation());
+    Pose p;
+    p.position = {T.translation().x(), T.translation().y(), T.translation().z()};
+    p.orientation = {q.x(), q.y(), q.z(), q.w()};
+    return p;
+}
+
+// The map for viewing: a LINE_STRIP along each wire, a translucent CUBE around each tower.
+MarkerArray WireMarkers(const McapMapView& map, std::int64_t ns) {
+    MarkerArray a;
+    for (std::size_t i = 0; i < map.wires.size(); ++i) {
+        Marker m;
+        m.header = {ns, kMapFrame};
+        m.ns = "wires";
+        m.id = static_cast<std::int32_t>(i);
+        m.type = Marker::kLineStrip;
+        m.scale = {0.2, 0.2, 0.2};  // the line's width [m]: visible from a span away
+        m.color = {1.0f, 0.55f, 0.0f, 1.0f};
+        for (const Eigen::Vector3d& p : map.wires[i]) m.points.push_back({p.x(), p.y(), p.z()});
+        a.markers.push_back(std::move(m));
+    }
+    return a;
+}
+MarkerArray TowerMarkers(const McapMapView& map, std::int64_t ns) {
+    MarkerArray a;
+    for (std::size_t i = 0; i < map.towers.size(); ++i) {
+        const McapMapView::Box& b = map.towers[i];
+        Marker m;
+        m.header = {ns, kMapFrame};
+        m.ns = "towers";
+        m.id = static_cast<std::int32_t>(i);
+        m.type = Marker::kCube;
+        const Eigen::Vector3d c = 0.5 * (b.min + b.max), size = b.max - b.min;
+        m.pose.position = {c.x(), c.y(), c.z()};
+        m.scale = {size.x(), size.y(), size.z()};
+        m.color = {0.6f, 0.6f, 0.65f, 0.4f};
+        a.markers.push_back(std::move(m));
+    }
+    return a;
+}
+
 // Stamps: epoch + flight time, exact in integer nanoseconds, within builtin_interfaces/Time.
 std::int64_t Stamp(double t, std::int64_t epoch_ns, const std::string& where) {
     const std::int64_t ns = epoch_ns + TimeNs(t, where);
@@ -118,6 +173,28 @@ std::int64_t Stamp(double t, std::int64_t epoch_ns, const std::string& where) {
                                 " s is outside a ROS 2 stamp's range ([0, 2^31) s)");
     }
     return ns;
+}
+
+// A trajectory as one Path stamped `ns`, each pose at epoch + its own flight time.
+Path ToPath(const std::vector<io::StampedPose>& poses, std::int64_t ns, std::int64_t epoch_ns,
+            const std::string& where) {
+    Path path;
+    path.header = {ns, kMapFrame};
+    for (const io::StampedPose& p : poses) {
+        path.poses.push_back({{Stamp(p.t, epoch_ns, where), kMapFrame}, ToPose(p.T)});
+    }
+    return path;
+}
+// The ground truth's: the numbers groundtruth.tum holds.
+Path TruthPath(const std::vector<std::array<double, 8>>& rows,
+               const std::vector<io::StampedPose>& gt, std::int64_t ns, std::int64_t epoch_ns,
+               const std::string& where) {
+    Path path = ToPath(gt, ns, epoch_ns, where);
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+        path.poses[k].pose.position = {rows[k][1], rows[k][2], rows[k][3]};
+        path.poses[k].pose.orientation = {rows[k][4], rows[k][5], rows[k][6], rows[k][7]};
+    }
+    return path;
 }
 
 void WriteAll(mcap_io::McapWriter& w, const FlightReader& flight, const McapExportOptions& opt) {
@@ -143,13 +220,29 @@ void WriteAll(mcap_io::McapWriter& w, const FlightReader& flight, const McapExpo
         using M = decltype(type);
         return w.AddSchema(SchemaName<M>(), "ros2msg", SchemaText<M>());
     };
+    const std::map<std::string, std::string> latched = Qos(true), stream = Qos(false);
+    auto channel = [&w](std::uint16_t schema_id, const std::string& topic, const auto& qos) {
+        return w.AddChannel(schema_id, topic, "cdr", qos);
+    };
     const std::uint16_t tf_schema = schema(TFMessage{});
-    const std::uint16_t meta_ch = w.AddChannel(schema(String{}), "/spanbench/meta", "cdr");
-    const std::uint16_t static_ch = w.AddChannel(tf_schema, "/tf_static", "cdr");
-    const std::uint16_t tf_ch = opt.tf ? w.AddChannel(tf_schema, "/tf", "cdr") : 0;
-    const std::uint16_t imu_ch = w.AddChannel(schema(Imu{}), "/imu", "cdr");
-    const std::uint16_t gt_ch = w.AddChannel(schema(Odometry{}), "/ground_truth", "cdr");
-    const std::uint16_t cloud_ch = w.AddChannel(schema(PointCloud2{}), "/velodyne_points", "cdr");
+    const std::uint16_t meta_ch = channel(schema(String{}), "/spanbench/meta", latched);
+    const std::uint16_t static_ch = channel(tf_schema, "/tf_static", latched);
+    const std::uint16_t tf_ch = opt.tf ? channel(tf_schema, "/tf", stream) : 0;
+    const std::uint16_t imu_ch = channel(schema(Imu{}), "/imu", stream);
+    const std::uint16_t gt_ch = channel(schema(Odometry{}), "/ground_truth", stream);
+    const std::uint16_t cloud_ch = channel(schema(PointCloud2{}), "/velodyne_points", stream);
+    const std::uint16_t path_schema = schema(Path{});
+    const std::uint16_t gt_path_ch = channel(path_schema, "/ground_truth/path", latched);
+    std::uint16_t wires_ch = 0, towers_ch = 0;
+    if (opt.map) {
+        const std::uint16_t markers = schema(MarkerArray{});
+        wires_ch = channel(markers, "/map/wires", latched);
+        towers_ch = channel(markers, "/map/towers", latched);
+    }
+    std::vector<std::uint16_t> estimate_ch;
+    for (const McapTrajectory& e : opt.estimates) {
+        estimate_ch.push_back(channel(path_schema, "/estimate/" + e.name, latched));
+    }
     auto put = [&w](std::uint16_t ch, std::int64_t ns, const std::string& data) {
         w.AddMessage(ch, static_cast<std::uint64_t>(ns), data);
     };
@@ -175,6 +268,17 @@ void WriteAll(mcap_io::McapWriter& w, const FlightReader& flight, const McapExpo
         imu_until(t);
         const std::int64_t s = Stamp(t, opt.epoch_ns, gt_path);
         put(gt_ch, s, Encode(ToOdometry(rows, rec.groundtruth, k, s)));
+        if (k == 0) {  // the viewing messages, once, whole
+            put(gt_path_ch, s, Encode(TruthPath(rows, rec.groundtruth, s, opt.epoch_ns, gt_path)));
+            if (opt.map) {
+                put(wires_ch, s, Encode(WireMarkers(*opt.map, s)));
+                put(towers_ch, s, Encode(TowerMarkers(*opt.map, s)));
+            }
+            for (std::size_t e = 0; e < opt.estimates.size(); ++e) {
+                const McapTrajectory& est = opt.estimates[e];
+                put(estimate_ch[e], s, Encode(ToPath(est.poses, s, opt.epoch_ns, est.file)));
+            }
+        }
         if (opt.tf) {
             TFMessage tf;
             tf.transforms.push_back(

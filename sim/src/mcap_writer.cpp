@@ -38,10 +38,14 @@ std::uint16_t McapWriter::AddSchema(const std::string& name, const std::string& 
 }
 
 std::uint16_t McapWriter::AddChannel(std::uint16_t schema_id, const std::string& topic,
-                                     const std::string& message_encoding) {
+                                     const std::string& message_encoding,
+                                     const std::map<std::string, std::string>& metadata) {
     const auto id = static_cast<std::uint16_t>(channels_.size());
+    Bytes map;  // Map<string, string>: its byte length, then key and value, each a Str
+    for (const auto& [key, value] : metadata) map.Str(key).Str(value);
     Bytes b;
-    b.U16(id).U16(schema_id).Str(topic).Str(message_encoding).U32(0);  // no metadata
+    b.U16(id).U16(schema_id).Str(topic).Str(message_encoding);
+    b.U32(static_cast<std::uint32_t>(map.size())).Raw(map.str().data(), map.size());
     channels_.push_back(Record(kChannel, b.str()));
     sequence_.push_back(0);
     Put(channels_.back());

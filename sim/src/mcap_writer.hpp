@@ -22,8 +22,11 @@ class McapWriter {
                const std::string& profile = "ros2");
     std::uint16_t AddSchema(const std::string& name, const std::string& encoding,
                             const std::string& data);
+    /// `metadata`: the channel's user data (a Map<string, string>; the ros2 profile's
+    /// offered_qos_profiles).
     std::uint16_t AddChannel(std::uint16_t schema_id, const std::string& topic,
-                             const std::string& message_encoding);
+                             const std::string& message_encoding,
+                             const std::map<std::string, std::string>& metadata = {});
     void AddMessage(std::uint16_t channel_id, std::uint64_t log_time, const std::string& data);
     /// The last chunk, DataEnd, the summary, the Footer and the closing magic.
     void Close();

@@ -3,6 +3,7 @@
 #include "ros2_msgs.hpp"
 
 #include "mcap_cdr.hpp"
+#include "ros2_parts.hpp"
 
 namespace spanbench::sim::ros2 {
 namespace {
@@ -10,32 +11,35 @@ namespace {
 using mcap_io::CdrReader;
 using mcap_io::CdrWriter;
 
-// The definitions a schema text is made of.
-constexpr const char* kTime = "int32 sec\nuint32 nanosec\n";
-constexpr const char* kHeader = "builtin_interfaces/Time stamp\nstring frame_id\n";
+using parts::Join;
+using parts::kHeader;
+using parts::kPoint;
+using parts::kPose;
+using parts::kPoseStamped;
+using parts::kQuaternion;
+using parts::kTime;
+using parts::kVector3;
+using parts::PutHeader;
+using parts::PutPose;
+
+// The definitions a schema text is made of (the common ones in ros2_parts.hpp).
 constexpr const char* kPointField =
     "uint8 INT8=1\nuint8 UINT8=2\nuint8 INT16=3\nuint8 UINT16=4\nuint8 INT32=5\nuint8 UINT32=6\n"
     "uint8 FLOAT32=7\nuint8 FLOAT64=8\nstring name\nuint32 offset\nuint8 datatype\nuint32 count\n";
 constexpr const char* kPointCloud2 =
     "std_msgs/Header header\nuint32 height\nuint32 width\nsensor_msgs/PointField[] fields\n"
     "bool is_bigendian\nuint32 point_step\nuint32 row_step\nuint8[] data\nbool is_dense\n";
-constexpr const char* kVector3 = "float64 x\nfloat64 y\nfloat64 z\n";
-constexpr const char* kPoint = "float64 x\nfloat64 y\nfloat64 z\n";
-constexpr const char* kQuaternion = "float64 x 0\nfloat64 y 0\nfloat64 z 0\nfloat64 w 1\n";
 constexpr const char* kImu =
     "std_msgs/Header header\ngeometry_msgs/Quaternion orientation\n"
     "float64[9] orientation_covariance\ngeometry_msgs/Vector3 angular_velocity\n"
     "float64[9] angular_velocity_covariance\ngeometry_msgs/Vector3 linear_acceleration\n"
     "float64[9] linear_acceleration_covariance\n";
-constexpr const char* kPose =
-    "geometry_msgs/Point position\ngeometry_msgs/Quaternion orientation\n";
 constexpr const char* kPoseWithCovariance = "geometry_msgs/Pose pose\nfloat64[36] covariance\n";
 constexpr const char* kTwist = "geometry_msgs/Vector3 linear\ngeometry_msgs/Vector3 angular\n";
 constexpr const char* kTwistWithCovariance = "geometry_msgs/Twist twist\nfloat64[36] covariance\n";
 constexpr const char* kOdometry =
     "std_msgs/Header header\nstring child_frame_id\ngeometry_msgs/PoseWithCovariance pose\n"
     "geometry_msgs/TwistWithCovariance twist\n";
-constexpr const char* kPoseStamped = "std_msgs/Header header\ngeometry_msgs/Pose pose\n";
 constexpr const char* kTransform =
     "geometry_msgs/Vector3 translation\ngeometry_msgs/Quaternion rotation\n";
 constexpr const char* kTransformStamped =
@@ -43,20 +47,6 @@ constexpr const char* kTransformStamped =
 constexpr const char* kTFMessage = "geometry_msgs/TransformStamped[] transforms\n";
 constexpr const char* kString = "string data\n";
 
-std::string Join(const char* main,
-                 std::initializer_list<std::pair<const char*, const char*>> deps) {
-    std::string s = main;
-    for (const auto& [name, text] : deps) {
-        s += std::string(80, '=') + "\nMSG: " + name + "\n" + text;
-    }
-    return s;
-}
-
-void PutHeader(CdrWriter& w, const Header& h) {
-    const std::int64_t sec = h.stamp_ns / kNsPerS;
-    w.Put(static_cast<std::int32_t>(sec)).Put(static_cast<std::uint32_t>(h.stamp_ns % kNsPerS));
-    w.Str(h.frame_id);
-}
 Header GetHeader(CdrReader& r) {
     Header h;
     const std::int32_t sec = r.Get<std::int32_t>();
@@ -65,9 +55,6 @@ Header GetHeader(CdrReader& r) {
     h.stamp_ns = std::int64_t(sec) * kNsPerS + nsec;
     h.frame_id = r.Str();
     return h;
-}
-void PutPose(CdrWriter& w, const Pose& p) {
-    w.F64(p.position.data(), 3).F64(p.orientation.data(), 4);
 }
 Pose GetPose(CdrReader& r) {
     Pose p;

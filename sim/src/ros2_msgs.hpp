@@ -71,6 +71,29 @@ struct TFMessage {
 struct String {
     std::string data;
 };
+// For viewing (Foxglove, RViz): the map as markers, trajectories as paths.
+struct ColorRGBA {
+    float r = 1.0f, g = 1.0f, b = 1.0f, a = 1.0f;
+};
+/// visualization_msgs/msg/Marker with what a LINE_STRIP or a CUBE uses (an ADD that lasts
+/// forever); the texture, UV, text and mesh fields are written empty.
+struct Marker {
+    enum : std::int32_t { kCube = 1, kLineStrip = 4, kLineList = 5 };
+    Header header;
+    std::string ns;
+    std::int32_t id = 0, type = kCube;
+    Pose pose;
+    std::array<double, 3> scale{1, 1, 1};  ///< a line's width is scale[0]
+    ColorRGBA color;
+    std::vector<std::array<double, 3>> points;
+};
+struct MarkerArray {
+    std::vector<Marker> markers;
+};
+struct Path {
+    Header header;
+    std::vector<PoseStamped> poses;
+};
 
 /// The schema names ("sensor_msgs/msg/PointCloud2") and full `ros2msg` definitions (the type's
 /// fields, then each type it uses after a line of '=' and "MSG: pkg/Type").
@@ -86,6 +109,8 @@ std::string Encode(const Odometry& m);
 std::string Encode(const PoseStamped& m);
 std::string Encode(const TFMessage& m);
 std::string Encode(const String& m);
+std::string Encode(const MarkerArray& m);
+std::string Encode(const Path& m);
 
 /// The message CDR `data` holds into `*out`; throws io::DataError naming `where` ("f.mcap:
 /// topic '/x' message N") on bytes that are not one.

@@ -50,6 +50,7 @@ add_dependencies(sim_rosbag_test spanbench)
 # Flights as ROS 2 recordings (MCAP): the export, its layout, and the reader on others' files.
 # The independent reader is npm's @mcap/core run by node, installed into the build on first use.
 spanbench_add_test(sim_mcap_test SOURCES mcap_test.cpp mcap_formats_test.cpp mcap_node_test.cpp
+                   mcap_view_test.cpp
                    LIBS spanbench_mcap spanbench_loop z)
 target_compile_definitions(sim_mcap_test PRIVATE SPANBENCH_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(sim_mcap_test spanbench)

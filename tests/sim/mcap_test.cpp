@@ -214,6 +214,17 @@ TEST_F(McapRoundTrip, RecordsAsTheSpecificationLaysThemOut) {
             const std::uint16_t id = Le<std::uint16_t>(r.body, p);
             p += 2;
             topics[id] = Str(r.body, p);
+            EXPECT_EQ(Str(r.body, p), "cdr");
+            // Metadata (Map<string, string>): the ros2 profile's offered_qos_profiles, latched
+            // (transient_local: durability 1) for what is written once.
+            const std::string metadata = Str(r.body, p);
+            std::size_t q = 0;
+            EXPECT_EQ(Str(metadata, q), "offered_qos_profiles") << topics[id];
+            const bool once = topics[id] == "/tf_static" || topics[id] == "/spanbench/meta" ||
+                              topics[id] == "/ground_truth/path";
+            EXPECT_NE(Str(metadata, q).find(once ? "durability: 1\n" : "durability: 2\n"),
+                      std::string::npos)
+                << topics[id];
         }
         if (r.op != 0x06) continue;
         p = 24;
@@ -228,9 +239,13 @@ TEST_F(McapRoundTrip, RecordsAsTheSpecificationLaysThemOut) {
         }
     }
     const std::size_t imu = sim::FlightReader(Shared("flight")).imu().size();
-    const std::map<std::string, std::uint64_t> want = {
-        {"/velodyne_points", 20}, {"/ground_truth", 20}, {"/tf", 20}, {"/imu", imu},
-        {"/tf_static", 1},        {"/spanbench/meta", 1}};
+    const std::map<std::string, std::uint64_t> want = {{"/velodyne_points", 20},
+                                                       {"/ground_truth", 20},
+                                                       {"/tf", 20},
+                                                       {"/imu", imu},
+                                                       {"/tf_static", 1},
+                                                       {"/spanbench/meta", 1},
+                                                       {"/ground_truth/path", 1}};
     EXPECT_EQ(counted, want);
 
     // Summary: Schema, Channel, Statistics and ChunkIndex groups, one SummaryOffset each.
@@ -250,7 +265,7 @@ TEST_F(McapRoundTrip, RecordsAsTheSpecificationLaysThemOut) {
     for (const Rec& r : summary) {
         p = 0;
         if (r.op == 0x0B) {
-            EXPECT_EQ(Le<std::uint64_t>(r.body, p), 62 + imu);
+            EXPECT_EQ(Le<std::uint64_t>(r.body, p), 63 + imu);
             p = 8 + 2 + 4 + 4 + 4 + 4 + 8 + 8 + 4;
             std::map<std::string, std::uint64_t> counts;
             while (p < r.body.size()) {

@@ -1,21 +1,29 @@
 // An independent reader of a spanbench MCAP export: @mcap/core (the format's reference reader
 // for TypeScript, CRCs validated) seeks through the summary, @foxglove/rosmsg parses the ros2msg
-// schemas and @foxglove/rosmsg2-serialization decodes the CDR. Checks schemas, channels,
-// message counts, the PointCloud2 fields and the stamps against the flight folder.
-//   node read_mcap.cjs FILE.mcap FLIGHT_DIR   (NODE_PATH: where the packages are installed)
+// schemas and @foxglove/rosmsg2-serialization decodes the CDR. Checks schemas, channels, their
+// QoS, message counts, the PointCloud2 fields and the stamps against the flight folder; with
+// --map, the MarkerArrays against the map's curves and boxes (view_checks.cjs); with --estimate,
+// each Path against its TUM file.
+//   node read_mcap.cjs FILE.mcap FLIGHT_DIR [--map DIR] [--estimate FILE.tum ...]
+//   (NODE_PATH: where the packages are installed)
 const fs = require("fs");
 const path = require("path");
 const { McapIndexedReader } = require("@mcap/core");
 const { parse } = require("@foxglove/rosmsg");
 const { MessageReader } = require("@foxglove/rosmsg2-serialization");
+const view = require("./view_checks.cjs");
 
-function fail(why) {
-  console.log("FAIL: " + why);
-  process.exit(1);
-}
+const fail = view.fail;
 
 async function main() {
-  const [file, flight] = process.argv.slice(2);
+  const [file, flight, ...rest] = process.argv.slice(2);
+  let mapDir = null;
+  const estimates = [];
+  for (let i = 0; i < rest.length; i += 2) {
+    if (rest[i] === "--map") mapDir = rest[i + 1];
+    else if (rest[i] === "--estimate") estimates.push(rest[i + 1]);
+    else fail("unknown argument " + rest[i]);
+  }
   const fd = fs.openSync(file, "r");
   const size = BigInt(fs.fstatSync(fd).size);
   const readable = {
@@ -35,7 +43,10 @@ async function main() {
     "/tf": "tf2_msgs/msg/TFMessage",
     "/tf_static": "tf2_msgs/msg/TFMessage",
     "/spanbench/meta": "std_msgs/msg/String",
+    "/ground_truth/path": "nav_msgs/msg/Path",
   };
+  if (mapDir) want["/map/wires"] = want["/map/towers"] = "visualization_msgs/msg/MarkerArray";
+  for (const e of estimates) want["/estimate/" + view.estimateName(e)] = "nav_msgs/msg/Path";
   const decoders = new Map();
   const topics = new Map();
   for (const [id, ch] of reader.channelsById) {
@@ -45,6 +56,7 @@ async function main() {
     const text = new TextDecoder().decode(schema.data);
     decoders.set(id, new MessageReader(parse(text, { ros2: true })));
     topics.set(id, ch.topic);
+    view.checkQos(ch);
   }
   if (topics.size !== Object.keys(want).length) fail(`${topics.size} channels`);
   const counts = {};
@@ -54,6 +66,7 @@ async function main() {
   const imuLines = fs.readFileSync(path.join(flight, "imu.csv"), "utf8").trim().split("\n").length - 1;
   const expected = { "/velodyne_points": gt.length, "/ground_truth": gt.length, "/tf": gt.length,
                      "/imu": imuLines, "/tf_static": 1, "/spanbench/meta": 1 };
+  for (const t in want) if (!(t in expected)) expected[t] = 1;  // the viewing messages
   for (const t in expected) {
     if (counts[t] !== expected[t]) fail(`${t}: ${counts[t]} messages in the statistics, want ${expected[t]}`);
   }
@@ -78,8 +91,19 @@ async function main() {
     }
     if (topic === "/imu" && !(msg.angular_velocity_covariance[0] > 0)) fail("imu covariance");
     if (topic === "/spanbench/meta" && !msg.data.includes("bag_epoch_s: 1700000000.000000000")) fail("meta");
+    if (topic === "/map/wires") view.checkWires(msg, mapDir);
+    if (topic === "/map/towers") view.checkTowers(msg, mapDir);
+    if (topic === "/ground_truth/path") view.checkPath(msg, path.join(flight, "groundtruth.tum"), epoch);
+    if (topic.startsWith("/estimate/")) {
+      view.checkPath(msg, estimates.find((e) => "/estimate/" + view.estimateName(e) === topic), epoch);
+    }
+    if (want[topic] === "nav_msgs/msg/Path" || want[topic].startsWith("visualization_msgs")) {
+      const first = view.tumNs(gt[0].trim().split(/\s+/)[0]) + epoch;
+      if (m.logTime !== first) fail(`${topic} logged at ${m.logTime}, not at the first scan's ${first}`);
+    }
   }
   for (const t in expected) if (seen[t] !== expected[t]) fail(`${t}: read ${seen[t]}`);
-  console.log(`ok: ${scans} scans, ${seen["/imu"]} imu, ${reader.chunkIndexes.length} chunks`);
+  const extra = mapDir || estimates.length ? `, map and ${estimates.length} estimates` : "";
+  console.log(`ok: ${scans} scans, ${seen["/imu"]} imu, ${reader.chunkIndexes.length} chunks${extra}`);
 }
 main().catch((e) => fail(e.message));

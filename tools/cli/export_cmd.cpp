@@ -5,6 +5,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "export_view.hpp"
 #include "flight_input.hpp"
 #include "output_claim.hpp"
 #include "spanbench/sim/kitti.hpp"
@@ -14,13 +15,15 @@
 namespace spanbench::cli {
 
 int RunExport(int argc, char** argv) {
-    const Args args(argc, argv, {"flight", "format", "out", "compression", "epoch"},
+    const Args args(argc, argv,
+                    {"flight", "format", "out", "compression", "epoch", "map", "estimate*"},
                     {"force", "no-tf"});
     if (args.help()) {
         std::cout
             << "usage: spanbench export --flight DIR --format rosbag|mcap|kitti --out PATH "
                "[--force]\n"
                "                        [--epoch SECONDS] [--no-tf] [--compression zstd|lz4|none]\n"
+               "                        [--map DIR] [--estimate FILE.tum ...]   (mcap)\n"
                "rosbag: a ROS 1 bag with /velodyne_points (sensor_msgs/PointCloud2, the Velodyne\n"
                "  driver's x y z intensity ring time, frame velodyne), /imu (sensor_msgs/Imu,\n"
                "  every sample, frame imu, the white noise's variance from meta.yaml's imu on\n"
@@ -33,6 +36,14 @@ int RunExport(int argc, char** argv) {
                "  Chunks of 4 MiB (--compression: zstd by default, lz4 or none), each followed by\n"
                "  its message indexes, and a summary section that indexed readers seek in. The\n"
                "  same flight gives the same bytes. `spanbench localize --bag` reads it back.\n"
+               "  For viewing (Foxglove: configs/foxglove/spanbench_layout.json), once at the\n"
+               "  first scan and latched: /ground_truth/path (nav_msgs/msg/Path, frame map),\n"
+               "  --map DIR: the prior map (spanbench map's folder) on /map/wires (a LINE_STRIP\n"
+               "    along each wire's curve, a point every 2 m) and /map/towers (a CUBE a tower),\n"
+               "    visualization_msgs/msg/MarkerArray in frame map\n"
+               "  --estimate FILE.tum (repeatable): a Path on /estimate/NAME, NAME the file's\n"
+               "    (estimate_secant_plus.tum -> secant_plus); times are the flight's, as\n"
+               "    spanbench localize writes them, stamped epoch + time like the flight\n"
                "  --epoch SECONDS  (rosbag, mcap) stamps are SECONDS + the flight's time, exact "
                "to\n"
                "                   the ns (default 1700000000, 2023-11-14 22:13:20 UTC; up to 9\n"
@@ -60,6 +71,11 @@ int RunExport(int argc, char** argv) {
         }
         mcap.compression = c == "none" ? "" : c;
     }
+    for (const char* o : {"map", "estimate"}) {
+        if (args.Has(o) && format != "mcap") {
+            throw UsageError(std::string("--") + o + " needs --format mcap");
+        }
+    }
     if (format == "kitti") {
         for (const char* o : {"epoch", "no-tf"}) {
             if (args.Has(o)) {
@@ -83,12 +99,14 @@ int RunExport(int argc, char** argv) {
     }
     bag.tf = mcap.tf = !args.Has("no-tf");
     const std::string out = args.Require("out");
-    RefuseOutputOverInputs(args, "out", {"flight"});
+    RefuseOutputOverInputs(args, "out", {"flight", "map", "estimate"});
     ClaimOutput(args, "out",
                 format == "rosbag" ? kBagOutput
                 : format == "mcap" ? kMcapOutput
                                    : kKittiOutput);
     const std::unique_ptr<sim::FlightReader> flight = OpenRecordedFlight(args.Require("flight"));
+    if (args.Has("map")) mcap.map = LoadMapView(args.Require("map"));
+    mcap.estimates = ReadEstimates(args.GetAll("estimate"), flight->groundtruth());
     if (format == "rosbag") {
         sim::ExportRosbag(*flight, out, bag);
     } else if (format == "mcap") {

@@ -3,15 +3,36 @@
 // reader accepts are in docs/sim-model.md ("ROS bags and KITTI folders").
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "spanbench/sim/flight_record.hpp"
 #include "spanbench/sim/recording.hpp"
 #include "spanbench/sim/rosbag.hpp"
 
 namespace spanbench::sim {
+
+/// A prior map as a recording draws it, as plain geometry in the map frame [m] (the CLI samples
+/// the localizer's map into it: sim does not depend on the localizer).
+struct McapMapView {
+    std::vector<std::vector<Eigen::Vector3d>> wires;  ///< each wire's curve as a polyline
+    struct Box {
+        Eigen::Vector3d min = Eigen::Vector3d::Zero(), max = Eigen::Vector3d::Zero();
+    };
+    std::vector<Box> towers;
+};
+
+/// A trajectory to show beside the flight: poses in the flight's time (as groundtruth.tum and
+/// `spanbench localize` give them), T_map_lidar.
+struct McapTrajectory {
+    std::string name;  ///< the topic is /estimate/<name>
+    std::string file;  ///< where the poses came from (in messages)
+    std::vector<io::StampedPose> poses;
+};
 
 /// How a flight becomes an MCAP file.
 struct McapExportOptions {
@@ -21,6 +42,10 @@ struct McapExportOptions {
     std::string compression = "zstd";      ///< of the chunks: "zstd", "lz4" or "" (none)
     std::uint64_t chunk_bytes = 4u << 20;  ///< a chunk is closed once it holds this many
     bool tf = true;  ///< the ground truth on /tf too (off: for a localizer publishing its own)
+    /// The map on /map/wires and /map/towers (visualization_msgs/msg/MarkerArray).
+    std::optional<McapMapView> map;
+    /// Each on /estimate/<name> (nav_msgs/msg/Path).
+    std::vector<McapTrajectory> estimates;
 };
 
 /// Whether the file at `path` starts with MCAP's magic (the readers choose by it).
@@ -32,7 +57,10 @@ bool IsMcapFile(const std::string& path);
 /// sample, frame imu, the white noise's variance from meta.yaml's imu on the covariance
 /// diagonals), /ground_truth (nav_msgs/msg/Odometry map -> velodyne at each scan start), /tf
 /// (map -> base_link at each scan start), /tf_static (base_link -> velodyne, base_link -> imu)
-/// and /spanbench/meta (std_msgs/msg/String: meta.yaml and a last line bag_epoch_s). Chunked,
+/// and /spanbench/meta (std_msgs/msg/String: meta.yaml and a last line bag_epoch_s). For
+/// viewing, at the first scan's stamp, once: /ground_truth/path (nav_msgs/msg/Path, every scan
+/// start), with `options.map` /map/wires (a LINE_STRIP a wire) and /map/towers (a CUBE a tower),
+/// and a Path per estimate; their channels offer transient_local QoS (latched). Chunked,
 /// each chunk followed by its message indexes; a summary section (schemas, channels,
 /// statistics, chunk indexes, summary offsets); CRCs of chunks, data and summary. Throws
 /// io::DataError or config::ConfigError (bad flight) or io::WriteError.
