@@ -23,6 +23,8 @@ measurement:
   wire_gate_chi2: 13.8          # Mahalanobis gate of a wire residual (2 dof, 99.9 %)
   plane_gate_chi2: 10.8         # ... of a tower point-to-plane residual (1 dof, 99.9 %)
   plane_radius_m: 1.0           # map neighbours of a tower point for its plane (PCA)
+  ring_spacing_deg: 2.0         # the lasers' vertical spacing: a tower search's best must span
+                                # more than one ring (half a spacing at its range)
   plane_min_neighbours: 6       # fewer: no plane
   plane_max_eigen_ratio: 0.1    # lambda_min / lambda_mid above this: not planar, skipped
   max_wire_points: 2000         # point budgets per scan (real time)

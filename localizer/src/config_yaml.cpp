@@ -148,6 +148,9 @@ WireAidConfig LoadWireAidConfig(config::Reader& r, const WireAidConfig& defaults
     positive("plane_gate_chi2", &c.plane_gate_chi2);
     r.Optional("plane_radius_m", &c.plane_radius_m);
     r.Check(c.plane_radius_m > 0.05 && c.plane_radius_m <= 10.0, "plane_radius_m", "in (0.05, 10]");
+    r.Optional("ring_spacing_deg", &c.ring_spacing_deg);
+    r.Check(c.ring_spacing_deg >= 0.0 && c.ring_spacing_deg <= 45.0, "ring_spacing_deg",
+            "in [0, 45]");
     r.Optional("plane_min_neighbours", &c.plane_min_neighbours);
     r.Check(c.plane_min_neighbours >= 3, "plane_min_neighbours", ">= 3");
     r.Optional("plane_max_eigen_ratio", &c.plane_max_eigen_ratio);

@@ -68,14 +68,25 @@ TowerSearch SearchTowerShift(const NominalState& x_pred, const Eigen::Matrix3d& 
     if (int(world.size()) < kMinPoints) return out;
     const std::size_t n = std::min(world.size(), kMaxPoints);
 
-    const auto cost_at = [&](double shift, int* inliers = nullptr) {
+    // The inliers' vertical spread against half the ring spacing at their mean range.
+    struct Spread {
+        double z_min = 1e300, z_max = -1e300, range_sum = 0.0;
+    };
+    const auto cost_at = [&](double shift, int* inliers = nullptr, Spread* spread = nullptr) {
         double sum = shift * shift / lambda;
         for (std::size_t j = 0; j < n; ++j) {
             const std::size_t i = j * world.size() / n;
             const double d2 =
                 map.planes.NearestSquared(world[i] + shift * u, std::sqrt(chi2 * var[i]));
             sum += std::min(d2 / var[i], chi2);
-            if (inliers && d2 < chi2 * var[i]) ++*inliers;
+            if (inliers && d2 < chi2 * var[i]) {
+                ++*inliers;
+                if (spread) {
+                    spread->z_min = std::min(spread->z_min, world[i].z());
+                    spread->z_max = std::max(spread->z_max, world[i].z());
+                    spread->range_sum += (world[i] - x_pred.p).norm();
+                }
+            }
         }
         return sum;
     };
@@ -134,7 +145,16 @@ TowerSearch SearchTowerShift(const NominalState& x_pred, const Eigen::Matrix3d& 
         const bool apart = std::abs(k * step - best->second) > c.plane_radius_m;
         if (apart && cost[std::size_t(k + steps)] - best->first < chi2) out.ambiguous = true;
     }
-    cost_at(best->second, &out.inliers);
+    Spread spread;
+    cost_at(best->second, &out.inliers, &spread);
+    // One laser's returns are a line (a ground ring beside a footing, one horizontal member):
+    // measured on a sampled 110 kV world, a ground ring 100 m ahead fitted a tower's lowest
+    // bracing 18 m along the span and 2.3 m up, at the search's end, with no point fitting at
+    // the prediction; the filter jumped there and was lost. A tower answers with several rings.
+    if (out.inliers > 0) {
+        const double ring = c.ring_spacing_deg * M_PI / 180.0 * spread.range_sum / out.inliers;
+        if (spread.z_max - spread.z_min < 0.5 * ring) out.ambiguous = true;
+    }
     // A best at the search's end stays a candidate: the truth beyond 3.3 sigma of an
     // overconfident prediction is what it then leads the IEKF to (measured: leaving such scans
     // out delayed tower C by 4 s at 50 km/h, along 1.75 -> 2.57 m max).

@@ -4,6 +4,7 @@ spanbench_add_test(loop_test
           summary_test.cpp
           map_noise_test.cpp experiment_config_test.cpp shard_inputs_test.cpp
           paper_test.cpp score_window_test.cpp integrity_test.cpp progress_test.cpp
+          track_loss_test.cpp
   LIBS spanbench_loop)
 # Every method on every world and flight preset (a test per preset, so ctest runs them in
 # parallel).

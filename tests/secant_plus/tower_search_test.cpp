@@ -143,6 +143,41 @@ TEST(SecantPlusTowerSearch, PointsThatFitNowhereAreNoFix) {
     EXPECT_TRUE(s.ambiguous);
 }
 
+// One laser's returns are a line: a ring across the ground 5 m before a tower fits the
+// tower's lowest horizontal bracing when shifted 5 m along, as sharply as a tower would. A
+// tower answers with points of several lasers; a best explained by one ring is no fix.
+TEST(SecantPlusTowerSearch, OneRingsLineIsNoFix) {
+    PriorMap map;
+    map.content = MapContent::kPaper;
+    map.voxel_m = kStep;
+    for (float y = -1.5f; y <= 1.5f; y += kStep) map.towers.emplace_back(3.0f, y, 2.0f);
+    for (float z = 0.0f; z <= 30.0f; z += kStep) {  // the four legs
+        for (float x : {0.0f, 3.0f}) {
+            for (float y : {-1.5f, 1.5f}) map.towers.emplace_back(x, y, z);
+        }
+    }
+    map.tower_boxes.push_back({Eigen::Vector3f(0, -1.5, 0), Eigen::Vector3f(3, 1.5, 30)});
+    const WireAidConfig c = Fresh();
+    const MapFeatures features(map, c);
+    const Eigen::Vector3d p_true(-25.0, 0.3, 22.0);
+    std::vector<BodyPoint> ring;
+    for (double y = -1.4; y <= 1.4; y += 0.15) {
+        ring.push_back({Eigen::Vector3d(-2.0, y, 2.0) - p_true, 0.03 * 0.03});
+    }
+    NominalState x;
+    x.p = p_true;
+    const Eigen::Matrix3d P = PriorWithAlong(2.0).block<3, 3>(0, 0);
+    const TowerSearch s = SearchTowerShift(x, P, ring, {}, features, c);
+    ASSERT_TRUE(s.searched);
+    ASSERT_TRUE(s.shift.has_value());  // the line does fit the bracing 5 m on
+    EXPECT_NEAR(s.shift->x(), 5.0, c.plane_radius_m / 4.0);
+    EXPECT_GE(s.inliers, 10);
+    EXPECT_TRUE(s.ambiguous);  // ... but one ring tells no tower: no update from it
+    WireAidConfig no_ring_rule = c;
+    no_ring_rule.ring_spacing_deg = 0.0;
+    EXPECT_FALSE(SearchTowerShift(x, P, ring, {}, features, no_ring_rule).ambiguous);
+}
+
 // The truth beyond the search's reach (2 m off, +-3.3 sigma = 1.8 m: an overconfident
 // prediction): the best lies at the search's end, and from there the update reaches the truth.
 TEST(SecantPlusTowerSearch, TheSearchsEndLeadsTheUpdateOn) {

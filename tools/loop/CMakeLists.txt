@@ -28,6 +28,7 @@ add_library(spanbench_loop
   src/bound_noise.cpp
   src/bound_summary.cpp
   src/integrity.cpp
+  src/track_loss.cpp
   src/render_scan.cpp
   src/report.cpp
   src/report_markdown.cpp

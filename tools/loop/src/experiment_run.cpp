@@ -217,6 +217,25 @@ RunResult RunInspection(const ExperimentConfig& c, const Inputs& in, const GridP
 
 }  // namespace
 
+// A scored frame for the track-loss rule: the span direction as the score splits the error
+// (sim/scoring.cpp: in a tower zone, the span that leaves the tower).
+TrackFrame TrackFrameOf(const FrameLog& f, const Eigen::Vector3d& e, bool degraded,
+                        const Eigen::Vector3d& p_true, const worlds::World& world) {
+    TrackFrame t;
+    t.t = f.t;
+    t.error = e;
+    t.lost = f.status == localizer::Status::kLost;
+    t.degraded = degraded;
+    t.has_covariance = f.has_covariance;
+    t.covariance = f.position_covariance;
+    if (world.towers.size() >= 2) {
+        t.zone = world.ZoneAt(p_true.head<2>());
+        const int s = std::min<int>(t.zone.index, static_cast<int>(world.towers.size()) - 2);
+        t.span_dir = (world.towers[s + 1].base - world.towers[s].base).head<2>().normalized();
+    }
+    return t;
+}
+
 MethodResult ScoreRun(const MethodRun& run, const std::vector<io::StampedPose>& groundtruth,
                       const worlds::World& world, const ScoreSettings& settings) {
     MethodResult m;
@@ -241,6 +260,8 @@ MethodResult ScoreRun(const MethodRun& run, const std::vector<io::StampedPose>& 
     int nees_frames = 0;
     m.integrity.settings = settings.integrity;
     const std::size_t skipped = run.log.size() - m.frame_ms.size();
+    std::vector<TrackFrame> track;
+    std::size_t scored = 0;
     for (std::size_t k = skipped; k < run.log.size() && k - skipped < estimate.size(); ++k) {
         const FrameLog& f = run.log[k];
         const auto gt =
@@ -258,10 +279,18 @@ MethodResult ScoreRun(const MethodRun& run, const std::vector<io::StampedPose>& 
             }
         }
         const int ok_before = m.integrity.ok_frames;
+        const int degraded_before = m.integrity.degraded_frames;
         AddFrame(m.integrity, e, pl, f.status == localizer::Status::kLost, settings.integrity);
         const bool ok = m.integrity.ok_frames > ok_before;
         m.confidently_wrong_frames += ok && e.norm() > settings.confident_error_m;
+        track.push_back(TrackFrameOf(f, e, m.integrity.degraded_frames > degraded_before,
+                                     gt->T.translation(), world));
+        while (scored < m.score.frames.size() && m.score.frames[scored].t < f.t - 1e-6) ++scored;
+        if (scored < m.score.frames.size())
+            track.back().distance_m = m.score.frames[scored].distance_m;
     }
+    m.track_loss = FindTrackLoss(track, settings.integrity.horizontal_alert_m,
+                                 settings.integrity.vertical_alert_m);
     if (nees_frames > 0) m.nees = nees_sum / nees_frames;
     m.lost_frames = m.integrity.lost_frames;
     m.degraded_frames = m.integrity.degraded_frames;

@@ -39,10 +39,6 @@ void Zones(JsonWriter& j, const char* key, const sim::ErrorStats& all, const sim
     j.EndObject();
 }
 
-std::string ZoneName(const worlds::Zone& z) {
-    return (z.kind == worlds::Zone::Kind::kTower ? "T" : "S") + std::to_string(z.index);
-}
-
 void ScoreFields(JsonWriter& j, const sim::Score& s) {
     Zones(j, "ate_m", s.ate_all, s.ate_tower, s.ate_span);
     Zones(j, "are_deg", s.are_all, s.are_tower, s.are_span);
@@ -118,6 +114,7 @@ std::string RunEntryJson(const RunResult& run) {
         } else {
             j.Key("nees").Null();
         }
+        WriteTrackLoss(j, m.track_loss);
         // The method's rms in the span over the bound's, along (bound_ratio), lateral and
         // vertical (1 = at the bound), over the same scored span frames.
         const std::pair<const char*, std::pair<double, const sim::ErrorStats*>> ratios[] = {

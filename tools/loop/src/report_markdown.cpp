@@ -82,6 +82,24 @@ void RunTables(std::ostringstream& o, const YAML::Node& run) {
         o << " |\n";
     }
     o << "\n";
+    // Where each method first lost track (loop/track_loss.hpp), from its own status and
+    // covariance; methods that kept it are left out.
+    bool any_loss = false;
+    for (const auto& kv : run["methods"]) any_loss = any_loss || kv.second["track_loss"].IsMap();
+    if (any_loss) {
+        o << "Where a method first lost track (its error beyond an alert limit for 5 s on), and "
+             "why:\n\n| method | frame | t [s] | zone | travelled [m] | said | error / sigma | "
+             "cause |\n|---|---|---|---|---|---|---|---|\n";
+        for (const auto& kv : run["methods"]) {
+            const YAML::Node& l = kv.second["track_loss"];
+            if (!l.IsMap()) continue;
+            o << "| " << kv.first.Scalar() << " | " << l["frame"].Scalar()
+              << Fmt(" | %.1f | ", V(l["t"])) << l["zone"].Scalar()
+              << Fmt(" | %.0f | ", V(l["distance_m"])) << l["status"].Scalar() << " | "
+              << Or(V(l["sigma_ratio"]), "%.1f") << " | " << l["cause"].Scalar() << " |\n";
+        }
+        o << "\n";
+    }
     // The paper's Tables 2–3: ATE / ARE mean per area in flight order.
     const YAML::Node& areas = run["methods"].begin()->second["areas"];
     if (areas.size() == 0) return;

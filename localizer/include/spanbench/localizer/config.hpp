@@ -243,6 +243,10 @@ struct WireAidConfig {
     double wire_gate_chi2 = 13.8;       ///< 2 dof, 99.9 %
     double plane_gate_chi2 = 10.8;      ///< 1 dof, 99.9 %
     double plane_radius_m = 1.0;        ///< neighbours of a tower point for its plane
+    /// The sensor's vertical angle between adjacent lasers (VLP-16: 2 deg). A tower search's
+    /// best must be explained by points of more than one laser: one ring's returns (a ground
+    /// line beside a footing, a horizontal member) fit a tower's lowest bracing anywhere.
+    double ring_spacing_deg = 2.0;
     int plane_min_neighbours = 6;
     double plane_max_eigen_ratio = 0.1;  ///< lambda_min / lambda_mid above: not planar
     int max_wire_points = 2000;          ///< per scan

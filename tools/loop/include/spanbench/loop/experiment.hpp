@@ -10,6 +10,7 @@
 #include "spanbench/loop/bound.hpp"
 #include "spanbench/loop/grid.hpp"
 #include "spanbench/loop/integrity.hpp"
+#include "spanbench/loop/track_loss.hpp"
 #include "spanbench/loop/localize.hpp"
 #include "spanbench/loop/map.hpp"
 #include "spanbench/loop/paper.hpp"
@@ -91,6 +92,7 @@ struct MethodResult {
     /// Mean position NEES per degree of freedom (eᵀP⁻¹e / 3; 1 = consistent) over the frames
     /// with a covariance; < 0 when the method reports none.
     double nees = -1.0;
+    TrackLoss track_loss;  ///< where it first lost track, and why (loop/track_loss.hpp)
 };
 
 struct ScoreSettings {
