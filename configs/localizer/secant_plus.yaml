@@ -23,6 +23,11 @@ measurement:
   wire_gate_chi2: 13.8          # Mahalanobis gate of a wire residual (2 dof, 99.9 %)
   plane_gate_chi2: 10.8         # ... of a tower point-to-plane residual (1 dof, 99.9 %)
   plane_radius_m: 1.0           # map neighbours of a tower point for its plane (PCA)
+  cloud_height_only: true       # the cloud outside the tower boxes (ground, trees) gives the
+                                # height only, whatever its local tilt (gentle or porous)
+  level_plane_deg: 10.0         # a map plane flatter than this constrains the height only (its
+                                # horizontal information is slope x vertical: a vertical error
+                                # over a 2 deg slope is 29x that error horizontally)
   ring_spacing_deg: 2.0         # the lasers' vertical spacing: a tower search's best must span
                                 # more than one ring (half a spacing at its range)
   plane_min_neighbours: 6       # fewer: no plane

@@ -148,6 +148,9 @@ WireAidConfig LoadWireAidConfig(config::Reader& r, const WireAidConfig& defaults
     positive("plane_gate_chi2", &c.plane_gate_chi2);
     r.Optional("plane_radius_m", &c.plane_radius_m);
     r.Check(c.plane_radius_m > 0.05 && c.plane_radius_m <= 10.0, "plane_radius_m", "in (0.05, 10]");
+    r.Optional("cloud_height_only", &c.cloud_height_only);
+    r.Optional("level_plane_deg", &c.level_plane_deg);
+    r.Check(c.level_plane_deg >= 0.0 && c.level_plane_deg < 90.0, "level_plane_deg", "in [0, 90)");
     r.Optional("ring_spacing_deg", &c.ring_spacing_deg);
     r.Check(c.ring_spacing_deg >= 0.0 && c.ring_spacing_deg <= 45.0, "ring_spacing_deg",
             "in [0, 45]");

@@ -131,6 +131,9 @@ Normal Assemble(const NominalState& x, const std::vector<BodyPoint>& pts,
         ++n.wires;
     }
     const int budget = map.planes.empty() || !towers ? 0 : c.max_tower_points;
+    // Level planes (ground, horizontal members) and the cloud outside the tower boxes constrain
+    // the height only (level_plane_deg, cloud_height_only).
+    const double level = c.level_plane_deg > 0.0 ? std::cos(c.level_plane_deg * M_PI / 180.0) : 2.0;
     const std::size_t stride = std::max<std::size_t>(1, pts.size() / std::max(budget, 1));
     for (std::size_t s = 0; s < stride && n.towers < budget; ++s) {
         for (std::size_t i = s; i < pts.size() && n.towers < budget; i += stride) {
@@ -138,6 +141,9 @@ Normal Assemble(const NominalState& x, const std::vector<BodyPoint>& pts,
             const Eigen::Vector3d p_w = x.R * pts[i].p + x.p;
             LocalPlane pl;
             if (!map.planes.PlaneAt(p_w, &pl)) continue;
+            const int group = map.CloudGroup(p_w);
+            if (std::abs(pl.n.z()) >= level || (c.cloud_height_only && group == map.groups() - 1))
+                pl.n = Eigen::Vector3d(0.0, 0.0, pl.n.z() > 0 ? 1 : -1);
             const double r = pl.n.dot(p_w - pl.c);
             const double noise = pts[i].variance + pl.variance;
             const double S = pl.n.dot(S_points[i] * pl.n) + noise;
@@ -146,7 +152,7 @@ Normal Assemble(const NominalState& x, const std::vector<BodyPoint>& pts,
                 pl.n.transpose() * PointPoseJacobian(x.R, pts[i].p);
             Eigen::Matrix<double, 1, 5> N = Eigen::Matrix<double, 1, 5>::Zero();
             N.leftCols<3>() = -pl.n.transpose();
-            AddResidual<1>(&groups[map.CloudGroup(p_w)], H, N, Eigen::Matrix<double, 1, 1>(r),
+            AddResidual<1>(&groups[group], H, N, Eigen::Matrix<double, 1, 1>(r),
                            Eigen::Matrix<double, 1, 1>(noise), c.huber_k);
             ++n.towers;
         }

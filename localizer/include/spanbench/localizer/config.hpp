@@ -247,6 +247,17 @@ struct WireAidConfig {
     /// best must be explained by points of more than one laser: one ring's returns (a ground
     /// line beside a footing, a horizontal member) fit a tower's lowest bracing anywhere.
     double ring_spacing_deg = 2.0;
+    /// A map plane tilted less than this from level (ground, a cross-arm's chord) constrains the
+    /// height only: its horizontal information is its slope times its vertical one, so any
+    /// vertical error not modelled per point (grazing returns, the survey's height error, the
+    /// wires' sag) moves the horizontal estimate by that error over the slope (5 cm at 2 deg
+    /// is 1.4 m). 0: every plane as fitted.
+    double level_plane_deg = 10.0;
+    /// The cloud outside the tower boxes (ground, vegetation, clutter of a `full` map) constrains
+    /// the height only, whatever its local tilt: its slopes are gentle or its surfaces porous,
+    /// and a sampled world's farmland (110 kV, 443 m spans, `full` map) drifted 115 m across
+    /// the span on them with sigma 6 cm (0.45 m height only, 0.98 m on the `paper` map).
+    bool cloud_height_only = true;
     int plane_min_neighbours = 6;
     double plane_max_eigen_ratio = 0.1;  ///< lambda_min / lambda_mid above: not planar
     int max_wire_points = 2000;          ///< per scan
