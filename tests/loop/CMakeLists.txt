@@ -4,8 +4,9 @@ spanbench_add_test(loop_test
           summary_test.cpp
           map_noise_test.cpp experiment_config_test.cpp shard_inputs_test.cpp
           paper_test.cpp score_window_test.cpp integrity_test.cpp progress_test.cpp
-          track_loss_test.cpp
+          track_loss_test.cpp distribution_test.cpp
   LIBS spanbench_loop)
+target_include_directories(loop_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/loop/src)
 # Every method on every world and flight preset (a test per preset, so ctest runs them in
 # parallel).
 spanbench_add_test(presets_test

@@ -32,6 +32,7 @@ add_library(spanbench_loop
   src/render_scan.cpp
   src/report.cpp
   src/report_markdown.cpp
+  src/report_distribution.cpp
   src/report_merge.cpp
   src/report_summary.cpp
   src/snapshot.cpp

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <vector>
 
+#include "report_distribution.hpp"
 #include "spanbench/loop/report.hpp"
 
 namespace spanbench::loop {
@@ -199,6 +200,9 @@ std::string ReportMarkdown(const ReportDoc& doc, const std::vector<std::string>&
         for (const ReportRun& r : doc.runs) runs.push_back(r.parsed);
         if (doc.paper) PaperMarkdown(o, *doc.paper, runs);
         GridHeatmaps(o, runs);
+        std::vector<double> recall;
+        for (const ReportMap& m : doc.maps) recall.push_back(m.stats.separation_recall);
+        DistributionTable(o, runs, recall);
         const std::vector<SummaryPoint> summary = Summarize(doc.runs);
         if (!summary.empty()) SummaryTable(o, summary);
     }
