@@ -142,10 +142,19 @@ Normal Assemble(const NominalState& x, const std::vector<BodyPoint>& pts,
             LocalPlane pl;
             if (!map.planes.PlaneAt(p_w, &pl)) continue;
             const int group = map.CloudGroup(p_w);
-            if (std::abs(pl.n.z()) >= level || (c.cloud_height_only && group == map.groups() - 1))
-                pl.n = Eigen::Vector3d(0.0, 0.0, pl.n.z() > 0 ? 1 : -1);
-            const double r = pl.n.dot(p_w - pl.c);
-            const double noise = pts[i].variance + pl.variance;
+            double r = pl.n.dot(p_w - pl.c);
+            double noise = pts[i].variance + pl.variance;
+            const bool height_only =
+                std::abs(pl.n.z()) >= level || (c.cloud_height_only && group == map.groups() - 1);
+            if (height_only) {
+                // The point's height above the plane where it stands (zero at the truth, unlike
+                // the distance along a vertical normal through the plane's centroid, off by the
+                // slope times the offset from it); the horizontal derivative is left out.
+                if (std::abs(pl.n.z()) < 0.5) continue;  // a steep plane has no height to give
+                r /= pl.n.z();
+                noise /= pl.n.z() * pl.n.z();
+                pl.n = Eigen::Vector3d::UnitZ();
+            }
             const double S = pl.n.dot(S_points[i] * pl.n) + noise;
             if (r * r > c.plane_gate_chi2 * S) continue;
             const Eigen::Matrix<double, 1, 6> H =

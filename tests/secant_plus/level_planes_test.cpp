@@ -30,8 +30,8 @@ struct Ground {
             if ((w - p_true).norm() < 25.0) pts.push_back({w - p_true, 0.03 * 0.03});
         }
     }
-    // The posterior sigma along x (up the slope) and z from a prior of 1 m and 0.1 m.
-    Eigen::Vector2d Sigmas(const WireAidConfig& c) const {
+    // The update from the true position with a prior of 1 m horizontally and 0.1 m vertically.
+    UpdateResult Update(const WireAidConfig& c) const {
         const MapFeatures features(map, c);
         NominalState x;
         x.p = p_true;
@@ -41,6 +41,11 @@ struct Ground {
         const UpdateResult u =
             IteratedUpdate(x, P, Matrix15Xd(15, 0), none, pts, features, {c, 5, 1e-4, 1e-5});
         EXPECT_GT(u.tower_points, 100);
+        return u;
+    }
+    // The posterior sigma along x (up the slope) and z.
+    Eigen::Vector2d Sigmas(const WireAidConfig& c) const {
+        const UpdateResult u = Update(c);
         return {std::sqrt(u.P(eskf::kP, eskf::kP)), std::sqrt(u.P(eskf::kP + 2, eskf::kP + 2))};
     }
 };
@@ -61,6 +66,21 @@ TEST(SecantPlusLevelPlanes, GentleGroundGivesTheHeightOnly) {
         const Eigen::Vector2d s = g.Sigmas(c);
         EXPECT_NEAR(s(0), 1.0, 1e-3);  // nothing learnt along the slope
         EXPECT_LT(s(1), 0.05);         // the height as before
+    }
+}
+
+// The height-only residual is the point's height above the plane where it stands: zero at the
+// truth on sloping ground, noise-free points. (Along a vertical through the plane's centroid it
+// would be off by the slope times the offset from the centroid, up to 9 cm on a 1 m patch.)
+TEST(SecantPlusLevelPlanes, HeightAboveASlopeIsZeroAtTheTruth) {
+    Ground g;
+    for (BodyPoint& b : g.pts) b.variance = 1e-6;
+    const int all = g.Update(Config(false, 0.0)).tower_points;  // every point fits its plane
+    for (const WireAidConfig& c : {Config(true, 0.0), Config(false, 10.0)}) {
+        const UpdateResult u = g.Update(c);
+        EXPECT_EQ(u.tower_points, all);  // none gated out: every residual is zero
+        EXPECT_NEAR(u.x.p.z(), g.p_true.z(), 2e-3);
+        EXPECT_NEAR(u.x.p.x(), g.p_true.x(), 1e-6);  // no horizontal information to move it
     }
 }
 
