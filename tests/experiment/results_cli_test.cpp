@@ -54,6 +54,29 @@ TEST(ResultsCli, TinyExperimentWritesItsPageFiguresAndTheReadmeTable) {
     fs::remove_all(dir);
 }
 
+// A sweep's headline is report.md's distribution over its points (a row per method), not a
+// row per run and method; a grid without that section keeps the per-run table.
+TEST(ResultsCli, ASweepsHeadlineIsItsDistribution) {
+    const fs::path dir = TempDir("results_distribution");
+    std::ofstream(dir / "report.md")
+        << "# r\n\nDistribution over the 4 grid points (median):\n\n| method | ATE |\n|---|---|\n"
+           "| m | 1 |\n\nMap wire/tower separation recall over the 2 maps: median 0.9.\n\n"
+           "Worst grid points:\n\n| a |\n";
+    std::ofstream(dir / "plain.md") << "# r\n\n| run | method |\n|---|---|\n";
+    const std::string cmd =
+        "cd " + dir.string() +
+        " && python3 -c \"from importlib.machinery import SourceFileLoader as L; r = L('r', '" +
+        std::string(SPANBENCH_SOURCE_DIR) +
+        "/tools/results').load_module(); print(repr(r.distribution(open('report.md').read())));"
+        " print(repr(r.distribution(open('plain.md').read())))\" > out.txt 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << Slurp(dir / "out.txt");
+    EXPECT_EQ(Slurp(dir / "out.txt"),
+              "'Distribution over the 4 grid points (median):\\n\\n| method | ATE |\\n|---|---|"
+              "\\n| m | 1 |\\n\\nMap wire/tower separation recall over the 2 maps: median "
+              "0.9.\\n'\nNone\n");
+    fs::remove_all(dir);
+}
+
 TEST(ResultsCli, MissingExperimentIsExitTwo) {
     const fs::path dir = TempDir("results_bad");
     EXPECT_EQ(Results("--out " + dir.string() + " no/such.yaml", dir / "log"), 2);
