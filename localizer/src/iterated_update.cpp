@@ -144,15 +144,20 @@ Normal Assemble(const NominalState& x, const std::vector<BodyPoint>& pts,
             const int group = map.CloudGroup(p_w);
             double r = pl.n.dot(p_w - pl.c);
             double noise = pts[i].variance + pl.variance;
-            const bool height_only =
-                std::abs(pl.n.z()) >= level || (c.cloud_height_only && group == map.groups() - 1);
-            if (height_only) {
+            const bool cloud = c.cloud_height_only && group == map.groups() - 1;
+            if (std::abs(pl.n.z()) >= level || cloud) {
                 // The point's height above the plane where it stands (zero at the truth, unlike
                 // the distance along a vertical normal through the plane's centroid, off by the
-                // slope times the offset from it); the horizontal derivative is left out.
-                if (std::abs(pl.n.z()) < 0.5) continue;  // a steep plane has no height to give
-                r /= pl.n.z();
-                noise /= pl.n.z() * pl.n.z();
+                // slope times the offset from it). The horizontal derivative is left out, so the
+                // point's horizontal uncertainty, through the plane's slope, becomes noise. Of
+                // the cloud only level planes give it (45 deg without the level rule): a steeper
+                // one (a crown, rough or steep ground, a wall) answers a horizontal error in
+                // height, and measured on a steep forested world its heights cost 0.37 -> 0.53 m.
+                const double nz = pl.n.z();
+                if (std::abs(nz) < (c.level_plane_deg > 0.0 ? level : M_SQRT1_2)) continue;
+                const Eigen::Vector2d slope = pl.n.head<2>() / nz;
+                r /= nz;
+                noise = noise / (nz * nz) + slope.dot(S_points[i].topLeftCorner<2, 2>() * slope);
                 pl.n = Eigen::Vector3d::UnitZ();
             }
             const double S = pl.n.dot(S_points[i] * pl.n) + noise;

@@ -11,13 +11,12 @@
 namespace spanbench::localizer {
 namespace {
 
-const double kSlope = std::tan(5.0 * M_PI / 180.0);
-
 struct Ground {
     PriorMap map;
     std::vector<BodyPoint> pts;
     Eigen::Vector3d p_true{0.0, 0.0, 20.0};
-    Ground() {
+    explicit Ground(double slope_deg = 5.0) {
+        const double kSlope = std::tan(slope_deg * M_PI / 180.0);
         map.content = MapContent::kFull;
         map.voxel_m = 0.3f;
         for (float x = -30.0f; x <= 30.0f; x += 0.3f) {
@@ -31,7 +30,7 @@ struct Ground {
         }
     }
     // The update from the true position with a prior of 1 m horizontally and 0.1 m vertically.
-    UpdateResult Update(const WireAidConfig& c) const {
+    UpdateResult Update(const WireAidConfig& c, int min_points = 100) const {
         const MapFeatures features(map, c);
         NominalState x;
         x.p = p_true;
@@ -40,7 +39,7 @@ struct Ground {
         const ShapeStates none = ShapeStates::Prior(features, c, 0);
         const UpdateResult u =
             IteratedUpdate(x, P, Matrix15Xd(15, 0), none, pts, features, {c, 5, 1e-4, 1e-5});
-        EXPECT_GT(u.tower_points, 100);
+        EXPECT_GE(u.tower_points, min_points);
         return u;
     }
     // The posterior sigma along x (up the slope) and z.
@@ -82,6 +81,14 @@ TEST(SecantPlusLevelPlanes, HeightAboveASlopeIsZeroAtTheTruth) {
         EXPECT_NEAR(u.x.p.z(), g.p_true.z(), 2e-3);
         EXPECT_NEAR(u.x.p.x(), g.p_true.x(), 1e-6);  // no horizontal information to move it
     }
+}
+
+// Of the cloud outside the boxes only level planes give the height: on 30 deg ground its height
+// would answer the horizontal error (here 1 m) more than the vertical one.
+TEST(SecantPlusLevelPlanes, SteepGroundOfTheCloudGivesNothing) {
+    const Ground steep(30.0);
+    EXPECT_EQ(steep.Update(Config(true, 10.0), 0).tower_points, 0);
+    EXPECT_GT(steep.Update(Config(false, 10.0)).tower_points, 100);  // as fitted: its normal
 }
 
 }  // namespace
