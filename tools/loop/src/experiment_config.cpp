@@ -173,6 +173,7 @@ ExperimentConfig LoadExperimentConfigFile(const std::string& given, std::size_t 
     for (const std::string& m : c.methods) {
         bool variant = false;
         for (const MethodVariant& v : c.variants) variant = variant || v.name == m;
+        for (const ExternalMethod& x : c.external) variant = variant || x.name == m;
         if (!variant) RequireFile(r, "methods", c.localizer_configs + "/" + m + ".yaml");
     }
     RequireFile(r, "localizer_configs", c.localizer_configs + "/map.yaml");

@@ -144,6 +144,9 @@ RunResult RunInspection(const ExperimentConfig& c, const Inputs& in, const GridP
         for (const MethodVariant& v : c.variants) {
             if (v.name == m) spec.config = v.config;
         }
+        for (const ExternalMethod& x : c.external) {
+            if (x.name == m) spec.factory = o.external_methods.at(x.target);
+        }
         runners.push_back(std::make_unique<MethodRunner>(spec, map, record));
     }
     BoundOptions bound_options;
@@ -303,6 +306,17 @@ ExperimentResult RunExperiment(const ExperimentConfig& c, const std::string& out
     if (shard && (o.shard_index < 1 || o.shard_index > o.shard_count)) {
         throw InputError("shard " + std::to_string(o.shard_index) + "/" +
                          std::to_string(o.shard_count) + ": K must be in 1..N");
+    }
+    // A Python method runs only where its caller supplies it (the Python module), never
+    // silently skipped.
+    for (const ExternalMethod& x : c.external) {
+        if (!o.external_methods.count(x.target)) {
+            throw config::ConfigError(
+                x.file, x.line, "methods",
+                x.target +
+                    " is a Python method: run this experiment through the Python module "
+                    "(spanbench.run_experiment, docs/python.md)");
+        }
     }
     const Inputs in = LoadInputs(c);
     fs::create_directories(out);

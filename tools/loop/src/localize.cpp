@@ -17,6 +17,11 @@ namespace {
 
 std::unique_ptr<localizer::Localizer> Make(const MethodSpec& spec, const localizer::PriorMap& map,
                                            const sim::FlightRecord& flight) {
+    if (spec.factory) {
+        std::unique_ptr<localizer::Localizer> made = spec.factory(map, LocalizerInitOf(flight));
+        if (!made) throw InputError("method '" + spec.name + "': its factory made no localizer");
+        return made;
+    }
     if (spec.config) return localizer::MakeLocalizer(*spec.config, map, LocalizerInitOf(flight));
     const std::string file = config::DataPath(spec.config_file);
     if (!std::filesystem::is_regular_file(file)) {

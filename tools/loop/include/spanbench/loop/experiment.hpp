@@ -4,16 +4,17 @@
 // only with RunOptions::record.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
 #include "spanbench/loop/bound.hpp"
 #include "spanbench/loop/grid.hpp"
 #include "spanbench/loop/integrity.hpp"
-#include "spanbench/loop/track_loss.hpp"
 #include "spanbench/loop/localize.hpp"
 #include "spanbench/loop/map.hpp"
 #include "spanbench/loop/paper.hpp"
+#include "spanbench/loop/track_loss.hpp"
 #include "spanbench/sim/scoring.hpp"
 
 namespace spanbench::loop {
@@ -27,6 +28,19 @@ struct MethodVariant {
     localizer::MethodConfig config;
 };
 
+/// A `methods:` entry naming a localizer that is not built in, `python:module.Class` (or
+/// `{name, method: python:module.Class}`): run only where the caller supplies its factory
+/// (RunOptions::external_methods; the Python module does, the CLI refuses it).
+struct ExternalMethod {
+    std::string name;    ///< as the report shows it (the class's name unless `name:` is given)
+    std::string target;  ///< "python:module.Class" as written
+    std::string file;    ///< where it is written, for errors
+    int line = 0;
+};
+
+/// The prefix of an external method's `methods:` entry.
+constexpr const char* kPythonMethodPrefix = "python:";
+
 struct ExperimentConfig {
     std::string name = "default";
     std::string world = "worlds/presets/default.yaml";
@@ -39,14 +53,15 @@ struct ExperimentConfig {
     std::uint64_t world_sample_seed = 1;  ///< the sampler's seed for `world_sample` points
     std::string localizer_configs = "configs/localizer";  ///< <dir>/<method>.yaml, <dir>/map.yaml
     std::vector<std::string> methods = {"csm", "imu_csm", "ndt", "gicp", "secant"};
-    std::vector<MethodVariant> variants;  ///< the `methods` entries that are variants
-    std::vector<RunSpec> runs;            ///< explicit named points (`runs:`)
-    std::vector<GridAxis> grid;           ///< `grid:` keys in the order written
-    std::vector<GridPoint> points;        ///< runs × grid, in grid order (loop/grid.hpp)
-    std::string source_hash;              ///< of the experiment file's text (shards must agree)
-    int frames = -1;                      ///< frames per inspection run (-1: the whole flight)
-    int score_first_frame = 0;            ///< scores, times and integrity from this frame on
-    int mapping_frames = -1;              ///< frames of the mapping flight (-1: all)
+    std::vector<MethodVariant> variants;   ///< the `methods` entries that are variants
+    std::vector<ExternalMethod> external;  ///< the `methods` entries that are not built in
+    std::vector<RunSpec> runs;             ///< explicit named points (`runs:`)
+    std::vector<GridAxis> grid;            ///< `grid:` keys in the order written
+    std::vector<GridPoint> points;         ///< runs × grid, in grid order (loop/grid.hpp)
+    std::string source_hash;               ///< of the experiment file's text (shards must agree)
+    int frames = -1;                       ///< frames per inspection run (-1: the whole flight)
+    int score_first_frame = 0;             ///< scores, times and integrity from this frame on
+    int mapping_frames = -1;               ///< frames of the mapping flight (-1: all)
     /// The mapping poses' error (loop/map.hpp): a survey trajectory or independent per frame.
     MapNoise map_noise;
     /// What the prior map holds beside the wires (overrides map.yaml's `content`).
@@ -77,6 +92,9 @@ struct RunOptions {
     /// The name the output directory gets once complete (when `out` is a staging directory):
     /// recordings refer to the world there. Empty: `out` itself.
     std::string final_out;
+    /// The factories of the experiment's external methods, by ExternalMethod::target. One
+    /// missing is bad input (config::ConfigError naming the entry), refused before any work.
+    std::map<std::string, LocalizerFactory> external_methods;
 };
 
 struct MethodResult {

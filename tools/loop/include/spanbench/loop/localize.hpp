@@ -15,12 +15,19 @@
 
 namespace spanbench::loop {
 
-/// One method: its typed config when given, else the YAML file that configures it
-/// (configs/localizer/<name>.yaml; a missing file is bad input, never a fall-back to defaults).
+/// Makes a localizer that is not built in (one written in Python: tools/python) over the prior
+/// map from the known start; `map` outlives the localizer.
+using LocalizerFactory = std::function<std::unique_ptr<localizer::Localizer>(
+    const localizer::PriorMap& map, const localizer::LocalizerInit& init)>;
+
+/// One method: made by `factory` when given, else from its typed config when given, else from
+/// the YAML file that configures it (configs/localizer/<name>.yaml; a missing file is bad
+/// input, never a fall-back to defaults).
 struct MethodSpec {
     std::string name;
     std::string config_file;
     std::optional<localizer::MethodConfig> config;
+    LocalizerFactory factory;
 };
 
 struct FrameLog {
