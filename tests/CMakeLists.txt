@@ -35,6 +35,7 @@ add_subdirectory(experiment)
 add_subdirectory(secant_plus)
 add_subdirectory(lio)
 add_subdirectory(bad_input)
+add_subdirectory(python)
 
 # The documentation's promises (tools/check-docs): relative links and *.md references resolve,
 # README.md within its limits and its headline tables equal to the pages tools/run results wrote.

@@ -38,3 +38,9 @@ set_target_properties(spanbench PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")
 install(TARGETS spanbench RUNTIME DESTINATION bin)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs DESTINATION share/spanbench)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/worlds/presets DESTINATION share/spanbench/worlds)
+
+# The Python module (tools/python; SPANBENCH_WITH_PYTHON). Its results reach tests/python.
+add_subdirectory(python)
+set(SPANBENCH_PYTHON_BUILT ${SPANBENCH_PYTHON_BUILT} PARENT_SCOPE)
+set(SPANBENCH_PYTHON_EXECUTABLE ${SPANBENCH_PYTHON_EXECUTABLE} PARENT_SCOPE)
+set(SPANBENCH_PYTHON_PATH ${SPANBENCH_PYTHON_PATH} PARENT_SCOPE)
