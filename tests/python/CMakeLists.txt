@@ -21,3 +21,11 @@ foreach(_file loop experiment bad_arguments)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(PythonModule.${_file} PROPERTIES TIMEOUT 120)
 endforeach()
+# The README's example runs as written, from the source root.
+add_test(NAME PythonModule.example
+         COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${SPANBENCH_PYTHON_PATH}
+                 PYTHONDONTWRITEBYTECODE=1 ${SPANBENCH_PYTHON_EXECUTABLE}
+                 tools/examples/localize_in_python.py
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(PythonModule.example PROPERTIES TIMEOUT 120
+                     PASS_REGULAR_EXPRESSION "ConstantVelocity +ATE mean [0-9.]+ m")
