@@ -139,6 +139,27 @@ TEST_F(ConfigCases, ASnapshotFrameBeyondTheRunIsRefused) {
     ExpectNothingLeft(out);
 }
 
+TEST_F(ConfigCases, APythonMethodRunsOnlyThroughThePythonModule) {
+    const fs::path exp = dir_ / "python.yaml", out = dir_ / "python_out";
+    auto write = [&](const std::string& methods) {
+        Write(exp, "name: py\nworld: " + Path("tiny.yaml") +
+                       "\nsensor: configs/sensors/vlp16_single.yaml\nmapping_frames: 10\n"
+                       "runs:\n  - {name: a}\nmethods:\n  - imu_csm\n" +
+                       methods);
+    };
+    write("  - python:my_methods.Mine\n");
+    ExpectRefused(Cli("run " + exp.string() + " --out " + out.string()),
+                  {exp.string() + ":9: methods: python:my_methods.Mine is a Python method",
+                   "spanbench.run_experiment"});
+    write("  - python:my_methods..Mine\n");
+    ExpectRefused(Cli("run " + exp.string() + " --out " + out.string()),
+                  {exp.string() + ":9: methods[1]: expected python:module.Class"});
+    write("  - {name: mine, method: python:my.Mine, set: {gain: 2}}\n");
+    ExpectRefused(Cli("run " + exp.string() + " --out " + out.string()),
+                  {exp.string() + ":9: methods[1].set", "absent for a Python method"});
+    ExpectNothingLeft(out);
+}
+
 TEST_F(ConfigCases, HelpStatesTheExitCodeContract) {
     const CliRun r = Cli("--help");
     EXPECT_EQ(r.code, 0) << r.output;

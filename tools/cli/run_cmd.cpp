@@ -57,6 +57,7 @@ int RunAndSummarize(const Args& args, const std::string& experiment, const std::
     const std::size_t max_points = static_cast<std::size_t>(
         args.GetInt("max-points", static_cast<int>(loop::kDefaultMaxGridPoints), 1, 100000000));
     const loop::ExperimentConfig config = loop::LoadExperimentConfigFile(experiment, max_points);
+    loop::CheckExternalMethods(config, options);  // python: methods run through the module only
     std::fprintf(stderr, "[run] %s: %zu grid points%s\n", experiment.c_str(), config.points.size(),
                  options.shard_count ? " (all shards)" : "");
     // Built in a hidden sibling and renamed into place when complete: a failed or interrupted

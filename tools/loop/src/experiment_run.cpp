@@ -140,7 +140,9 @@ RunResult RunInspection(const ExperimentConfig& c, const Inputs& in, const GridP
     if (o.record) writer.emplace(dir + "/flight");
     std::vector<std::unique_ptr<MethodRunner>> runners;
     for (const std::string& m : c.methods) {
-        MethodSpec spec{m, c.localizer_configs + "/" + m + ".yaml", std::nullopt};
+        MethodSpec spec;
+        spec.name = m;
+        spec.config_file = c.localizer_configs + "/" + m + ".yaml";
         for (const MethodVariant& v : c.variants) {
             if (v.name == m) spec.config = v.config;
         }
@@ -300,13 +302,7 @@ MethodResult ScoreRun(const MethodRun& run, const std::vector<io::StampedPose>& 
     return m;
 }
 
-ExperimentResult RunExperiment(const ExperimentConfig& c, const std::string& out,
-                               const RunOptions& o) {
-    const bool shard = o.shard_count > 0;
-    if (shard && (o.shard_index < 1 || o.shard_index > o.shard_count)) {
-        throw InputError("shard " + std::to_string(o.shard_index) + "/" +
-                         std::to_string(o.shard_count) + ": K must be in 1..N");
-    }
+void CheckExternalMethods(const ExperimentConfig& c, const RunOptions& o) {
     // A Python method runs only where its caller supplies it (the Python module), never
     // silently skipped.
     for (const ExternalMethod& x : c.external) {
@@ -318,6 +314,16 @@ ExperimentResult RunExperiment(const ExperimentConfig& c, const std::string& out
                     "(spanbench.run_experiment, docs/python.md)");
         }
     }
+}
+
+ExperimentResult RunExperiment(const ExperimentConfig& c, const std::string& out,
+                               const RunOptions& o) {
+    const bool shard = o.shard_count > 0;
+    if (shard && (o.shard_index < 1 || o.shard_index > o.shard_count)) {
+        throw InputError("shard " + std::to_string(o.shard_index) + "/" +
+                         std::to_string(o.shard_count) + ": K must be in 1..N");
+    }
+    CheckExternalMethods(c, o);
     const Inputs in = LoadInputs(c);
     fs::create_directories(out);
     fs::remove(out + "/report.json");  // a report is there only once the experiment is done

@@ -164,6 +164,11 @@ std::string RunEntryJson(const RunResult& run);
 /// The per-method object of report.json and `spanbench score --json`.
 std::string ScoreJson(const sim::Score& score);
 
+/// Refuses an experiment whose external methods (a Python one) `options` has no factory for:
+/// a config::ConfigError naming the first such entry's file and line. RunExperiment checks it
+/// first; a caller that prints before running checks it sooner.
+void CheckExternalMethods(const ExperimentConfig& config, const RunOptions& options);
+
 /// Runs the experiment's points (or a shard's) into `out_dir`; progress lines go to stderr. Throws
 /// loop::InputError or config::ConfigError on bad input.
 ExperimentResult RunExperiment(const ExperimentConfig& config, const std::string& out_dir,
