@@ -6,9 +6,9 @@ if(SPANBENCH_WITH_PYTHON STREQUAL "OFF")
   return()
 endif()
 if(NOT SPANBENCH_PYTHON_BUILT)
-  add_test(NAME PythonModule.NotBuilt
-           COMMAND ${CMAKE_COMMAND} -E echo
-                   "the Python module was not built: install pybind11-dev python3-dev (tools/run does) or configure with -DSPANBENCH_WITH_PYTHON=OFF")
+  set(_why "the Python module was not built: install pybind11-dev python3-dev (tools/run does)")
+  add_test(NAME PythonModule.NotBuilt COMMAND ${CMAKE_COMMAND} -E echo
+           "${_why} or configure with -DSPANBENCH_WITH_PYTHON=OFF")
   set_tests_properties(PythonModule.NotBuilt PROPERTIES WILL_FAIL ON)
   return()
 endif()

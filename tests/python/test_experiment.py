@@ -1,4 +1,8 @@
 """A Python Localizer subclass inside an experiment, beside a built-in method."""
+import importlib
+import json
+import sys
+
 import numpy as np
 import pytest
 
@@ -39,7 +43,8 @@ class Broken(spanbench.Localizer):
 def experiment(d, methods):
     return (f"name: python_methods\nworld: {d / 'tiny.yaml'}\nconditions: {CONDITIONS}\n"
             f"sensor: {SENSOR}\nmapping_frames: {MAP_FRAMES}\nframes: {FRAMES}\n"
-            f"snapshot_frame: -1\nruns:\n  - {{name: pass, speed_kmh: 30}}\nmethods:\n" + "".join(f"  - {m}\n" for m in methods))
+            "snapshot_frame: -1\nruns:\n  - {name: pass, speed_kmh: 30}\nmethods:\n"
+            + "".join(f"  - {m}\n" for m in methods))
 
 
 @pytest.fixture()
@@ -74,7 +79,7 @@ def test_python_methods_run_beside_built_in_ones(setup):
     alone.write_text(experiment(d, ["imu_csm"]))
     run_cli("run", alone, "--out", d / "cli")
     cli = sb.run_experiment(alone, d / "py")  # and the module runs it as the CLI does
-    for r in (cli, __import__("json").loads((d / "cli/report.json").read_text())):
+    for r in (cli, json.loads((d / "cli/report.json").read_text())):
         a, b = dict(methods["imu_csm"]), dict(r["runs"][0]["methods"]["imu_csm"])
         a.pop("frame_ms"), b.pop("frame_ms")
         assert a == b
@@ -99,12 +104,12 @@ def test_an_exception_in_process_reaches_the_caller(setup):
     assert not (d / "out").exists()
 
 
-def test_a_python_class_in_localize(tiny):
-    import importlib
-    import sys
-    sys.path.insert(0, str(tiny["dir"]))
-    (tiny["dir"] / "tiny_methods_b.py").write_text(METHODS_PY)
-    methods = importlib.import_module("tiny_methods_b")
+def test_a_python_class_in_localize(tiny, setup):
+    sys.path.insert(0, str(setup))
+    try:
+        methods = importlib.import_module("tiny_methods")
+    finally:
+        sys.path.remove(str(setup))
     flight = sb.load_flight(str(tiny["dir"] / "flight"))
     prior = sb.load_map(str(tiny["dir"] / "map"))
     runs = sb.localize(flight, ["imu_csm", methods.HeldStart], prior, frames=3)

@@ -2,7 +2,7 @@
 import numpy as np
 
 import spanbench as sb
-from conftest import CONDITIONS, FRAMES, MAP_FRAMES, METHODS, SENSOR
+from conftest import CONDITIONS, FRAMES, MAP_FRAMES, METHODS, SENSOR, run_cli
 
 
 def test_world_and_map_are_the_clis(tiny, tmp_path):
@@ -20,9 +20,26 @@ def test_world_and_map_are_the_clis(tiny, tmp_path):
     assert (tmp_path / "map/towers.pcd").read_bytes() == (d / "map/towers.pcd").read_bytes()
 
 
-def test_live_flight_is_the_recorded_one(tiny):
+def test_sampled_world_is_the_clis(tmp_path):
+    run_cli("world", "--sample", 1, "--seed", 3, "--out", tmp_path / "cli")
+    world = sb.sample_world(0, seed=3)
+    assert world.name == "sample-3-000" and world.description.startswith("sample-3-000: ")
+    world.save(str(tmp_path / "py"))
+    cli = tmp_path / "cli/sample-3-000"
+    for f in ("world.yaml", "world.ply", "recipe.yaml"):
+        assert (tmp_path / "py" / f).read_bytes() == (cli / f).read_bytes(), f
+    # recipe.yaml loads back into the same world.
+    again = sb.generate_world(str(tmp_path / "py/recipe.yaml"))
+    assert again.recipe_yaml == world.recipe_yaml
+
+
+def test_live_flight_is_the_recorded_one(tiny, tmp_path):
     d = tiny["dir"]
     world = sb.load_world(str(d / "world"))
+    # Recorded by the module as `spanbench fly` records it.
+    sb.fly(world, sensor=SENSOR, conditions=CONDITIONS, frames=FRAMES, out=str(tmp_path / "f"))
+    for f in ("groundtruth.tum", "trajectory.tum", "imu.csv", "scans/000005.pcd"):
+        assert (tmp_path / "f" / f).read_bytes() == (d / "flight" / f).read_bytes(), f
     live = sb.fly(world, sensor=SENSOR, conditions=CONDITIONS, frames=FRAMES)
     recorded = sb.load_flight(str(d / "flight"))
     assert len(live) == len(recorded) == FRAMES

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """A localizer written in Python beside a built-in one: world, prior map, flight, scores.
 
-From the source root, after a build: PYTHONPATH=build/python python3 tools/examples/localize_in_python.py
-(docs/python.md; an installed module needs no PYTHONPATH).
+From the source root, after a build (docs/python.md; an installed module needs no PYTHONPATH):
+    PYTHONPATH=build/python python3 tools/examples/localize_in_python.py
 """
 import numpy as np
 
