@@ -140,9 +140,14 @@ RunResult RunInspection(const ExperimentConfig& c, const Inputs& in, const GridP
     if (o.record) writer.emplace(dir + "/flight");
     std::vector<std::unique_ptr<MethodRunner>> runners;
     for (const std::string& m : c.methods) {
-        MethodSpec spec{m, c.localizer_configs + "/" + m + ".yaml", std::nullopt};
+        MethodSpec spec;
+        spec.name = m;
+        spec.config_file = c.localizer_configs + "/" + m + ".yaml";
         for (const MethodVariant& v : c.variants) {
             if (v.name == m) spec.config = v.config;
+        }
+        for (const ExternalMethod& x : c.external) {
+            if (x.name == m) spec.factory = o.external_methods.at(x.target);
         }
         runners.push_back(std::make_unique<MethodRunner>(spec, map, record));
     }
@@ -297,6 +302,20 @@ MethodResult ScoreRun(const MethodRun& run, const std::vector<io::StampedPose>& 
     return m;
 }
 
+void CheckExternalMethods(const ExperimentConfig& c, const RunOptions& o) {
+    // A Python method runs only where its caller supplies it (the Python module), never
+    // silently skipped.
+    for (const ExternalMethod& x : c.external) {
+        if (!o.external_methods.count(x.target)) {
+            throw config::ConfigError(
+                x.file, x.line, "methods",
+                x.target +
+                    " is a Python method: run this experiment through the Python module "
+                    "(spanbench.run_experiment, docs/python.md)");
+        }
+    }
+}
+
 ExperimentResult RunExperiment(const ExperimentConfig& c, const std::string& out,
                                const RunOptions& o) {
     const bool shard = o.shard_count > 0;
@@ -304,6 +323,7 @@ ExperimentResult RunExperiment(const ExperimentConfig& c, const std::string& out
         throw InputError("shard " + std::to_string(o.shard_index) + "/" +
                          std::to_string(o.shard_count) + ": K must be in 1..N");
     }
+    CheckExternalMethods(c, o);
     const Inputs in = LoadInputs(c);
     fs::create_directories(out);
     fs::remove(out + "/report.json");  // a report is there only once the experiment is done
