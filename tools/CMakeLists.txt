@@ -41,6 +41,11 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/worlds/presets DESTINATION share/spanben
 
 # The Python module (tools/python; SPANBENCH_WITH_PYTHON). Its results reach tests/python.
 add_subdirectory(python)
+if(SPANBENCH_PYTHON_BUILT)  # spanbench run hands experiments with python: methods to it
+  target_compile_definitions(spanbench PRIVATE
+    SPANBENCH_PYTHON_EXECUTABLE="${SPANBENCH_PYTHON_EXECUTABLE}"
+    SPANBENCH_PYTHON_INSTALL_DIR="${SPANBENCH_PYTHON_INSTALL_DIR}")
+endif()
 set(SPANBENCH_PYTHON_BUILT ${SPANBENCH_PYTHON_BUILT} PARENT_SCOPE)
 set(SPANBENCH_PYTHON_EXECUTABLE ${SPANBENCH_PYTHON_EXECUTABLE} PARENT_SCOPE)
 set(SPANBENCH_PYTHON_PATH ${SPANBENCH_PYTHON_PATH} PARENT_SCOPE)

@@ -139,7 +139,7 @@ TEST_F(ConfigCases, ASnapshotFrameBeyondTheRunIsRefused) {
     ExpectNothingLeft(out);
 }
 
-TEST_F(ConfigCases, APythonMethodRunsOnlyThroughThePythonModule) {
+TEST_F(ConfigCases, APythonMethodTheModuleCannotImportIsRefused) {
     const fs::path exp = dir_ / "python.yaml", out = dir_ / "python_out";
     auto write = [&](const std::string& methods) {
         Write(exp, "name: py\nworld: " + Path("tiny.yaml") +
@@ -148,9 +148,10 @@ TEST_F(ConfigCases, APythonMethodRunsOnlyThroughThePythonModule) {
                        methods);
     };
     write("  - python:my_methods.Mine\n");
+    // Through the Python module, which cannot import it (or, built without the module, refused
+    // as a Python method): exit 2 naming the entry either way.
     ExpectRefused(Cli("run " + exp.string() + " --out " + out.string()),
-                  {exp.string() + ":9: methods: python:my_methods.Mine is a Python method",
-                   "spanbench.run_experiment"});
+                  {exp.string() + ":9: methods", "my_methods"});
     write("  - python:my_methods..Mine\n");
     ExpectRefused(Cli("run " + exp.string() + " --out " + out.string()),
                   {exp.string() + ":9: methods[1]: expected python:module.Class"});

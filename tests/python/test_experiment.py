@@ -85,14 +85,22 @@ def test_python_methods_run_beside_built_in_ones(setup):
         assert a == b
 
 
-def test_cli_refuses_python_methods_naming_the_entry(setup):
+def test_the_cli_runs_python_methods_through_the_module(setup):
     d = setup
     exp = d / "python.yaml"
     exp.write_text(experiment(d, ["imu_csm", "python:tiny_methods.ConstantVelocity"]))
-    code, _, err = run_cli("run", exp, "--out", d / "out", expect=2)
-    assert f"{exp}:12: methods: python:tiny_methods.ConstantVelocity is a Python method" in err
-    assert "spanbench.run_experiment" in err
-    assert not (d / "out").exists()
+    run_cli("run", exp, "--out", d / "cli")
+    sb.run_experiment(exp, d / "py")
+    cli = json.loads((d / "cli/report.json").read_text())
+    assert list(cli["runs"][0]["methods"]) == ["imu_csm", "ConstantVelocity"]
+    name = cli["runs"][0]["name"]
+    for f in ("estimate_ConstantVelocity.tum", "estimate_imu_csm.tum"):
+        assert (d / "cli" / name / f).read_bytes() == (d / "py" / name / f).read_bytes()
+    bad = d / "bad.yaml"
+    bad.write_text(experiment(d, ["python:tiny_methods.Missing"]))
+    code, _, err = run_cli("run", bad, "--out", d / "bad_out", expect=2)
+    assert f"{bad}:11: methods: tiny_methods has no class Missing" in err
+    assert not (d / "bad_out").exists()
 
 
 def test_an_exception_in_process_reaches_the_caller(setup):

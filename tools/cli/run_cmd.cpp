@@ -1,7 +1,14 @@
 // spanbench run [--experiment] YAML --out DIR [--shard K/N], and spanbench demo [--out DIR]
 // (the default experiment).
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <vector>
 
 #include "args.hpp"
 #include "commands.hpp"
@@ -13,6 +20,8 @@
 
 namespace spanbench::cli {
 namespace {
+
+namespace fs = std::filesystem;
 
 constexpr const char* kDemoExperiment = "configs/experiments/default.yaml";
 
@@ -46,6 +55,59 @@ void ParseShard(const std::string& v, loop::RunOptions* o) {
     throw UsageError("option --shard expects K/N with 1 <= K <= N, got '" + v + "'");
 }
 
+#ifdef SPANBENCH_PYTHON_EXECUTABLE
+// An experiment naming python:module.Class methods runs through the Python module, which
+// imports them (spanbench.run_experiment, docs/python.md): this process becomes Debian's
+// interpreter with the module found beside this executable (the build tree's python/, or the
+// install's), and its exit code is the run's (2: bad input, the message naming file and line).
+constexpr const char* kThroughPython = R"py(import sys
+experiment, out, record, shard, force, threads, max_points = sys.argv[1:]
+try:
+    import spanbench
+except ImportError as e:
+    print(f"{experiment}: methods: python: methods need the Python module spanbench ({e})",
+          file=sys.stderr)
+    sys.exit(2)
+if int(threads) > 0:
+    spanbench.set_threads(int(threads))
+try:
+    spanbench.run_experiment(experiment, out, record=record == "1", force=force == "1",
+                             shard=tuple(map(int, shard.split("/"))) if shard else None,
+                             max_points=int(max_points))
+except ValueError as e:
+    print(e, file=sys.stderr)
+    sys.exit(2)
+print(f"wrote {out}/report.json, {out}/report.md and per-run estimates (python: methods "
+      "through the Python module)")
+)py";
+
+[[noreturn]] void RunThroughPython(const Args& args, const std::string& experiment,
+                                   const std::string& out) {
+        const fs::path bin = fs::canonical("/proc/self/exe").parent_path();
+        std::string path = (bin.parent_path() / "python").string() + ":" +
+                           (bin.parent_path() / SPANBENCH_PYTHON_INSTALL_DIR).string();
+        if (const char* old = std::getenv("PYTHONPATH")) path += std::string(":") + old;
+        ::setenv("PYTHONPATH", path.c_str(), 1);
+        const std::vector<std::string> argv_s = {SPANBENCH_PYTHON_EXECUTABLE,
+                                                 "-c",
+                                                 kThroughPython,
+                                                 experiment,
+                                                 out,
+                                                 args.Has("record") ? "1" : "0",
+                                                 args.Get("shard", ""),
+                                                 args.Has("force") ? "1" : "0",
+                                                 args.Get("threads", "0"),
+                                                 args.Get("max-points", "100000")};
+        std::vector<char*> argv;
+        for (const std::string& a : argv_s) argv.push_back(const_cast<char*>(a.c_str()));
+        argv.push_back(nullptr);
+        std::fflush(nullptr);
+        ::execv(SPANBENCH_PYTHON_EXECUTABLE, argv.data());
+        throw std::runtime_error(std::string("cannot start ") + SPANBENCH_PYTHON_EXECUTABLE + ": " +
+                                 std::strerror(errno));
+    }
+#endif
+
 int RunAndSummarize(const Args& args, const std::string& experiment, const std::string& out) {
     loop::RunOptions options;
     if (args.Has("shard")) ParseShard(args.Get("shard", ""), &options);
@@ -57,7 +119,10 @@ int RunAndSummarize(const Args& args, const std::string& experiment, const std::
     const std::size_t max_points = static_cast<std::size_t>(
         args.GetInt("max-points", static_cast<int>(loop::kDefaultMaxGridPoints), 1, 100000000));
     const loop::ExperimentConfig config = loop::LoadExperimentConfigFile(experiment, max_points);
-    loop::CheckExternalMethods(config, options);  // python: methods run through the module only
+#ifdef SPANBENCH_PYTHON_EXECUTABLE
+    if (!config.external.empty()) RunThroughPython(args, experiment, out);
+#endif
+    loop::CheckExternalMethods(config, options);  // without the module: refused, exit 2
     std::fprintf(stderr, "[run] %s: %zu grid points%s\n", experiment.c_str(), config.points.size(),
                  options.shard_count ? " (all shards)" : "");
     // Built in a hidden sibling and renamed into place when complete: a failed or interrupted
@@ -98,7 +163,8 @@ int RunRun(int argc, char** argv) {
                      "writes every flight's scans (MAP/mapping_flight, RUN/flight). --shard K/N\n"
                      "runs grid points K, K+N, ... into a partial report for spanbench merge.\n"
                      "A grid of more than --max-points points (default 100000) is refused\n"
-                     "before anything runs.\n"
+                     "before anything runs. An experiment naming python:module.Class methods\n"
+                     "runs through the Python module (spanbench.run_experiment).\n"
                   << kForceHelp;
         return 0;
     }
