@@ -83,29 +83,29 @@ print(f"wrote {out}/report.json, {out}/report.md and per-run estimates (python: 
 
 [[noreturn]] void RunThroughPython(const Args& args, const std::string& experiment,
                                    const std::string& out) {
-        const fs::path bin = fs::canonical("/proc/self/exe").parent_path();
-        std::string path = (bin.parent_path() / "python").string() + ":" +
-                           (bin.parent_path() / SPANBENCH_PYTHON_INSTALL_DIR).string();
-        if (const char* old = std::getenv("PYTHONPATH")) path += std::string(":") + old;
-        ::setenv("PYTHONPATH", path.c_str(), 1);
-        const std::vector<std::string> argv_s = {SPANBENCH_PYTHON_EXECUTABLE,
-                                                 "-c",
-                                                 kThroughPython,
-                                                 experiment,
-                                                 out,
-                                                 args.Has("record") ? "1" : "0",
-                                                 args.Get("shard", ""),
-                                                 args.Has("force") ? "1" : "0",
-                                                 args.Get("threads", "0"),
-                                                 args.Get("max-points", "100000")};
-        std::vector<char*> argv;
-        for (const std::string& a : argv_s) argv.push_back(const_cast<char*>(a.c_str()));
-        argv.push_back(nullptr);
-        std::fflush(nullptr);
-        ::execv(SPANBENCH_PYTHON_EXECUTABLE, argv.data());
-        throw std::runtime_error(std::string("cannot start ") + SPANBENCH_PYTHON_EXECUTABLE + ": " +
-                                 std::strerror(errno));
-    }
+    const fs::path bin = fs::canonical("/proc/self/exe").parent_path();
+    std::string path = (bin.parent_path() / "python").string() + ":" +
+                       (bin.parent_path() / SPANBENCH_PYTHON_INSTALL_DIR).string();
+    if (const char* old = std::getenv("PYTHONPATH")) path += std::string(":") + old;
+    ::setenv("PYTHONPATH", path.c_str(), 1);
+    const std::vector<std::string> argv_s = {SPANBENCH_PYTHON_EXECUTABLE,
+                                             "-c",
+                                             kThroughPython,
+                                             experiment,
+                                             out,
+                                             args.Has("record") ? "1" : "0",
+                                             args.Get("shard", ""),
+                                             args.Has("force") ? "1" : "0",
+                                             args.Get("threads", "0"),
+                                             args.Get("max-points", "100000")};
+    std::vector<char*> argv;
+    for (const std::string& a : argv_s) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    std::fflush(nullptr);
+    ::execv(SPANBENCH_PYTHON_EXECUTABLE, argv.data());
+    throw std::runtime_error(std::string("cannot start ") + SPANBENCH_PYTHON_EXECUTABLE + ": " +
+                             std::strerror(errno));
+}
 #endif
 
 int RunAndSummarize(const Args& args, const std::string& experiment, const std::string& out) {
