@@ -69,8 +69,9 @@ TEST(SecantPlusLevelPlanes, GentleGroundGivesTheHeightOnly) {
 }
 
 // The height-only residual is the point's height above the plane where it stands: zero at the
-// truth on sloping ground, noise-free points. (Along a vertical through the plane's centroid it
-// would be off by the slope times the offset from the centroid, up to 9 cm on a 1 m patch.)
+// truth on sloping ground, noise-free points. A guard against a biased height, not a test that
+// tells the earlier centroid form apart: its offsets, symmetric about each patch's centroid,
+// average out here (the default world's flight and shape tests measured that difference).
 TEST(SecantPlusLevelPlanes, HeightAboveASlopeIsZeroAtTheTruth) {
     Ground g;
     for (BodyPoint& b : g.pts) b.variance = 1e-6;

@@ -88,16 +88,17 @@ print(f"wrote {out}/report.json, {out}/report.md and per-run estimates (python: 
                        (bin.parent_path() / SPANBENCH_PYTHON_INSTALL_DIR).string();
     if (const char* old = std::getenv("PYTHONPATH")) path += std::string(":") + old;
     ::setenv("PYTHONPATH", path.c_str(), 1);
-    const std::vector<std::string> argv_s = {SPANBENCH_PYTHON_EXECUTABLE,
-                                             "-c",
-                                             kThroughPython,
-                                             experiment,
-                                             out,
-                                             args.Has("record") ? "1" : "0",
-                                             args.Get("shard", ""),
-                                             args.Has("force") ? "1" : "0",
-                                             args.Get("threads", "0"),
-                                             args.Get("max-points", "100000")};
+    const std::vector<std::string> argv_s = {
+        SPANBENCH_PYTHON_EXECUTABLE,
+        "-c",
+        kThroughPython,
+        experiment,
+        out,
+        args.Has("record") ? "1" : "0",
+        args.Get("shard", ""),
+        args.Has("force") ? "1" : "0",
+        args.Get("threads", "0"),
+        args.Get("max-points", std::to_string(loop::kDefaultMaxGridPoints))};
     std::vector<char*> argv;
     for (const std::string& a : argv_s) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);

@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "report_text.hpp"
 #include "spanbench/loop/grid.hpp"
 #include "spanbench/loop/paper.hpp"
 #include "spanbench/loop/report.hpp"
@@ -16,10 +17,6 @@ std::string Fmt(const char* format, double a, double b = 0) {
     char buf[128];
     std::snprintf(buf, sizeof(buf), format, a, b);
     return buf;
-}
-
-double Num(const YAML::Node& n) {
-    return n && n.IsScalar() ? std::strtod(n.Scalar().c_str(), nullptr) : std::nan("");
 }
 
 // Runs grouped by their grid values but the seed, in order of first appearance.
@@ -199,7 +196,7 @@ std::optional<Heatmap> HeatmapOf(const std::vector<YAML::Node>& runs) {
                 for (const YAML::Node& run : runs) {
                     if (value_of(run, h.row_key) != rv || value_of(run, h.col_key) != cv) continue;
                     const YAML::Node& m = run["methods"][method];
-                    const double frames = Num(m["frames"]);
+                    const double frames = ReportNumber(m["frames"]);
                     int span_frames = 0;  // the span statistics are 0 without span frames
                     for (const auto& a : m["areas"]) {
                         const std::string zone = a.second["zone"].Scalar();
@@ -207,8 +204,9 @@ std::optional<Heatmap> HeatmapOf(const std::vector<YAML::Node>& runs) {
                             span_frames += a.second["frames"].as<int>();
                         }
                     }
-                    ate += span_frames > 0 ? Num(m["ate_m"]["span"]["mean"]) : std::nan("");
-                    lost += frames > 0 ? 100.0 * Num(m["lost_frames"]) / frames : 0.0;
+                    ate +=
+                        span_frames > 0 ? ReportNumber(m["ate_m"]["span"]["mean"]) : std::nan("");
+                    lost += frames > 0 ? 100.0 * ReportNumber(m["lost_frames"]) / frames : 0.0;
                     ++n;
                 }
                 if (n == 0) ate = std::nan("");

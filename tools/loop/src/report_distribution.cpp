@@ -7,26 +7,9 @@
 #include <cstdio>
 #include <map>
 
+#include "report_text.hpp"
+
 namespace spanbench::loop {
-namespace {
-
-double Num(const YAML::Node& n) {
-    if (!n || n.IsNull()) return NAN;
-    try {
-        return n.as<double>();
-    } catch (const YAML::Exception&) {
-        return NAN;
-    }
-}
-
-std::string F(const char* fmt, double v) {
-    if (!std::isfinite(v)) return "-";
-    char b[64];
-    std::snprintf(b, sizeof b, fmt, v);
-    return b;
-}
-
-}  // namespace
 
 Quantiles QuantilesOf(std::vector<double> v) {
     Quantiles q;
@@ -63,8 +46,8 @@ void DistributionTable(std::ostringstream& o, const std::vector<YAML::Node>& run
          "| method | ATE mean [m] | along-span rms / bound | lost frames | within 0.5 m, never "
          "lost |\n|---|---|---|---|---|\n";
     const auto cells = [](const Quantiles& q, const char* fmt) {
-        return F(fmt, q.median) + " / " + F(fmt, q.p90) + " / " + F(fmt, q.p95) + " / " +
-               F(fmt, q.worst);
+        return NumberOrDash(q.median, fmt) + " / " + NumberOrDash(q.p90, fmt) + " / " +
+               NumberOrDash(q.p95, fmt) + " / " + NumberOrDash(q.worst, fmt);
     };
     for (const std::string& m : methods) {
         std::vector<double> ate, ratio, lost;
@@ -73,8 +56,9 @@ void DistributionTable(std::ostringstream& o, const std::vector<YAML::Node>& run
             const YAML::Node v = r["methods"][m];
             if (!v) continue;
             ++n;
-            const double a = Num(v["ate_m"]["all"]["mean"]), l = Num(v["lost_frames"]);
-            ate.push_back(a), lost.push_back(l), ratio.push_back(Num(v["bound_ratio"]));
+            const double a = ReportNumber(v["ate_m"]["all"]["mean"]),
+                         l = ReportNumber(v["lost_frames"]);
+            ate.push_back(a), lost.push_back(l), ratio.push_back(ReportNumber(v["bound_ratio"]));
             good += a <= 0.5 && l == 0;
         }
         o << "| " << m << " | " << cells(QuantilesOf(ate), "%.3g") << " | "
@@ -89,8 +73,9 @@ void DistributionTable(std::ostringstream& o, const std::vector<YAML::Node>& run
         for (double r : map_recall) neg.push_back(-r);
         const Quantiles low = QuantilesOf(neg);
         o << "Map wire/tower separation recall over the " << q.count << " maps: median "
-          << F("%.3f", q.median) << ", 10th percentile " << F("%.3f", -low.p90) << ", 5th "
-          << F("%.3f", -low.p95) << ", worst " << F("%.3f", -low.worst) << ".\n\n";
+          << NumberOrDash(q.median, "%.3f") << ", 10th percentile "
+          << NumberOrDash(-low.p90, "%.3f") << ", 5th " << NumberOrDash(-low.p95, "%.3f")
+          << ", worst " << NumberOrDash(-low.worst, "%.3f") << ".\n\n";
     }
     // The worst points per method, to re-run alone (spanbench run ... with that grid point).
     constexpr std::size_t kWorst = 5;
@@ -100,7 +85,7 @@ void DistributionTable(std::ostringstream& o, const std::vector<YAML::Node>& run
         std::vector<std::pair<double, const YAML::Node*>> by_ate;
         for (const YAML::Node& r : runs) {
             if (r["methods"][m])
-                by_ate.emplace_back(Num(r["methods"][m]["ate_m"]["all"]["mean"]), &r);
+                by_ate.emplace_back(ReportNumber(r["methods"][m]["ate_m"]["all"]["mean"]), &r);
         }
         std::sort(by_ate.begin(), by_ate.end(), [](const auto& a, const auto& b) {
             return (std::isfinite(a.first) ? a.first : 1e300) >
@@ -111,10 +96,11 @@ void DistributionTable(std::ostringstream& o, const std::vector<YAML::Node>& run
             const YAML::Node v = r["methods"][m];
             const YAML::Node l = v["track_loss"];
             o << "| " << m << " | " << r["name"].as<std::string>() << " | "
-              << F("%.3g", by_ate[k].first) << " | " << v["lost_frames"].Scalar() << " | ";
+              << NumberOrDash(by_ate[k].first, "%.3g") << " | " << v["lost_frames"].Scalar()
+              << " | ";
             if (l && l.IsMap()) {
-                o << l["zone"].Scalar() << F(" at %.0f m", Num(l["distance_m"])) << ", "
-                  << l["cause"].Scalar() << ", said " << l["status"].Scalar();
+                o << l["zone"].Scalar() << NumberOrDash(ReportNumber(l["distance_m"]), " at %.0f m")
+                  << ", " << l["cause"].Scalar() << ", said " << l["status"].Scalar();
             } else {
                 o << "kept track";
             }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "report_distribution.hpp"
+#include "report_text.hpp"
 #include "spanbench/loop/report.hpp"
 
 namespace spanbench::loop {
@@ -17,17 +18,10 @@ std::string Fmt(const char* format, double a, double b = 0, double c = 0) {
     return buf;
 }
 
-// A number of the report (NaN for null or absent).
-double V(const YAML::Node& n) {
-    return n && n.IsScalar() ? std::strtod(n.Scalar().c_str(), nullptr) : std::nan("");
-}
-
-std::string Or(double x, const char* format) { return std::isfinite(x) ? Fmt(format, x) : "-"; }
-
 // " | x" per number, "-" where the report has null (a category without frames).
 std::string Cells(const std::vector<YAML::Node>& numbers) {
     std::string out;
-    for (const YAML::Node& n : numbers) out += " | " + Or(V(n), "%.3f");
+    for (const YAML::Node& n : numbers) out += " | " + NumberOrDash(ReportNumber(n), "%.3f");
     return out;
 }
 
@@ -37,19 +31,21 @@ std::string Integrity(const YAML::Node& g) {
     if (!g || !g.IsMap()) return "- | - | -";
     const YAML::Node &h = g["horizontal"], &v = g["vertical"];
     return h["hazardous"].Scalar() + " / " + v["hazardous"].Scalar() +
-           Fmt(" | %.3f / %.3f", V(h["misleading_rate"]), V(v["misleading_rate"])) +
-           Fmt(" | %.2f / %.2f", V(h["availability"]), V(v["availability"]));
+           Fmt(" | %.3f / %.3f", ReportNumber(h["misleading_rate"]),
+               ReportNumber(v["misleading_rate"])) +
+           Fmt(" | %.2f / %.2f", ReportNumber(h["availability"]), ReportNumber(v["availability"]));
 }
 
 void RunTables(std::ostringstream& o, const YAML::Node& run) {
     const YAML::Node& b = run["bound"];
-    o << "## " << run["name"].as<std::string>() << Fmt(" (%.0f km/h)\n\n", V(run["speed_kmh"]));
+    o << "## " << run["name"].as<std::string>()
+      << Fmt(" (%.0f km/h)\n\n", ReportNumber(run["speed_kmh"]));
     o << Fmt("Bound (approximate: posterior Cramér–Rao bound of a 15-state IMU + returns "
              "filter along the true trajectory under the simulator's noise model, "
              "loop/bound.hpp; scored span frames, rms): along-span %.3f m, lateral %.3f m, ",
-             V(b["along_rms_m"]), V(b["lateral_rms_m"]))
+             ReportNumber(b["along_rms_m"]), ReportNumber(b["lateral_rms_m"]))
       << Fmt("vertical %.3f m. One run's ratio to it is one noise draw: read it over seeds.\n\n",
-             V(b["vertical_rms_m"]));
+             ReportNumber(b["vertical_rms_m"]));
     o << "| method | ATE mean [m] | ATE tower | ATE span | along-span [m] | ARE mean [deg] | "
          "ARE tower | ARE span | ATE at cruise | drift [%] | drift [deg/100 m] | "
          "frame ms mean / p95 | lost | degraded | HMI h / v | MI h / v | available h / v | "
@@ -62,12 +58,15 @@ void RunTables(std::ostringstream& o, const YAML::Node& run) {
           << Cells({ate["all"]["mean"], ate["tower"]["mean"], ate["span"]["mean"],
                     m["along_span_m"]["mean"], are["all"]["mean"], are["tower"]["mean"],
                     are["span"]["mean"], m["cruise"]["ate_m"]["mean"]})
-          << Fmt(" | %.2f | %.3f", V(m["trans_err_pct"]), V(m["rot_err_deg_per_100m"]))
-          << Fmt(" | %.1f / %.1f", V(m["frame_ms"]["mean"]), V(m["frame_ms"]["p95"])) << " | "
-          << m["lost_frames"].Scalar() << " | " << m["degraded_frames"].Scalar() << " | "
-          << Integrity(m["integrity"]) << " | " << Or(V(m["bound_ratio"]), "%.1f") << ", "
-          << Or(V(m["bound_ratio_lateral"]), "%.1f") << ", "
-          << Or(V(m["bound_ratio_vertical"]), "%.1f") << " |\n";
+          << Fmt(" | %.2f | %.3f", ReportNumber(m["trans_err_pct"]),
+                 ReportNumber(m["rot_err_deg_per_100m"]))
+          << Fmt(" | %.1f / %.1f", ReportNumber(m["frame_ms"]["mean"]),
+                 ReportNumber(m["frame_ms"]["p95"]))
+          << " | " << m["lost_frames"].Scalar() << " | " << m["degraded_frames"].Scalar() << " | "
+          << Integrity(m["integrity"]) << " | "
+          << NumberOrDash(ReportNumber(m["bound_ratio"]), "%.1f") << ", "
+          << NumberOrDash(ReportNumber(m["bound_ratio_lateral"]), "%.1f") << ", "
+          << NumberOrDash(ReportNumber(m["bound_ratio_vertical"]), "%.1f") << " |\n";
     }
     o << "\n";
     o << "Error decomposition, rms [m] along the span / across it / vertical:\n\n"
@@ -76,9 +75,9 @@ void RunTables(std::ostringstream& o, const YAML::Node& run) {
         const YAML::Node& d = kv.second["decomposition_m"];
         o << "| " << kv.first.Scalar();
         for (const char* zone : {"all", "tower", "span"}) {
-            o << " | " << Or(V(d["along"][zone]["rmse"]), "%.3f") << " / "
-              << Or(V(d["lateral"][zone]["rmse"]), "%.3f") << " / "
-              << Or(V(d["vertical"][zone]["rmse"]), "%.3f");
+            o << " | " << NumberOrDash(ReportNumber(d["along"][zone]["rmse"]), "%.3f") << " / "
+              << NumberOrDash(ReportNumber(d["lateral"][zone]["rmse"]), "%.3f") << " / "
+              << NumberOrDash(ReportNumber(d["vertical"][zone]["rmse"]), "%.3f");
         }
         o << " |\n";
     }
@@ -95,9 +94,10 @@ void RunTables(std::ostringstream& o, const YAML::Node& run) {
             const YAML::Node& l = kv.second["track_loss"];
             if (!l.IsMap()) continue;
             o << "| " << kv.first.Scalar() << " | " << l["frame"].Scalar()
-              << Fmt(" | %.1f | ", V(l["t"])) << l["zone"].Scalar()
-              << Fmt(" | %.0f | ", V(l["distance_m"])) << l["status"].Scalar() << " | "
-              << Or(V(l["sigma_ratio"]), "%.1f") << " | " << l["cause"].Scalar() << " |\n";
+              << Fmt(" | %.1f | ", ReportNumber(l["t"])) << l["zone"].Scalar()
+              << Fmt(" | %.0f | ", ReportNumber(l["distance_m"])) << l["status"].Scalar() << " | "
+              << NumberOrDash(ReportNumber(l["sigma_ratio"]), "%.1f") << " | "
+              << l["cause"].Scalar() << " |\n";
         }
         o << "\n";
     }
@@ -114,8 +114,8 @@ void RunTables(std::ostringstream& o, const YAML::Node& run) {
     for (const auto& kv : run["methods"]) {
         o << "| " << kv.first.Scalar() << " |";
         for (const auto& a : kv.second["areas"]) {
-            o << Fmt(" %.2f m / %.2f deg |", V(a.second["ate_m"]["mean"]),
-                     V(a.second["are_deg"]["mean"]));
+            o << Fmt(" %.2f m / %.2f deg |", ReportNumber(a.second["ate_m"]["mean"]),
+                     ReportNumber(a.second["are_deg"]["mean"]));
         }
         o << "\n";
     }
@@ -123,7 +123,7 @@ void RunTables(std::ostringstream& o, const YAML::Node& run) {
 }
 
 std::string PlusMinus(const YAML::Node& mean, const YAML::Node& ci) {
-    const double m = V(mean), c = V(ci);
+    const double m = ReportNumber(mean), c = ReportNumber(ci);
     if (!std::isfinite(m)) return "-";
     return std::isfinite(c) ? Fmt("%.3g ± %.2g", m, c) : Fmt("%.3g", m);
 }
